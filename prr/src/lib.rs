@@ -1,0 +1,1 @@
+//! P-R-R manipulator core (work in progress).
