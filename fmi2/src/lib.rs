@@ -1,1 +1,24 @@
-//! FMI 2.0 layer (work in progress).
+//! The FMI 2.0 Co-Simulation layer of the project, written once for all FMUs.
+//!
+//! A model implements [`Model`]: a variable table ([`Variable`]) and its equations
+//! (initialize, calculate, do_step, save/restore of its internal states). [`export_fmu!`]
+//! emits every `fmi2*` symbol for it. The layer provides the standard's state machine (one
+//! allowed-state mask per function), guards on causality/variability/state and on NaN input,
+//! one logging path, panic containment, FMU state get/set/serialize, and the
+//! modelDescription.xml (the [`schema`] types, also used by the importer to read foreign FMUs).
+
+pub mod description;
+pub mod export;
+pub mod instance;
+pub mod log;
+pub mod model;
+pub mod schema;
+pub mod snapshot;
+pub mod types;
+pub mod units;
+pub mod uri;
+pub mod variables;
+
+pub use instance::{Instance, State};
+pub use model::{Context, Model, ModelError, ModelInfo, Store};
+pub use variables::{Causality, Dependencies, EnumItem, EnumType, Initial, VarType, Variability, Variable};

@@ -1,0 +1,313 @@
+//! modelDescription.xml and documentation generated from a model's variable table.
+
+use crate::log::CATEGORIES;
+use crate::model::{Model, ModelInfo};
+use crate::schema::*;
+use crate::snapshot::fnv1a64;
+use crate::units;
+use crate::variables::{Causality, Dependencies, Initial, VarType, Variability, Variable};
+
+fn causality_str(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+fn variability_str(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+fn initial_str(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+fn scalar_variable(v: &Variable) -> ScalarVariable {
+    // Outputs are `calculated` by default: leave the attribute out (it is the default).
+    let initial = match (v.causality, v.initial) {
+        (Causality::Output, Some(Initial::Calculated)) | (Causality::Input, _) => None,
+        (_, i) => i.map(|i| initial_str(i).to_string()),
+    };
+    let kind = match v.ty {
+        VarType::Real => VariableKind::Real(RealXml {
+            unit: v.unit.map(Into::into),
+            display_unit: v.display_unit.map(Into::into),
+            min: v.min,
+            max: v.max,
+            start: v.start,
+            ..Default::default()
+        }),
+        VarType::Integer => VariableKind::Integer(IntegerXml {
+            min: v.min.map(|x| x as i32),
+            max: v.max.map(|x| x as i32),
+            start: v.start.map(|x| x as i32),
+            ..Default::default()
+        }),
+        VarType::Boolean => VariableKind::Boolean(BooleanXml { start: v.start.map(|x| x != 0.0), ..Default::default() }),
+        VarType::Enumeration(t) => VariableKind::Enumeration(EnumerationXml {
+            declared_type: t.into(),
+            start: v.start.map(|x| x as i32),
+            ..Default::default()
+        }),
+    };
+    ScalarVariable {
+        name: v.name.clone(),
+        value_reference: v.vr,
+        description: (!v.description.is_empty()).then(|| v.description.clone()),
+        causality: Some(causality_str(v.causality).into()),
+        variability: Some(variability_str(v.variability).into()),
+        initial,
+        kind,
+    }
+}
+
+/// Check the table for mistakes the XML would carry (dense value references, declared units,
+/// legal combinations). Returns a list of problems.
+pub fn check_table(info: &ModelInfo) -> Vec<String> {
+    let mut p = Vec::new();
+    for (i, v) in info.variables.iter().enumerate() {
+        if v.vr as usize != i {
+            p.push(format!("variable '{}' has value reference {} but position {i}: value references must be dense and ordered", v.name, v.vr));
+        }
+        for u in v.unit.iter().chain(v.display_unit.iter()) {
+            if units::find(u).is_none() && !units::UNITS.iter().any(|x| x.display.iter().any(|d| d.name == *u)) {
+                p.push(format!("variable '{}' uses undeclared unit '{u}'", v.name));
+            }
+        }
+        if let (Some(u), Some(d)) = (v.unit, v.display_unit) {
+            if !units::find(u).is_some_and(|x| x.display.iter().any(|du| du.name == d)) {
+                p.push(format!("variable '{}': display unit '{d}' is not a display unit of '{u}'", v.name));
+            }
+        }
+        if let VarType::Enumeration(t) = v.ty {
+            match info.enum_types.iter().find(|e| e.name == t) {
+                None => p.push(format!("variable '{}' has undeclared enumeration type '{t}'", v.name)),
+                Some(e) => {
+                    if let Some(s) = v.start {
+                        if !e.contains(s as i32) {
+                            p.push(format!("variable '{}' start {s} is not an item of '{t}'", v.name));
+                        }
+                    }
+                }
+            }
+        }
+        let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter) || v.initial.is_some_and(|i| i != Initial::Calculated);
+        if needs_start != v.start.is_some() {
+            p.push(format!("variable '{}': start value {} but causality {:?} / initial {:?}", v.name, if v.start.is_some() { "present" } else { "missing" }, v.causality, v.initial));
+        }
+        if let Dependencies::On(d) = &v.dependencies {
+            for vr in d {
+                if !info.variables.get(*vr as usize).is_some_and(|x| x.causality == Causality::Input) {
+                    p.push(format!("output '{}' depends on value reference {vr}, which is not an input", v.name));
+                }
+            }
+        }
+    }
+    let mut names: Vec<&str> = info.variables.iter().map(|v| v.name.as_str()).collect();
+    names.sort_unstable();
+    for w in names.windows(2) {
+        if w[0] == w[1] {
+            p.push(format!("variable name '{}' is used twice", w[0]));
+        }
+    }
+    p
+}
+
+/// The model description with the given GUID.
+pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiModelDescription {
+    let vars = &info.variables;
+    let index_of = |vr: u32| vars.iter().position(|v| v.vr == vr).map(|p| p as u32 + 1).unwrap_or(0);
+
+    // Units used by the variables, in the order of the registry.
+    let used: Vec<&units::Unit> = units::UNITS.iter().filter(|u| vars.iter().any(|v| v.unit == Some(u.name))).collect();
+    let unit_definitions = (!used.is_empty()).then(|| UnitDefinitions {
+        units: used
+            .iter()
+            .map(|u| {
+                let nz = |x: i32| (x != 0).then_some(x);
+                UnitXml {
+                    name: u.name.into(),
+                    base_unit: Some(BaseUnitXml {
+                        kg: nz(u.base.kg),
+                        m: nz(u.base.m),
+                        s: nz(u.base.s),
+                        a: nz(u.base.a),
+                        k: nz(u.base.k),
+                        mol: nz(u.base.mol),
+                        cd: nz(u.base.cd),
+                        rad: nz(u.base.rad),
+                        factor: None,
+                        offset: None,
+                    }),
+                    display_units: u
+                        .display
+                        .iter()
+                        .map(|d| DisplayUnitXml { name: d.name.into(), factor: Some(d.factor), offset: (d.offset != 0.0).then_some(d.offset) })
+                        .collect(),
+                }
+            })
+            .collect(),
+    });
+
+    let type_definitions = (!info.enum_types.is_empty()).then(|| TypeDefinitions {
+        simple_types: info
+            .enum_types
+            .iter()
+            .map(|e| SimpleType {
+                name: e.name.into(),
+                description: (!e.description.is_empty()).then(|| e.description.into()),
+                enumeration: Some(EnumerationType {
+                    items: e
+                        .items
+                        .iter()
+                        .map(|i| ItemXml { name: i.name.into(), value: i.value, description: (!i.description.is_empty()).then(|| i.description.into()) })
+                        .collect(),
+                }),
+            })
+            .collect(),
+    });
+
+    let outputs: Vec<Unknown> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| Unknown {
+            index: index_of(v.vr),
+            dependencies: match &v.dependencies {
+                Dependencies::All => None,
+                Dependencies::On(d) => Some(d.iter().map(|vr| index_of(*vr).to_string()).collect::<Vec<_>>().join(" ")),
+            },
+            dependencies_kind: None,
+        })
+        .collect();
+    let initial_unknowns: Vec<Unknown> = vars
+        .iter()
+        .filter(|v| {
+            (v.causality == Causality::Output && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated) | None))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .map(|v| Unknown { index: index_of(v.vr), dependencies: None, dependencies_kind: None })
+        .collect();
+
+    FmiModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
+        guid: guid.into(),
+        description: Some(info.description.into()),
+        author: Some(info.author.into()),
+        version: Some(info.version.into()),
+        copyright: None,
+        license: Some("MIT OR Apache-2.0".into()),
+        generation_tool: Some(format!("fmi2 (Rust) {}", env!("CARGO_PKG_VERSION"))),
+        variable_naming_convention: Some("flat".into()),
+        number_of_event_indicators: Some(0),
+        co_simulation: Some(CoSimulation {
+            model_identifier: M::MODEL_IDENTIFIER.into(),
+            needs_execution_tool: Some(false),
+            can_handle_variable_communication_step_size: Some(true),
+            can_interpolate_inputs: Some(false),
+            max_output_derivative_order: Some(0),
+            can_run_asynchronuously: Some(false),
+            can_be_instantiated_only_once_per_process: Some(false),
+            can_not_use_memory_management_functions: Some(true),
+            can_get_and_set_fmu_state: Some(true),
+            can_serialize_fmu_state: Some(true),
+            provides_directional_derivative: Some(false),
+        }),
+        unit_definitions,
+        type_definitions,
+        log_categories: Some(LogCategories {
+            categories: CATEGORIES.iter().map(|c| CategoryXml { name: c.1.into(), description: Some(c.2.into()) }).collect(),
+        }),
+        default_experiment: Some(DefaultExperiment {
+            start_time: Some(info.start_time),
+            stop_time: info.stop_time,
+            tolerance: None,
+            step_size: Some(info.step_size),
+        }),
+        model_variables: ModelVariables { variables: vars.iter().map(scalar_variable).collect() },
+        model_structure: ModelStructure {
+            outputs: (!outputs.is_empty()).then_some(UnknownList { unknowns: outputs }),
+            derivatives: None,
+            initial_unknowns: (!initial_unknowns.is_empty()).then_some(UnknownList { unknowns: initial_unknowns }),
+        },
+    }
+}
+
+/// The modelDescription.xml text with the given GUID.
+pub fn model_description<M: Model>(info: &ModelInfo, guid: &str) -> String {
+    model_description_struct::<M>(info, guid).to_xml().expect("the schema types always serialize")
+}
+
+/// The GUID: a hash of the model description written with an empty GUID, so that any change
+/// of the table gives a new GUID.
+pub fn guid(xml_without_guid: &str) -> String {
+    let b = xml_without_guid.as_bytes();
+    let h1 = fnv1a64(b, 0xcbf2_9ce4_8422_2325);
+    let h2 = fnv1a64(b, 0x6c62_272e_07bb_0142);
+    let x = ((h1 as u128) << 64) | h2 as u128;
+    let s = format!("{x:032x}");
+    format!("{{{}-{}-{}-{}-{}}}", &s[0..8], &s[8..12], &s[12..16], &s[16..20], &s[20..32])
+}
+
+/// The final modelDescription.xml of model `M`.
+pub fn generate<M: Model>() -> String {
+    let info = M::info();
+    let g = guid(&model_description::<M>(&info, ""));
+    model_description::<M>(&info, &g)
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// documentation/index.html: the model's description and its variable table.
+pub fn documentation_html<M: Model>() -> String {
+    let info = M::info();
+    let mut rows = String::new();
+    for v in &info.variables {
+        let ty = match v.ty {
+            VarType::Real => "Real".to_string(),
+            VarType::Integer => "Integer".into(),
+            VarType::Boolean => "Boolean".into(),
+            VarType::Enumeration(t) => format!("Enumeration ({t})"),
+        };
+        let start = v.start.map(crate::schema::xs_double::format).unwrap_or_default();
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(&v.name),
+            v.vr,
+            ty,
+            causality_str(v.causality),
+            variability_str(v.variability),
+            start,
+            v.unit.unwrap_or(""),
+            html_escape(&v.description)
+        ));
+    }
+    let mut enums = String::new();
+    for e in &info.enum_types {
+        enums.push_str(&format!("<h3>{}</h3><p>{}</p><ul>", e.name, html_escape(e.description)));
+        for i in &e.items {
+            enums.push_str(&format!("<li>{} = {}: {}</li>", i.value, i.name, html_escape(i.description)));
+        }
+        enums.push_str("</ul>\n");
+    }
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title>\n<style>body{{font-family:sans-serif;max-width:72em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;text-align:left}}</style></head>\n<body><h1>{id}</h1><p>{desc}</p>\n<p>FMI 2.0 Co-Simulation, version {ver}. Units are SI; display units mm and deg are declared in the modelDescription.</p>\n<h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr>\n{rows}</table>\n<h2>Types</h2>\n{enums}</body></html>\n",
+        id = M::MODEL_IDENTIFIER,
+        desc = html_escape(info.description),
+        ver = info.version,
+    )
+}

@@ -1,0 +1,571 @@
+//! The C boundary: every fmi2 Co-Simulation function, generic over the model, and the
+//! `export_fmu!` macro that emits the `#[no_mangle]` symbols for one model. This module and
+//! `log` hold all of the layer's `unsafe`. No panic crosses it: every entry point runs under
+//! `catch_unwind`; a panic becomes fmi2Fatal plus a log line.
+
+use std::ffi::{CStr, c_char, c_int};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::instance::{Instance, Snapshot, mask};
+use crate::log::Logger;
+use crate::model::Model;
+use crate::types::fmi2Status::{self, *};
+use crate::types::*;
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
+    p.downcast_ref::<&str>().copied().or_else(|| p.downcast_ref::<String>().map(|s| s.as_str())).unwrap_or("(no message)")
+}
+
+/// Run `f` on the instance behind `c` if `func` is allowed in its state; contain panics.
+#[inline]
+fn with_instance<M: Model>(
+    c: fmi2Component,
+    func: &'static str,
+    allowed: u32,
+    f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error;
+    }
+    // SAFETY: a non-null component is, by the FMI contract, a pointer returned by this model's
+    // fmi2Instantiate (a leaked Box<Instance<M>>) and not yet freed; the master calls one
+    // function of an instance at a time, so the exclusive borrow is unique.
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    if let Err(s) = inst.allowed(func, allowed) {
+        return s;
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+        Ok(s) => s,
+        Err(p) => {
+            let msg = format!("{func}: internal error (panic: {}); the instance is unusable, free it", panic_text(&*p));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.set_fatal();
+                inst.logger().status(fmi2Fatal, &msg);
+            }));
+            fmi2Fatal
+        }
+    }
+}
+
+/// Borrow a C array as a slice (empty when n == 0); `None` if the pointer is NULL.
+///
+/// # Safety
+/// `p` must point to `n` valid elements when non-null.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        return Some(&[]);
+    }
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null and, by the caller's contract, valid for n elements.
+    Some(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// # Safety
+/// `p` must point to `n` writable elements when non-null.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        return Some(&mut []);
+    }
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null and, by the caller's contract, valid and exclusive for n elements.
+    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// # Safety
+/// `s` must be NULL or a NUL-terminated string.
+unsafe fn str_arg<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        return None;
+    }
+    // SAFETY: non-null, NUL-terminated by the caller's contract.
+    unsafe { CStr::from_ptr(s) }.to_str().ok()
+}
+
+fn null_arg<M: Model>(inst: &Instance<M>, func: &str, arg: &str) -> fmi2Status {
+    inst.log_error(&format!("{func}: argument '{arg}' is NULL"));
+    fmi2Error
+}
+
+pub fn get_types_platform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+/// fmi2Instantiate.
+///
+/// # Safety
+/// The arguments follow the FMI 2.0 contract (strings NUL-terminated or NULL, `functions`
+/// NULL or valid).
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-null; the master provides a valid fmi2CallbackFunctions.
+        let cb = unsafe { *functions };
+        // SAFETY: FMI strings are NUL-terminated or NULL.
+        let name = unsafe { str_arg(instance_name) }.unwrap_or("");
+        let logger = Logger::new(cb.logger, cb.componentEnvironment, if name.is_empty() { M::MODEL_IDENTIFIER } else { name }, logging_on != 0);
+        if cb.logger.is_none() {
+            return std::ptr::null_mut();
+        }
+        if name.is_empty() {
+            logger.status(fmi2Error, "fmi2Instantiate: the instance name is NULL or empty; give each instance a non-empty name");
+            return std::ptr::null_mut();
+        }
+        // SAFETY: as above.
+        let Some(guid) = (unsafe { str_arg(guid) }) else {
+            logger.status(fmi2Error, "fmi2Instantiate: fmuGUID is NULL or not UTF-8");
+            return std::ptr::null_mut();
+        };
+        // SAFETY: as above.
+        let res = unsafe { str_arg(resource_location) };
+        match Instance::<M>::new(logger, guid, fmu_type == fmi2Type::fmi2CoSimulation as c_int, res) {
+            Ok(inst) => Box::into_raw(Box::new(inst)) as fmi2Component,
+            Err((logger, msg)) => {
+                logger.status(fmi2Error, &msg);
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// fmi2FreeInstance.
+///
+/// # Safety
+/// `c` is NULL or an instance of this model not yet freed.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: created by Box::into_raw in `instantiate`, freed exactly once here.
+        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+    }));
+}
+
+/// # Safety
+/// FMI contract for fmi2SetDebugLogging.
+pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |inst| {
+        // SAFETY: `cats` has n entries by the FMI contract.
+        let Some(cats) = (unsafe { slice(cats, n) }) else { return null_arg(inst, "fmi2SetDebugLogging", "categories") };
+        let mut names: [&str; 16] = [""; 16];
+        if cats.len() > names.len() {
+            inst.log_error("fmi2SetDebugLogging: more than 16 categories given; this FMU declares 6");
+            return fmi2Error;
+        }
+        for (i, p) in cats.iter().enumerate() {
+            // SAFETY: each entry is a NUL-terminated string.
+            match unsafe { str_arg(*p) } {
+                Some(s) => names[i] = s,
+                None => return null_arg(inst, "fmi2SetDebugLogging", "categories[i]"),
+            }
+        }
+        inst.set_debug_logging(on != 0, &names[..cats.len()])
+    })
+}
+
+pub fn setup_experiment<M: Model>(c: fmi2Component, _tol_defined: fmi2Boolean, _tol: f64, start: f64, stop_defined: fmi2Boolean, stop: f64) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| i.setup_experiment(start, (stop_defined != 0).then_some(stop)))
+}
+
+pub fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2EnterInitializationMode", mask::ENTER_INITIALIZATION_MODE, |i| i.enter_initialization_mode())
+}
+
+pub fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2ExitInitializationMode", mask::EXIT_INITIALIZATION_MODE, |i| i.exit_initialization_mode())
+}
+
+pub fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Terminate", mask::TERMINATE, |i| i.terminate())
+}
+
+pub fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Reset", mask::RESET, |i| i.reset())
+}
+
+macro_rules! getter {
+    ($name:ident, $fname:literal, $t:ty, $method:ident) => {
+        /// # Safety
+        /// FMI contract: `vr` and `value` have `n` elements.
+        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut $t) -> fmi2Status {
+            with_instance::<M>(c, $fname, mask::GET, |inst| {
+                // SAFETY: n elements each, by the FMI contract.
+                let (Some(vr), Some(out)) = (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) }) else {
+                    return null_arg(inst, $fname, "vr or value");
+                };
+                inst.$method(vr, out)
+            })
+        }
+    };
+}
+getter!(get_real, "fmi2GetReal", fmi2Real, get_real);
+getter!(get_integer, "fmi2GetInteger", fmi2Integer, get_integer);
+getter!(get_boolean, "fmi2GetBoolean", fmi2Boolean, get_boolean);
+
+macro_rules! setter {
+    ($name:ident, $fname:literal, $t:ty, $mask:expr, $method:ident) => {
+        /// # Safety
+        /// FMI contract: `vr` and `value` have `n` elements.
+        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const $t) -> fmi2Status {
+            with_instance::<M>(c, $fname, $mask, |inst| {
+                // SAFETY: n elements each, by the FMI contract.
+                let (Some(vr), Some(v)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
+                    return null_arg(inst, $fname, "vr or value");
+                };
+                inst.$method(vr, v)
+            })
+        }
+    };
+}
+setter!(set_real, "fmi2SetReal", fmi2Real, mask::SET_REAL, set_real);
+setter!(set_integer, "fmi2SetInteger", fmi2Integer, mask::SET_INTEGER, set_integer);
+setter!(set_boolean, "fmi2SetBoolean", fmi2Boolean, mask::SET_BOOLEAN, set_boolean);
+
+/// fmi2GetString / fmi2SetString: this layer's models have no String variables.
+pub fn string_access<M: Model>(c: fmi2Component, func: &'static str, allowed: u32, n: usize) -> fmi2Status {
+    with_instance::<M>(c, func, allowed, |inst| {
+        if n == 0 {
+            fmi2OK
+        } else {
+            inst.log_error(&format!("{func}: {} has no String variables", M::MODEL_IDENTIFIER));
+            fmi2Error
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract: `state` is writable; `*state` is NULL or a state of this model.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetFMUstate", mask::FMU_STATE, |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi2GetFMUstate", "FMUstate");
+        }
+        // SAFETY: non-null, writable by the FMI contract.
+        let slot = unsafe { &mut *state };
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(inst.get_fmu_state())) as fmi2FMUstate;
+        } else {
+            // SAFETY: a non-null state was made by this model's fmi2GetFMUstate/DeSerialize.
+            let s = unsafe { &mut *(*slot as *mut Snapshot<M>) };
+            s.clone_from(&inst.cur);
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract: `state` is a state of this model.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetFMUstate", mask::FMU_STATE, |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi2SetFMUstate", "FMUstate");
+        }
+        // SAFETY: made by this model's fmi2GetFMUstate/DeSerializeFMUstate, not yet freed.
+        let s = unsafe { &*(state as *const Snapshot<M>) };
+        inst.set_fmu_state(s);
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract: `state` points to NULL or a state of this model.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2FreeFMUstate", mask::FMU_STATE, |_inst| {
+        if state.is_null() {
+            return fmi2OK;
+        }
+        // SAFETY: writable by the FMI contract; the state was made by Box::into_raw here.
+        unsafe {
+            if !(*state).is_null() {
+                drop(Box::from_raw(*state as *mut Snapshot<M>));
+            }
+            *state = std::ptr::null_mut();
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |inst| {
+        if state.is_null() || size.is_null() {
+            return null_arg(inst, "fmi2SerializedFMUstateSize", "FMUstate or size");
+        }
+        // SAFETY: a state of this model; `size` writable.
+        unsafe { *size = inst.serialize(&*(state as *const Snapshot<M>)).len() };
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract: `bytes` has `size` writable bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |inst| {
+        if state.is_null() || bytes.is_null() {
+            return null_arg(inst, "fmi2SerializeFMUstate", "FMUstate or serializedState");
+        }
+        // SAFETY: a state of this model.
+        let data = inst.serialize(unsafe { &*(state as *const Snapshot<M>) });
+        if data.len() != size {
+            inst.log_error(&format!("fmi2SerializeFMUstate: buffer size {size} differs from fmi2SerializedFMUstateSize = {}", data.len()));
+            return fmi2Error;
+        }
+        // SAFETY: `bytes` has `size` == data.len() writable bytes.
+        unsafe { std::ptr::copy_nonoverlapping(data.as_ptr() as *const fmi2Byte, bytes, size) };
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI contract: `bytes` has `size` bytes; `state` writable, pointing to NULL or a state.
+pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi2DeSerializeFMUstate", "FMUstate");
+        }
+        // SAFETY: `size` readable bytes by the FMI contract.
+        let Some(b) = (unsafe { slice(bytes as *const u8, size) }) else {
+            return null_arg(inst, "fmi2DeSerializeFMUstate", "serializedState");
+        };
+        match inst.deserialize(b) {
+            Ok(snap) => {
+                // SAFETY: writable; a non-null old value is a state of this model.
+                unsafe {
+                    if (*state).is_null() {
+                        *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+                    } else {
+                        *(*state as *mut Snapshot<M>) = snap;
+                    }
+                }
+                fmi2OK
+            }
+            Err(e) => {
+                inst.log_error(&format!("fmi2DeSerializeFMUstate: {e}"));
+                fmi2Error
+            }
+        }
+    })
+}
+
+pub fn not_supported<M: Model>(c: fmi2Component, func: &'static str, allowed: u32) -> fmi2Status {
+    with_instance::<M>(c, func, allowed, |inst| {
+        inst.log_error(&format!("{func} is not supported by {} (see the capability flags in modelDescription.xml)", M::MODEL_IDENTIFIER));
+        fmi2Error
+    })
+}
+
+pub fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior: fmi2Boolean) -> fmi2Status {
+    with_instance::<M>(c, "fmi2DoStep", mask::DO_STEP, |i| i.do_step(t, h))
+}
+
+/// # Safety
+/// FMI contract: `value` writable.
+pub unsafe fn get_status<M: Model>(c: fmi2Component, func: &'static str, kind: c_int, value: *mut fmi2Status) -> fmi2Status {
+    with_instance::<M>(c, func, mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return null_arg(inst, func, "value");
+        }
+        if kind == fmi2StatusKind::fmi2DoStepStatus as c_int {
+            // Steps are never asynchronous: the last step's status is final.
+            // SAFETY: writable.
+            unsafe { *value = if inst.terminated() { fmi2Discard } else { fmi2OK } };
+            return fmi2OK;
+        }
+        inst.log_error(&format!("{func}: status kind {kind} is not available (fmi2DoStepStatus is)"));
+        fmi2Discard
+    })
+}
+
+/// # Safety
+/// FMI contract: `value` writable.
+pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut f64) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetRealStatus", mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return null_arg(inst, "fmi2GetRealStatus", "value");
+        }
+        if kind == fmi2StatusKind::fmi2LastSuccessfulTime as c_int {
+            // SAFETY: writable.
+            unsafe { *value = inst.last_successful_time() };
+            return fmi2OK;
+        }
+        inst.log_error(&format!("fmi2GetRealStatus: status kind {kind} is not available (fmi2LastSuccessfulTime is)"));
+        fmi2Discard
+    })
+}
+
+/// # Safety
+/// FMI contract: `value` writable.
+pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetBooleanStatus", mask::GET_STATUS, |inst| {
+        if value.is_null() {
+            return null_arg(inst, "fmi2GetBooleanStatus", "value");
+        }
+        if kind == fmi2StatusKind::fmi2Terminated as c_int {
+            // SAFETY: writable.
+            unsafe { *value = inst.terminated() as fmi2Boolean };
+            return fmi2OK;
+        }
+        inst.log_error(&format!("fmi2GetBooleanStatus: status kind {kind} is not available (fmi2Terminated is)"));
+        fmi2Discard
+    })
+}
+
+/// Emit every fmi2 Co-Simulation symbol for one model type. Invoke once per cdylib.
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        mod __fmi2_exports {
+            use super::*;
+            use ::std::ffi::{c_char, c_int};
+            use $crate::export as x;
+            use $crate::instance::mask;
+            use $crate::types::*;
+            type M = $model;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { x::get_types_platform() }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char { x::get_version() }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::set_debug_logging::<M>(c, on, n, cats) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: c_int, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging: fmi2Boolean) -> fmi2Component {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::instantiate::<M>(name, ty, guid, res, f, visible, logging) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::free_instance::<M>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, t0: fmi2Real, sd: fmi2Boolean, t1: fmi2Real) -> fmi2Status { x::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { x::enter_initialization_mode::<M>(c) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { x::exit_initialization_mode::<M>(c) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { x::terminate::<M>(c) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { x::reset::<M>(c) }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_real::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_integer::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_boolean::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetString(c: fmi2Component, _vr: *const fmi2ValueReference, n: usize, _v: *mut fmi2String) -> fmi2Status { x::string_access::<M>(c, "fmi2GetString", mask::GET, n) }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::set_real::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::set_integer::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::set_boolean::<M>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2SetString(c: fmi2Component, _vr: *const fmi2ValueReference, n: usize, _v: *const fmi2String) -> fmi2Status { x::string_access::<M>(c, "fmi2SetString", mask::SET_REAL, n) }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_fmu_state::<M>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::set_fmu_state::<M>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::free_fmu_state::<M>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::serialized_fmu_state_size::<M>(c, s, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::serialize_fmu_state::<M>(c, s, b, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::deserialize_fmu_state::<M>(c, b, size, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetDirectionalDerivative", mask::DIRECTIONAL_DERIVATIVE) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status { x::not_supported::<M>(c, "fmi2SetRealInputDerivatives", mask::INPUT_DERIVATIVES) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetRealOutputDerivatives", mask::OUTPUT_DERIVATIVES) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status { x::do_step::<M>(c, t, h, no_prior) }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { x::not_supported::<M>(c, "fmi2CancelStep", mask::CANCEL_STEP) }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: c_int, v: *mut fmi2Status) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_status::<M>(c, "fmi2GetStatus", k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: c_int, v: *mut fmi2Real) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_real_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _k: c_int, _v: *mut fmi2Integer) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetIntegerStatus", mask::GET_STATUS) }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: c_int, v: *mut fmi2Boolean) -> fmi2Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_boolean_status::<M>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetStringStatus(c: fmi2Component, _k: c_int, _v: *mut fmi2String) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS) }
+        }
+        pub use __fmi2_exports::*;
+    };
+}

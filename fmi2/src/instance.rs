@@ -1,0 +1,493 @@
+//! One FMU instance, generic over the model: the state machine of the standard (FMI 2.0,
+//! section 4.2.4) with an allowed-state mask per function, the guarded getters and setters,
+//! time keeping, FMU state. Safe Rust; the C boundary is in `export`.
+
+use crate::description::{guid, model_description};
+use crate::log::{Category, Logger};
+use crate::model::{Context, Model, ModelError, Store};
+use crate::snapshot::{self, SnapshotError};
+use crate::types::fmi2Status::{self, *};
+use crate::variables::{Accessor, Causality, Variable};
+
+/// States of the Co-Simulation state machine, as bits of a mask.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
+pub enum State {
+    Instantiated = 1 << 1,
+    InitializationMode = 1 << 2,
+    StepComplete = 1 << 3,
+    StepFailed = 1 << 5,
+    Terminated = 1 << 7,
+    Error = 1 << 8,
+    Fatal = 1 << 9,
+}
+
+impl State {
+    pub(crate) fn to_u32(self) -> u32 {
+        self as u32
+    }
+    pub(crate) fn from_u32(v: u32) -> Option<State> {
+        use State::*;
+        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal]
+            .into_iter()
+            .find(|s| *s as u32 == v)
+    }
+}
+
+/// Allowed-state masks (after Reference-FMUs' fmi2Functions.c, Co-Simulation subset).
+pub mod mask {
+    use super::State::*;
+    const fn m(s: &[super::State]) -> u32 {
+        let mut r = 0;
+        let mut i = 0;
+        while i < s.len() {
+            r |= s[i] as u32;
+            i += 1;
+        }
+        r
+    }
+    pub const ANY: u32 = m(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET_DEBUG_LOGGING: u32 = ANY;
+    pub const SETUP_EXPERIMENT: u32 = m(&[Instantiated]);
+    pub const ENTER_INITIALIZATION_MODE: u32 = m(&[Instantiated]);
+    pub const EXIT_INITIALIZATION_MODE: u32 = m(&[InitializationMode]);
+    pub const TERMINATE: u32 = m(&[StepComplete, StepFailed]);
+    pub const RESET: u32 = ANY;
+    pub const GET: u32 = m(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET_REAL: u32 = m(&[Instantiated, InitializationMode, StepComplete]);
+    pub const SET_INTEGER: u32 = SET_REAL;
+    pub const SET_BOOLEAN: u32 = SET_REAL;
+    pub const FMU_STATE: u32 = ANY;
+    pub const DO_STEP: u32 = m(&[StepComplete]);
+    pub const CANCEL_STEP: u32 = 0;
+    pub const GET_STATUS: u32 = m(&[StepComplete, StepFailed, Terminated]);
+    pub const DIRECTIONAL_DERIVATIVE: u32 = m(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const INPUT_DERIVATIVES: u32 = m(&[Instantiated, InitializationMode, StepComplete]);
+    pub const OUTPUT_DERIVATIVES: u32 = m(&[StepComplete, StepFailed, Terminated, Error]);
+}
+
+/// A saved FMU state (fmi2GetFMUstate).
+#[derive(Clone, Debug)]
+pub struct Snapshot<M> {
+    pub(crate) state: State,
+    pub(crate) time: f64,
+    pub(crate) values: Store,
+    pub(crate) model: M,
+    pub(crate) dirty: bool,
+    pub(crate) stop_time: Option<f64>,
+    pub(crate) last_successful_time: f64,
+    pub(crate) terminated: bool,
+}
+
+/// Relative tolerance on the communication point in fmi2DoStep (masters send e.g.
+/// 2.95000000000300 for 2.95).
+pub const TIME_RTOL: f64 = 1e-9;
+
+/// One instance of model `M`.
+pub struct Instance<M: Model> {
+    pub(crate) logger: Logger,
+    pub(crate) vars: Vec<Variable>,
+    enums: Vec<crate::variables::EnumType>,
+    guid: String,
+    start_values: Store,
+    pub(crate) cur: Snapshot<M>,
+    start_time: f64,
+    /// Directory of the unpacked `resources/`, if the master gave a usable URI.
+    pub resource_dir: Option<std::path::PathBuf>,
+}
+
+impl<M: Model> Instance<M> {
+    /// fmi2Instantiate's checks, with the C strings already converted. `Err` carries the
+    /// message to log (the caller returns NULL).
+    pub fn new(
+        logger: Logger,
+        guid_given: &str,
+        cosimulation: bool,
+        resource_location: Option<&str>,
+    ) -> Result<Self, (Logger, String)> {
+        let info = M::info();
+        let expected = guid(&model_description::<M>(&info, ""));
+        if guid_given != expected {
+            return Err((logger, format!(
+                "fmi2Instantiate: GUID '{guid_given}' does not match this binary's GUID '{expected}' of {}: the modelDescription.xml and the binary come from different builds; rebuild the FMU",
+                M::MODEL_IDENTIFIER
+            )));
+        }
+        if !cosimulation {
+            return Err((logger, format!(
+                "fmi2Instantiate: {} supports only fmuType fmi2CoSimulation, not Model Exchange",
+                M::MODEL_IDENTIFIER
+            )));
+        }
+        let resource_dir = resource_location.and_then(crate::uri::file_uri_to_path);
+        let start_values = Store::from_start_values(&info.variables);
+        let model = M::new(&start_values);
+        Ok(Instance {
+            logger,
+            guid: expected,
+            cur: Snapshot {
+                state: State::Instantiated,
+                time: info.start_time,
+                values: start_values.clone(),
+                model,
+                dirty: true,
+                stop_time: None,
+                last_successful_time: info.start_time,
+                terminated: false,
+            },
+            start_values,
+            vars: info.variables,
+            enums: info.enum_types,
+            start_time: info.start_time,
+            resource_dir,
+        })
+    }
+
+    pub fn state(&self) -> State {
+        self.cur.state
+    }
+    pub fn time(&self) -> f64 {
+        self.cur.time
+    }
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+    pub fn values(&self) -> &Store {
+        &self.cur.values
+    }
+    pub fn model(&self) -> &M {
+        &self.cur.model
+    }
+
+    /// Check the state mask of function `func`; log "illegal call sequence" if not allowed.
+    pub fn allowed(&self, func: &str, mask: u32) -> Result<(), fmi2Status> {
+        if self.cur.state == State::Fatal {
+            self.logger.status(fmi2Fatal, &format!("{func}: the instance had a fatal error; only fmi2FreeInstance is allowed"));
+            return Err(fmi2Fatal);
+        }
+        if self.cur.state as u32 & mask == 0 {
+            self.logger.status(
+                fmi2Error,
+                &format!("{func}: illegal call sequence: not allowed in state {:?}", self.cur.state),
+            );
+            return Err(fmi2Error);
+        }
+        Ok(())
+    }
+
+    fn fail(&mut self, func: &str, e: ModelError) -> fmi2Status {
+        self.logger.status(e.status, &format!("{func} at t = {}: {}", self.cur.time, e.message));
+        match e.status {
+            fmi2Error => self.cur.state = State::Error,
+            fmi2Fatal => self.cur.state = State::Fatal,
+            _ => {}
+        }
+        e.status
+    }
+
+    fn ctx_run<R>(&mut self, f: impl FnOnce(&mut M, &mut Context) -> R) -> R {
+        let Snapshot { values, model, time, .. } = &mut self.cur;
+        let mut ctx = Context::new(values, *time, &self.logger);
+        f(model, &mut ctx)
+    }
+
+    /// Recompute outputs if inputs or parameters changed since the last computation.
+    fn update(&mut self, func: &str) -> fmi2Status {
+        if !self.cur.dirty {
+            return fmi2OK;
+        }
+        match self.ctx_run(|m, c| m.calculate(c)) {
+            Ok(()) => {
+                self.cur.dirty = false;
+                fmi2OK
+            }
+            Err(e) => self.fail(func, e),
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> fmi2Status {
+        if categories.is_empty() {
+            self.logger.set_all(on);
+            return fmi2OK;
+        }
+        for c in categories {
+            match Category::from_name(c) {
+                Some(cat) => self.logger.set(cat, on),
+                None => {
+                    self.logger.status(fmi2Error, &format!("fmi2SetDebugLogging: unknown log category '{c}'; declared categories are logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll"));
+                    return fmi2Error;
+                }
+            }
+        }
+        fmi2OK
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> fmi2Status {
+        if !start.is_finite() || stop.is_some_and(|s| !(s >= start)) {
+            self.logger.status(fmi2Error, &format!("fmi2SetupExperiment: invalid start time {start} / stop time {stop:?}: need a finite start and stop >= start"));
+            return fmi2Error;
+        }
+        self.cur.time = start;
+        self.start_time = start;
+        self.cur.last_successful_time = start;
+        self.cur.stop_time = stop;
+        fmi2OK
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.cur.state = State::InitializationMode;
+        self.cur.dirty = true;
+        fmi2OK
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        match self.ctx_run(|m, c| m.initialize(c)) {
+            Ok(()) => {}
+            Err(e) => return self.fail("fmi2ExitInitializationMode", e),
+        }
+        self.cur.dirty = true;
+        let st = self.update("fmi2ExitInitializationMode");
+        if st == fmi2OK {
+            self.cur.state = State::StepComplete;
+            let t = self.cur.time;
+            self.logger.log(fmi2OK, Category::Events, &format!("initialized at t = {t}"));
+        }
+        st
+    }
+
+    pub fn terminate(&mut self) -> fmi2Status {
+        self.cur.state = State::Terminated;
+        fmi2OK
+    }
+
+    pub fn reset(&mut self) -> fmi2Status {
+        self.cur = Snapshot {
+            state: State::Instantiated,
+            time: M::info().start_time,
+            values: self.start_values.clone(),
+            model: M::new(&self.start_values),
+            dirty: true,
+            stop_time: None,
+            last_successful_time: M::info().start_time,
+            terminated: false,
+        };
+        self.start_time = self.cur.time;
+        fmi2OK
+    }
+
+    fn lookup(&self, func: &str, vr: u32, acc: Accessor) -> Result<&Variable, fmi2Status> {
+        match self.vars.get(vr as usize) {
+            Some(v) if v.vr == vr && v.ty.accessor() == acc => Ok(v),
+            Some(v) if v.vr == vr => {
+                self.logger.status(fmi2Error, &format!("{func}: variable '{}' (value reference {vr}) is of type {}, not {}; use fmi2{}{}", v.name, v.ty.accessor().name(), acc.name(), &func[4..7], v.ty.accessor().name()));
+                Err(fmi2Error)
+            }
+            _ => {
+                self.logger.status(fmi2Error, &format!("{func}: unknown value reference {vr} of {}", M::MODEL_IDENTIFIER));
+                Err(fmi2Error)
+            }
+        }
+    }
+
+    /// Check that variable `v` may be set now (causality, variability, state).
+    fn check_settable(&self, func: &str, v: &Variable) -> Result<(), fmi2Status> {
+        let ok = match self.cur.state {
+            State::Instantiated => v.settable_before_init(),
+            State::InitializationMode => v.settable_in_init(),
+            State::StepComplete => v.settable_after_init(),
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        self.logger.status(
+            fmi2Error,
+            &format!(
+                "{func}: variable '{}' (causality {:?}, variability {:?}) cannot be set in state {:?}{}",
+                v.name,
+                v.causality,
+                v.variability,
+                self.cur.state,
+                if v.causality == Causality::Parameter { "; fixed parameters are set before fmi2ExitInitializationMode, tunable ones at any communication point" } else { "" }
+            ),
+        );
+        Err(fmi2Error)
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        let st = self.update("fmi2GetReal");
+        if st > fmi2Warning {
+            return st;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup("fmi2GetReal", *vr, Accessor::Real) {
+                return s;
+            }
+            *o = self.cur.values.reals[*vr as usize];
+        }
+        fmi2OK
+    }
+
+    fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        let st = self.update(func);
+        if st > fmi2Warning {
+            return st;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup(func, *vr, acc) {
+                return s;
+            }
+            *o = self.cur.values.ints[*vr as usize];
+        }
+        fmi2OK
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        self.get_ints("fmi2GetInteger", Accessor::Integer, vrs, out)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        self.get_ints("fmi2GetBoolean", Accessor::Boolean, vrs, out)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        // Validate all first, so that a rejected call changes nothing.
+        for (vr, x) in vrs.iter().zip(vals) {
+            let v = match self.lookup("fmi2SetReal", *vr, Accessor::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.check_settable("fmi2SetReal", v) {
+                return s;
+            }
+            if !x.is_finite() {
+                self.logger.status(fmi2Error, &format!("fmi2SetReal: value {x} for '{}' is not a finite number; the value was not applied", v.name));
+                return fmi2Error;
+            }
+            if v.min.is_some_and(|m| *x < m) || v.max.is_some_and(|m| *x > m) {
+                self.logger.status(fmi2Error, &format!("fmi2SetReal: value {x} for '{}' is outside [{}, {}]; the value was not applied", v.name, v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY)));
+                return fmi2Error;
+            }
+        }
+        for (vr, x) in vrs.iter().zip(vals) {
+            self.cur.values.reals[*vr as usize] = *x;
+        }
+        if !vrs.is_empty() {
+            self.cur.dirty = true;
+        }
+        fmi2OK
+    }
+
+    fn set_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        for (vr, x) in vrs.iter().zip(vals) {
+            let v = match self.lookup(func, *vr, acc) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.check_settable(func, v) {
+                return s;
+            }
+            let mut bad = v.min.is_some_and(|m| (*x as f64) < m) || v.max.is_some_and(|m| (*x as f64) > m);
+            if let crate::variables::VarType::Enumeration(t) = v.ty {
+                bad |= !self.enums.iter().find(|e| e.name == t).is_some_and(|e| e.contains(*x));
+            }
+            if bad {
+                self.logger.status(fmi2Error, &format!("{func}: value {x} is not allowed for '{}'; the value was not applied", v.name));
+                return fmi2Error;
+            }
+        }
+        for (vr, x) in vrs.iter().zip(vals) {
+            self.cur.values.ints[*vr as usize] = if acc == Accessor::Boolean { (*x != 0) as i32 } else { *x };
+        }
+        if !vrs.is_empty() {
+            self.cur.dirty = true;
+        }
+        fmi2OK
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        self.set_ints("fmi2SetInteger", Accessor::Integer, vrs, vals)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        self.set_ints("fmi2SetBoolean", Accessor::Boolean, vrs, vals)
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
+        let now = self.cur.time;
+        if !(h > 0.0) || !h.is_finite() {
+            self.logger.status(fmi2Error, &format!("fmi2DoStep: communication step size {h} at t = {now} must be a positive finite number"));
+            return fmi2Error;
+        }
+        if !t.is_finite() || (t - now).abs() > TIME_RTOL * now.abs().max(h).max(1.0) {
+            self.logger.status(fmi2Error, &format!("fmi2DoStep: currentCommunicationPoint {t} does not match the FMU's time {now}; steps must be contiguous (use fmi2SetFMUstate to go back)"));
+            return fmi2Error;
+        }
+        if let Some(stop) = self.cur.stop_time {
+            if t + h > stop + TIME_RTOL * stop.abs().max(1.0) {
+                self.logger.status(fmi2Error, &format!("fmi2DoStep: step from {t} by {h} goes past the stop time {stop} given in fmi2SetupExperiment"));
+                return fmi2Error;
+            }
+        }
+        // The outputs at t must be consistent with the inputs before the step.
+        let st = self.update("fmi2DoStep");
+        if st > fmi2Warning {
+            return st;
+        }
+        match self.ctx_run(|m, c| m.do_step(c, h)) {
+            Ok(()) => {
+                // Take the master's time: no drift against the master's own clock.
+                self.cur.time = t + h;
+                self.cur.last_successful_time = self.cur.time;
+                // Outputs at t + h are computed when they are read (inputs may change first).
+                self.cur.dirty = true;
+                fmi2OK
+            }
+            Err(e) if e.status == fmi2Discard => {
+                self.cur.state = State::StepFailed;
+                self.cur.terminated = true;
+                self.cur.dirty = true;
+                self.fail("fmi2DoStep", e)
+            }
+            Err(e) => self.fail("fmi2DoStep", e),
+        }
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.cur.last_successful_time
+    }
+    pub fn terminated(&self) -> bool {
+        self.cur.terminated
+    }
+
+    pub fn get_fmu_state(&self) -> Snapshot<M> {
+        self.cur.clone()
+    }
+
+    pub fn set_fmu_state(&mut self, s: &Snapshot<M>) {
+        self.cur.clone_from(s);
+    }
+
+    pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
+        snapshot::serialize(&self.guid, s)
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, SnapshotError> {
+        let template = Snapshot { model: M::new(&self.start_values), values: self.start_values.clone(), ..self.cur.clone() };
+        snapshot::deserialize(&self.guid, bytes, template)
+    }
+
+    /// Log helper for the export layer.
+    pub fn log_error(&self, message: &str) {
+        self.logger.status(fmi2Error, message);
+    }
+
+    /// Mark the instance unusable after a contained panic.
+    pub fn set_fatal(&mut self) {
+        self.cur.state = State::Fatal;
+    }
+
+    pub fn logger(&self) -> &Logger {
+        &self.logger
+    }
+}

@@ -1,0 +1,143 @@
+//! What a model implements: its table and its equations. Everything else (state machine,
+//! guards, logging, FMU state, XML) is the framework's.
+
+use crate::log::{Category, Logger};
+use crate::variables::{EnumType, Variable};
+use crate::types::fmi2Status;
+
+/// Static facts about a model besides its variables.
+#[derive(Clone, Debug)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub step_size: f64,
+    pub variables: Vec<Variable>,
+    pub enum_types: Vec<EnumType>,
+}
+
+/// The values of all variables, indexed by value reference (value references are dense,
+/// 0..n). Integers, enumerations and booleans live in `ints`; reals in `reals`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Store {
+    pub reals: Vec<f64>,
+    pub ints: Vec<i32>,
+}
+
+impl Store {
+    /// The start values of a table (variables without start get 0).
+    pub fn from_start_values(vars: &[Variable]) -> Self {
+        let n = vars.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
+        let mut s = Store { reals: vec![0.0; n], ints: vec![0; n] };
+        for v in vars {
+            let x = v.start.unwrap_or(0.0);
+            match v.ty.accessor() {
+                crate::variables::Accessor::Real => s.reals[v.vr as usize] = x,
+                _ => s.ints[v.vr as usize] = x as i32,
+            }
+        }
+        s
+    }
+    #[inline]
+    pub fn real(&self, vr: u32) -> f64 {
+        self.reals[vr as usize]
+    }
+    #[inline]
+    pub fn set_real(&mut self, vr: u32, v: f64) {
+        self.reals[vr as usize] = v;
+    }
+    #[inline]
+    pub fn int(&self, vr: u32) -> i32 {
+        self.ints[vr as usize]
+    }
+    #[inline]
+    pub fn set_int(&mut self, vr: u32, v: i32) {
+        self.ints[vr as usize] = v;
+    }
+    #[inline]
+    pub fn boolean(&self, vr: u32) -> bool {
+        self.ints[vr as usize] != 0
+    }
+    /// Reals at `vr0, vr0 + 1, ..` as an array (the `_1.._N` families of flat names).
+    #[inline]
+    pub fn reals_at<const N: usize>(&self, vr0: u32) -> [f64; N] {
+        std::array::from_fn(|i| self.reals[vr0 as usize + i])
+    }
+    #[inline]
+    pub fn set_reals_at<const N: usize>(&mut self, vr0: u32, v: &[f64; N]) {
+        self.reals[vr0 as usize..vr0 as usize + N].copy_from_slice(v);
+    }
+}
+
+/// A failure of the model's equations, with the status to return and a message for the log.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        ModelError { status: fmi2Status::fmi2Error, message: message.into() }
+    }
+    /// The step could not be completed; the master may stop or retry (CS fmi2Discard).
+    pub fn discard(message: impl Into<String>) -> Self {
+        ModelError { status: fmi2Status::fmi2Discard, message: message.into() }
+    }
+}
+
+/// What the equations see of their instance: values, time and the log.
+pub struct Context<'a> {
+    pub values: &'a mut Store,
+    pub time: f64,
+    logger: &'a Logger,
+}
+
+impl<'a> Context<'a> {
+    pub(crate) fn new(values: &'a mut Store, time: f64, logger: &'a Logger) -> Self {
+        Context { values, time, logger }
+    }
+    /// Log an event (category logEvents), shown only when the master enabled it.
+    pub fn log_event(&self, message: impl FnOnce() -> String) {
+        if self.logger.enabled(Category::Events) {
+            self.logger.log(fmi2Status::fmi2OK, Category::Events, &message());
+        }
+    }
+    /// Log a warning (category logStatusWarning).
+    pub fn log_warning(&self, message: &str) {
+        self.logger.log(fmi2Status::fmi2Warning, Category::StatusWarning, message);
+    }
+}
+
+/// A co-simulation model: a variable table plus equations. The model value holds the internal
+/// states (integrators, estimates, plant states); the framework holds the variable values.
+pub trait Model: Clone + Send + 'static {
+    /// The modelIdentifier (also the name of the shared library).
+    const MODEL_IDENTIFIER: &'static str;
+
+    /// The variable table and the model's facts. Value references must be dense from 0.
+    fn info() -> ModelInfo;
+
+    /// Internal states at the start values.
+    fn new(values: &Store) -> Self;
+
+    /// Leaving initialization mode: validate parameters, compute initial states from them.
+    fn initialize(&mut self, ctx: &mut Context) -> Result<(), ModelError>;
+
+    /// Compute the outputs (and calculated values) from states, parameters and inputs at
+    /// `ctx.time`. Called before outputs are read when inputs or parameters changed.
+    fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError>;
+
+    /// Advance the internal states from `ctx.time` to `ctx.time + h` with the inputs held.
+    /// Must not allocate.
+    fn do_step(&mut self, ctx: &mut Context, h: f64) -> Result<(), ModelError>;
+
+    /// The internal states as numbers, for fmi2SerializeFMUstate.
+    fn save(&self, out: &mut Vec<f64>);
+
+    /// Restore from `save`'s numbers; `None` if they do not fit this model.
+    fn restore(&mut self, data: &[f64]) -> Option<()>;
+}

@@ -1,0 +1,245 @@
+//! The variable table a model declares once: names, value references, types, causality,
+//! variability, start values, units. The modelDescription.xml, the getters/setters and their
+//! guards and the documentation are all derived from it.
+
+/// `causality` of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// `variability` of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// `initial` of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// Base type of a variable. Enumerations name their type in the model's `TypeDefinitions`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration(&'static str),
+}
+
+impl VarType {
+    /// The fmi2Get/Set family that accesses this type.
+    pub fn accessor(self) -> Accessor {
+        match self {
+            VarType::Real => Accessor::Real,
+            VarType::Integer | VarType::Enumeration(_) => Accessor::Integer,
+            VarType::Boolean => Accessor::Boolean,
+        }
+    }
+}
+
+/// Which fmi2Get*/fmi2Set* family reads or writes a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Accessor {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl Accessor {
+    pub fn name(self) -> &'static str {
+        match self {
+            Accessor::Real => "Real",
+            Accessor::Integer => "Integer",
+            Accessor::Boolean => "Boolean",
+        }
+    }
+}
+
+/// Direct dependencies of an output on inputs (ModelStructure/Outputs).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Dependencies {
+    /// The attribute is absent: the output may depend on every input.
+    All,
+    /// The output depends directly on exactly these inputs (value references; empty = none).
+    On(Vec<u32>),
+}
+
+/// One row of the variable table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    /// Start value (integers and booleans are stored as exact f64). `None`: no start attribute.
+    pub start: Option<f64>,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: String,
+    /// Only meaningful for outputs.
+    pub dependencies: Dependencies,
+}
+
+impl Variable {
+    fn new(name: impl Into<String>, vr: u32, ty: VarType) -> Self {
+        Variable {
+            name: name.into(),
+            vr,
+            ty,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            start: None,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: String::new(),
+            dependencies: Dependencies::All,
+        }
+    }
+
+    /// A Real variable (builder start).
+    pub fn real(name: impl Into<String>, vr: u32) -> Self {
+        Self::new(name, vr, VarType::Real)
+    }
+    /// An Integer variable.
+    pub fn integer(name: impl Into<String>, vr: u32) -> Self {
+        Self::new(name, vr, VarType::Integer).discrete()
+    }
+    /// A Boolean variable.
+    pub fn boolean(name: impl Into<String>, vr: u32) -> Self {
+        Self::new(name, vr, VarType::Boolean).discrete()
+    }
+    /// An Enumeration variable of the declared type `type_name`.
+    pub fn enumeration(name: impl Into<String>, vr: u32, type_name: &'static str) -> Self {
+        Self::new(name, vr, VarType::Enumeration(type_name)).discrete()
+    }
+
+    fn discrete(mut self) -> Self {
+        self.variability = Variability::Discrete;
+        self
+    }
+
+    /// causality = input, with its start value (required for inputs).
+    pub fn input(mut self, start: f64) -> Self {
+        self.causality = Causality::Input;
+        if self.variability != Variability::Discrete {
+            self.variability = Variability::Continuous;
+        }
+        self.initial = None;
+        self.start = Some(start);
+        self
+    }
+    /// causality = output, initial = calculated (no start value).
+    pub fn output(mut self) -> Self {
+        self.causality = Causality::Output;
+        if self.variability != Variability::Discrete {
+            self.variability = Variability::Continuous;
+        }
+        self.initial = Some(Initial::Calculated);
+        self.start = None;
+        self
+    }
+    /// causality = parameter, variability = tunable, initial = exact.
+    pub fn tunable(mut self, start: f64) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Tunable;
+        self.initial = Some(Initial::Exact);
+        self.start = Some(start);
+        self
+    }
+    /// causality = parameter, variability = fixed, initial = exact.
+    pub fn fixed(mut self, start: f64) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Fixed;
+        self.initial = Some(Initial::Exact);
+        self.start = Some(start);
+        self
+    }
+    pub fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+    pub fn display_unit(mut self, unit: &'static str) -> Self {
+        self.display_unit = Some(unit);
+        self
+    }
+    pub fn min(mut self, v: f64) -> Self {
+        self.min = Some(v);
+        self
+    }
+    pub fn max(mut self, v: f64) -> Self {
+        self.max = Some(v);
+        self
+    }
+    pub fn describe(mut self, text: impl Into<String>) -> Self {
+        self.description = text.into();
+        self
+    }
+    /// Direct feedthrough: this output depends directly on these inputs (value references).
+    pub fn depends_on(mut self, inputs: impl IntoIterator<Item = u32>) -> Self {
+        let mut v: Vec<u32> = inputs.into_iter().collect();
+        v.sort_unstable();
+        v.dedup();
+        self.dependencies = Dependencies::On(v);
+        self
+    }
+
+    /// True when the value can be set in the instantiated state (before initialization).
+    pub fn settable_before_init(&self) -> bool {
+        self.causality == Causality::Input
+            || matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx))
+                && self.variability != Variability::Constant
+    }
+    /// True when the value can be set in initialization mode.
+    pub fn settable_in_init(&self) -> bool {
+        self.causality == Causality::Input
+            || self.initial == Some(Initial::Exact) && self.variability != Variability::Constant
+    }
+    /// True when the value can be set after initialization (stepComplete).
+    pub fn settable_after_init(&self) -> bool {
+        self.causality == Causality::Input
+            || self.causality == Causality::Parameter && self.variability == Variability::Tunable
+    }
+}
+
+/// An item of an Enumeration type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumItem {
+    pub name: &'static str,
+    pub value: i32,
+    pub description: &'static str,
+}
+
+/// An Enumeration type declared in `TypeDefinitions`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: Vec<EnumItem>,
+}
+
+impl EnumType {
+    pub fn contains(&self, value: i32) -> bool {
+        self.items.iter().any(|i| i.value == value)
+    }
+}
