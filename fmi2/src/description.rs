@@ -62,15 +62,12 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
             ..Default::default()
         }),
     };
-    ScalarVariable {
-        name: v.name.clone(),
-        value_reference: v.vr,
-        description: (!v.description.is_empty()).then(|| v.description.clone()),
-        causality: Some(causality_str(v.causality).into()),
-        variability: Some(variability_str(v.variability).into()),
-        initial,
-        kind,
-    }
+    let mut sv = ScalarVariable::new(v.name.clone(), v.vr, kind);
+    sv.description = (!v.description.is_empty()).then(|| v.description.clone());
+    sv.causality = Some(causality_str(v.causality).into());
+    sv.variability = Some(variability_str(v.variability).into());
+    sv.initial = initial;
+    sv
 }
 
 /// Check the table for mistakes the XML would carry (dense value references, declared units,

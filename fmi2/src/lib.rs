@@ -14,6 +14,7 @@ pub mod log;
 pub mod model;
 pub mod schema;
 pub mod snapshot;
+pub mod testing;
 pub mod types;
 pub mod units;
 pub mod uri;

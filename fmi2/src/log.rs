@@ -75,7 +75,8 @@ impl Logger {
             instance_name: CString::new(instance_name.replace('\0', "")).unwrap_or_default(),
             enabled: [false; 6],
         };
-        l.set_all(logging_on);
+        // Status messages are not debug output: on by default; events and logAll follow loggingOn.
+        l.enabled = [logging_on, true, true, true, true, logging_on];
         l
     }
 

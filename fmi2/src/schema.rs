@@ -244,11 +244,65 @@ pub struct ScalarVariable {
     pub variability: Option<String>,
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none", default)]
     pub initial: Option<String>,
-    #[serde(rename = "$value")]
-    pub kind: VariableKind,
+    #[serde(rename = "Real", skip_serializing_if = "Option::is_none", default)]
+    pub real: Option<RealXml>,
+    #[serde(rename = "Integer", skip_serializing_if = "Option::is_none", default)]
+    pub integer: Option<IntegerXml>,
+    #[serde(rename = "Boolean", skip_serializing_if = "Option::is_none", default)]
+    pub boolean: Option<BooleanXml>,
+    #[serde(rename = "String", skip_serializing_if = "Option::is_none", default)]
+    pub string: Option<StringXml>,
+    #[serde(rename = "Enumeration", skip_serializing_if = "Option::is_none", default)]
+    pub enumeration: Option<EnumerationXml>,
 }
 
 impl ScalarVariable {
+    /// A variable of the given kind (the other type elements empty).
+    pub fn new(name: String, value_reference: u32, kind: VariableKind) -> Self {
+        let mut v = ScalarVariable {
+            name,
+            value_reference,
+            description: None,
+            causality: None,
+            variability: None,
+            initial: None,
+            real: None,
+            integer: None,
+            boolean: None,
+            string: None,
+            enumeration: None,
+        };
+        match kind {
+            VariableKind::Real(x) => v.real = Some(x),
+            VariableKind::Integer(x) => v.integer = Some(x),
+            VariableKind::Boolean(x) => v.boolean = Some(x),
+            VariableKind::String(x) => v.string = Some(x),
+            VariableKind::Enumeration(x) => v.enumeration = Some(x),
+        }
+        v
+    }
+    /// The type element; `None` if the variable has none or several (an invalid file).
+    pub fn kind(&self) -> Option<VariableKind> {
+        let n = self.real.is_some() as u8
+            + self.integer.is_some() as u8
+            + self.boolean.is_some() as u8
+            + self.string.is_some() as u8
+            + self.enumeration.is_some() as u8;
+        if n != 1 {
+            return None;
+        }
+        Some(if let Some(x) = &self.real {
+            VariableKind::Real(x.clone())
+        } else if let Some(x) = &self.integer {
+            VariableKind::Integer(x.clone())
+        } else if let Some(x) = &self.boolean {
+            VariableKind::Boolean(x.clone())
+        } else if let Some(x) = &self.string {
+            VariableKind::String(x.clone())
+        } else {
+            VariableKind::Enumeration(self.enumeration.clone()?)
+        })
+    }
     /// Causality with the standard's default (`local`).
     pub fn causality(&self) -> &str {
         self.causality.as_deref().unwrap_or("local")
@@ -260,7 +314,7 @@ impl ScalarVariable {
 }
 
 /// The type element of a ScalarVariable (exactly one of them).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum VariableKind {
     Real(RealXml),
     Integer(IntegerXml),

@@ -1,0 +1,120 @@
+//! Error types. All of them are `Copy` and carry only numbers and `&'static str`, so building
+//! one never allocates (the plant step path must stay allocation-free, even when it fails).
+//!
+//! Legs are numbered 1..=3 in every error (matching the FMU parameter names `*_1`..`*_3`);
+//! poses are `[x (m), y (m), phi (rad)]`.
+
+use thiserror::Error;
+
+/// A pose that the mechanism cannot take, or takes only near a singularity.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum KinematicsError {
+    /// `|n_i . d_i| > l_i`: the platform vertex is farther from guide `leg` than the link length.
+    #[error(
+        "leg {leg} cannot reach pose (x = {:.6} m, y = {:.6} m, phi = {:.6} rad): vertex is {offset:.6} m from the guide, link length {length:.6} m",
+        pose[0], pose[1], pose[2]
+    )]
+    Unreachable {
+        leg: usize,
+        pose: [f64; 3],
+        offset: f64,
+        length: f64,
+    },
+    /// Type I (inverse) singularity: link `leg` is (almost) perpendicular to its guide,
+    /// `w_i . u_i / l_i < limit`.
+    #[error(
+        "leg {leg} is near a type-I singularity at pose (x = {:.6} m, y = {:.6} m, phi = {:.6} rad): link-guide measure w.u/l = {measure:.4} < {limit:.4}",
+        pose[0], pose[1], pose[2]
+    )]
+    LinkGuideSingular {
+        leg: usize,
+        pose: [f64; 3],
+        measure: f64,
+        limit: f64,
+    },
+    /// Type II (direct) singularity: the homogenised condition number of J is too large.
+    /// `leg` is the leg whose row of J is most nearly dependent on the other two.
+    #[error(
+        "near a type-II singularity at pose (x = {:.6} m, y = {:.6} m, phi = {:.6} rad): cond(J diag(1,1,1/r_p)) = {cond:.3e} > {limit:.3e} (weakest leg {leg})",
+        pose[0], pose[1], pose[2]
+    )]
+    IllConditioned {
+        leg: usize,
+        pose: [f64; 3],
+        cond: f64,
+        limit: f64,
+    },
+    /// Newton forward kinematics did not converge from the given start pose.
+    #[error(
+        "forward kinematics did not converge for q = ({:.6}, {:.6}, {:.6}) m from pose (x = {:.6} m, y = {:.6} m, phi = {:.6} rad): residual {residual:.3e} m",
+        q[0], q[1], q[2], start[0], start[1], start[2]
+    )]
+    NoConvergence {
+        q: [f64; 3],
+        start: [f64; 3],
+        residual: f64,
+    },
+    /// A non-finite number was passed in as a pose or joint vector.
+    #[error("non-finite {what}: ({:?}, {:?}, {:?})", value[0], value[1], value[2])]
+    NonFinite { what: &'static str, value: [f64; 3] },
+}
+
+impl KinematicsError {
+    /// The leg concerned (1..=3), if the error is about one leg.
+    pub fn leg(&self) -> Option<usize> {
+        match *self {
+            Self::Unreachable { leg, .. }
+            | Self::LinkGuideSingular { leg, .. }
+            | Self::IllConditioned { leg, .. } => Some(leg),
+            _ => None,
+        }
+    }
+}
+
+/// A parameter value that is out of its domain.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum ParamError {
+    #[error("parameter {name} = {value:?} is invalid: {reason}")]
+    Invalid {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+    #[error("parameter value list has {got} entries, expected {expected}")]
+    WrongLength { got: usize, expected: usize },
+    #[error("unknown parameter name")]
+    UnknownName,
+}
+
+/// Failure of a plant operation.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum PlantError {
+    /// The motion reached an unreachable or near-singular pose. The plant state was left at
+    /// the last good substep, whose end time is `t_good`; `t` is the time of the failed stage.
+    #[error("at t = {t:.6} s (state kept at t = {t_good:.6} s): {source}")]
+    Kinematics {
+        t: f64,
+        t_good: f64,
+        #[source]
+        source: KinematicsError,
+    },
+    /// Bad arguments to `step` (non-positive or non-finite step, non-finite force).
+    #[error("invalid step input: {what} = {value:?}")]
+    InvalidInput { what: &'static str, value: f64 },
+    /// Invalid parameters in `Plant::new`.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
+/// Failure to build or sample a trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum TrajectoryError {
+    #[error("trajectory at t = {t:.6} s: {source}")]
+    Kinematics {
+        t: f64,
+        #[source]
+        source: KinematicsError,
+    },
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
