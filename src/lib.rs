@@ -1,4 +1,16 @@
-//! SyncController: synchronized control of parallel manipulators as an FMI 2.0 Co-Simulation FMU.
+//! SyncController: synchronized (cross-coupled) control of parallel manipulators (Sun, Ren,
+//! Mills et al., IJRR 2006) as an FMI 2.0 Co-Simulation FMU.
+//!
+//! - [`laws`]: the control laws as plain Rust (synchronous eq. 6-12, PID, adaptive eq. 24-25).
+//! - [`model`]: the FMU's variable table and its mapping onto the laws.
+//! - With the default feature `export`, the cdylib exports the `fmi2*` functions (through the
+//!   shared layer in the `fmi2` crate).
 #![allow(non_snake_case)]
 
 pub mod laws;
+pub mod model;
+
+pub use model::SyncController;
+
+#[cfg(feature = "export")]
+fmi2::export_fmu!(crate::model::SyncController);
