@@ -56,11 +56,11 @@ impl Ctl {
         }
         .expect("law failed")
     }
-    fn advance(&mut self, x: &Signals<N>) {
+    fn advance(&mut self, x: &Signals<N>, dt: f64) {
         match self {
-            Ctl::Sync(p, s) => sync_advance(p, s, x, T),
-            Ctl::Adaptive(p, s) => adaptive_advance(p, s, x, T),
-            Ctl::Pid(p, s) => pid_advance(p, s, x, T),
+            Ctl::Sync(p, s) => sync_advance(p, s, x, dt),
+            Ctl::Adaptive(p, s) => adaptive_advance(p, s, x, dt),
+            Ctl::Pid(p, s) => pid_advance(p, s, x, dt),
         }
         .expect("advance failed")
     }
@@ -85,15 +85,19 @@ fn f(i: usize, v: f64, tau: f64) -> (f64, f64) {
     (v, (tau - B[i] * v) / M[i])
 }
 
-fn simulate(mut ctl: Ctl, r: Reference, dq0: [f64; N], t_end: f64, tail: f64) -> Run {
+fn simulate(ctl: Ctl, r: Reference, dq0: [f64; N], t_end: f64, tail: f64) -> Run {
+    simulate_dt(ctl, r, dq0, t_end, tail, T)
+}
+
+fn simulate_dt(mut ctl: Ctl, r: Reference, dq0: [f64; N], t_end: f64, tail: f64, dt: f64) -> Run {
     let (q0, v0, _) = r.at(0.0);
     let mut q: [f64; N] = core::array::from_fn(|i| q0[i] - dq0[i]);
     let mut v = v0;
-    let steps = (t_end / T).round() as usize;
+    let steps = (t_end / dt).round() as usize;
     let (mut dq_start, mut eps_start, mut dq_end, mut eps_end, mut tau_peak) =
         (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for k in 0..steps {
-        let t = k as f64 * T;
+        let t = k as f64 * dt;
         let (q_ref, v_ref, a_ref) = r.at(t);
         let x = Signals {
             q_ref,
@@ -103,7 +107,10 @@ fn simulate(mut ctl: Ctl, r: Reference, dq0: [f64; N], t_end: f64, tail: f64) ->
             v,
         };
         let out = ctl.output(&x);
-        let dq = x.position_error().iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        let dq = x
+            .position_error()
+            .iter()
+            .fold(0.0f64, |m, d| m.max(d.abs()));
         let eps = out.eps.iter().fold(0.0f64, |m, d| m.max(d.abs()));
         if t < 0.01 {
             dq_start = dq_start.max(dq);
@@ -114,9 +121,9 @@ fn simulate(mut ctl: Ctl, r: Reference, dq0: [f64; N], t_end: f64, tail: f64) ->
             eps_end = eps_end.max(eps);
         }
         tau_peak = out.tau.iter().fold(tau_peak, |m, d| m.max(d.abs()));
-        ctl.advance(&x);
+        ctl.advance(&x, dt);
         // plant: RK4 with the force held over the sample
-        let h = T / SUBSTEPS as f64;
+        let h = dt / SUBSTEPS as f64;
         for _ in 0..SUBSTEPS {
             for i in 0..N {
                 let tau = out.tau[i];
@@ -168,11 +175,12 @@ fn report(name: &str, r: &Run) {
     );
 }
 
-/// Constant reference, sign switching. With r -> 0 the coupled errors obey e' = -Lambda e
-/// and the ring integral relaxes at beta * 3 (eigenvalue 3 of the N = 3 ring Laplacian), so
-/// dq decays roughly like exp(-5 t): 5 mm * e^-12.5 ~ 2e-8 m by t = 2.5 s. K^N -> 0 with
-/// the errors (q_r' and q_r'' vanish), so sign does not chatter here. Bound 1e-6 m leaves a
-/// factor of ~20 to the measured value.
+/// Constant reference, sign switching. Once r ~ 0 the coupled errors obey e' = -Lambda e
+/// and the ring integral relaxes at 3 beta (eigenvalue 3 of the N = 3 ring Laplacian); the
+/// K_eps term forces eq. (13), so r is not exactly 0 and the measured decay of max |dq| is
+/// ~3/s (it is ~5/s = Lambda with K_eps = 0): 5 mm -> ~1.1e-6 m at t = 2.5 s, ~3e-7 m at
+/// t = 3 s. K^N -> 0 with the errors (q_r', q_r'' vanish), so sign does not chatter here.
+/// Bounds (max over the last 0.5 s): |dq| < 3e-6 m, |eps| < 1.5e-4, about 3x the measured.
 #[test]
 fn synchronous_constant_reference_converges() {
     let q_ref = [0.05, 0.04, 0.06];
@@ -188,10 +196,19 @@ fn synchronous_constant_reference_converges() {
             0.5,
         );
         report(&format!("sync const ref ({name})"), &r);
-        assert!(r.dq_start >= 0.005);
-        assert!(r.dq_end < 1e-6, "{name}: max |dq| at end {}", r.dq_end);
-        assert!(r.eps_end < 1e-5, "{name}: max |eps| at end {}", r.eps_end);
+        assert!(r.dq_start > 0.0049);
+        assert!(r.dq_end < 3e-6, "{name}: max |dq| at end {}", r.dq_end);
+        assert!(r.eps_end < 1.5e-4, "{name}: max |eps| at end {}", r.eps_end);
         assert!(r.eps_end < 1e-3 * r.eps_start);
+        // and at the very end (last 10 ms), below the 1e-5 m target by a wide margin
+        let r = simulate(
+            Ctl::Sync(sync_params(c, 0.0), SyncState::default()),
+            Reference::Constant(q_ref),
+            DQ0,
+            3.0,
+            0.01,
+        );
+        assert!(r.dq_end < 1e-6, "{name}: |dq(3 s)| = {}", r.dq_end);
         if let Ctl::Sync(_, st) = &r.ctl {
             // ring integral sums to zero (eq. (22))
             assert!(st.integral.iter().sum::<f64>().abs() < 1e-12);
@@ -199,17 +216,20 @@ fn synchronous_constant_reference_converges() {
     }
 }
 
-/// Moving reference 0.05 + 0.02 sin(2 t + phase_i) (v up to 0.04 m/s, a up to 0.08 m/s^2).
-/// Sign switching with a 1 ms zero-order hold chatters with amplitude ~ K^N T / m
-/// (K^N ~ Delta^C |q_r'| ~ 0.12 N); tanh with sat_width = 1e-4 m/s removes that while its
-/// boundary layer only allows |s^-1 r| ~ 1e-4 m/s and hence |dq| ~ 1e-4 / Lambda / (gain
-/// margin) ~ 1e-6 m. Bounds are set a few times above the measured values.
+/// Moving reference 0.05 + 0.02 sin(2 t + phase_i) (|v| <= 0.04 m/s, |a| <= 0.08 m/s^2).
+/// Theorem 1 is a continuous-time result; sampled at T = 1 ms the sliding mode has a
+/// boundary layer. Measured plateau of max |dq| over t in [3, 5] s:
+/// * sign: ~9e-6 m, proportional to T (T = 0.25 ms gives ~2.3e-6 m, checked below);
+/// * tanh, sat_width = 1e-4 m/s: ~1e-5 m, set by the width, independent of T.
+///
+/// Bounds: |dq| < 3e-5 m (a factor > 150 below the 5 mm start), |eps| < 5e-4 (measured
+/// <= 1.6e-4).
 #[test]
 fn synchronous_moving_reference_converges() {
-    for (name, c, width, dq_bound, eps_bound) in [
-        ("inverse, tanh", SyncCoupling::inverse_reference(1e-3), 1e-4, 2e-6, 1e-4),
-        ("inverse, sign", SyncCoupling::inverse_reference(1e-3), 0.0, 2e-6, 1e-4),
-        ("constant, tanh", SyncCoupling::constant([20.0; N]), 1e-4, 2e-6, 1e-4),
+    for (name, c, width) in [
+        ("inverse, tanh", SyncCoupling::inverse_reference(1e-3), 1e-4),
+        ("inverse, sign", SyncCoupling::inverse_reference(1e-3), 0.0),
+        ("constant, tanh", SyncCoupling::constant([20.0; N]), 1e-4),
     ] {
         let r = simulate(
             Ctl::Sync(sync_params(c, width), SyncState::default()),
@@ -219,22 +239,45 @@ fn synchronous_moving_reference_converges() {
             2.0,
         );
         report(&format!("sync moving ref ({name})"), &r);
-        assert!(r.dq_end < dq_bound, "{name}: max |dq| at end {}", r.dq_end);
-        assert!(r.eps_end < eps_bound, "{name}: max |eps| at end {}", r.eps_end);
+        assert!(r.dq_end < 3e-5, "{name}: max |dq| at end {}", r.dq_end);
+        assert!(r.eps_end < 5e-4, "{name}: max |eps| at end {}", r.eps_end);
         assert!(r.dq_end < 1e-2 * r.dq_start);
         assert!(r.eps_end < 1e-2 * r.eps_start);
     }
+    // With sign the residual is a sampling effect: 4x faster sampling, ~4x smaller error.
+    let run = |dt| {
+        simulate_dt(
+            Ctl::Sync(
+                sync_params(SyncCoupling::inverse_reference(1e-3), 0.0),
+                SyncState::default(),
+            ),
+            Reference::Moving { w: 2.0 },
+            DQ0,
+            5.0,
+            2.0,
+            dt,
+        )
+    };
+    let (slow, fast) = (run(1e-3), run(2.5e-4));
+    eprintln!(
+        "sign, moving ref: max|dq| {:.3e} m at T = 1 ms, {:.3e} m at T = 0.25 ms",
+        slow.dq_end, fast.dq_end
+    );
+    assert!(fast.dq_end < 0.4 * slow.dq_end);
 }
 
-/// Slotine-Li adaptive law on the same plant, starting from theta = 0. The constant
-/// reference is pure PD-like; the moving one needs the adaptation of mass and damping.
+/// Slotine-Li adaptive law on the same plant, starting from theta = 0. Constant reference:
+/// PD-like. Moving reference (persistently exciting): the mass and damping estimates
+/// converge to the true plant values and the error to the 1e-8 m level (measured ~8e-9 m over
+/// t in [15, 20] s). With Coulomb adaptation switched on (the plant has none), the estimate
+/// stays small and the error at the ~8e-6 m level (measured).
 #[test]
 fn adaptive_converges() {
     let p = AdaptiveParams {
         lambda: 5.0,
         ka: [40.0; N],
-        gamma: [200.0, 200.0, 0.0],
-        v_smooth: 1e-3,
+        gamma: [1e5, 1e5, 0.0],
+        v_smooth: 1e-2,
         tau_max: 0.0,
         coupling: SyncCoupling::inverse_reference(1e-3),
     };
@@ -247,6 +290,7 @@ fn adaptive_converges() {
     );
     report("adaptive const ref", &r);
     assert!(r.dq_end < 1e-6, "max |dq| at end {}", r.dq_end);
+
     let r = simulate(
         Ctl::Adaptive(p, AdaptiveState::default()),
         Reference::Moving { w: 2.0 },
@@ -255,14 +299,45 @@ fn adaptive_converges() {
         5.0,
     );
     report("adaptive moving ref", &r);
-    if let Ctl::Adaptive(_, st) = &r.ctl {
-        eprintln!("theta = {:?}", st.theta);
+    assert!(r.dq_end < 1e-7, "max |dq| at end {}", r.dq_end);
+    assert!(r.eps_end < 3e-6, "max |eps| at end {}", r.eps_end);
+    let Ctl::Adaptive(_, st) = &r.ctl else {
+        unreachable!()
+    };
+    eprintln!("theta = {:?}", st.theta);
+    for i in 0..N {
+        assert!(
+            (st.theta[i][0] - M[i]).abs() < 0.01 * M[i],
+            "mass {i}: {:?}",
+            st.theta[i]
+        );
+        assert!(
+            (st.theta[i][1] - B[i]).abs() < 0.01 * B[i],
+            "damping {i}: {:?}",
+            st.theta[i]
+        );
     }
-    assert!(r.dq_end < 5e-5, "max |dq| at end {}", r.dq_end);
-    assert!(r.dq_end < 1e-2 * r.dq_start);
+
+    let pc = AdaptiveParams {
+        gamma: [1e5, 1e5, 10.0],
+        ..p
+    };
+    let r = simulate(
+        Ctl::Adaptive(pc, AdaptiveState::default()),
+        Reference::Moving { w: 2.0 },
+        DQ0,
+        20.0,
+        5.0,
+    );
+    report("adaptive moving ref, Coulomb adaptation on", &r);
+    assert!(r.dq_end < 2e-5, "max |dq| at end {}", r.dq_end);
+    let Ctl::Adaptive(_, st) = &r.ctl else {
+        unreachable!()
+    };
+    assert!(st.theta.iter().all(|t| t[2].abs() < 0.05), "{:?}", st.theta);
 }
 
-/// PID baseline for reference (not a claim of the paper): converges on a constant reference.
+/// PID baseline (not a claim of the paper): converges on a constant reference.
 #[test]
 fn pid_constant_reference_converges() {
     let p = PidParams {
@@ -281,15 +356,4 @@ fn pid_constant_reference_converges() {
     );
     report("pid const ref", &r);
     assert!(r.dq_end < 1e-5, "max |dq| at end {}", r.dq_end);
-}
-
-#[test]
-fn zz_debug_trace() {
-    for keps in [0.05, 0.0] {
-        for t_end in [0.5, 1.0, 1.5, 2.0, 2.5, 3.0] {
-            let p = SyncParams { keps, ..sync_params(SyncCoupling::inverse_reference(1e-3), 0.0) };
-            let r = simulate(Ctl::Sync(p, SyncState::default()), Reference::Constant([0.05, 0.04, 0.06]), DQ0, t_end, 0.1);
-            eprintln!("keps {keps} t {t_end}: dq {:.3e} eps {:.3e}", r.dq_end, r.eps_end);
-        }
-    }
 }

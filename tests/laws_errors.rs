@@ -120,7 +120,13 @@ fn reference_near_zero_is_an_error_for_every_law() {
     // the same signals are fine with a constant coupling
     for r in all_laws(SyncCoupling::constant([20.0; 3]), &x) {
         let o = r.unwrap();
-        assert!(o.tau.iter().chain(&o.eps).chain(&o.e).all(|v| v.is_finite()));
+        assert!(
+            o.tau
+                .iter()
+                .chain(&o.eps)
+                .chain(&o.e)
+                .all(|v| v.is_finite())
+        );
     }
 }
 
@@ -221,7 +227,11 @@ fn overflow_is_an_error_not_nan() {
     let mut x = signals();
     x.q_ref[2] = 1e308;
     x.q[2] = -1e308;
-    match pid_output(&pid_p(SyncCoupling::constant([1.0; 3])), &PidState::default(), &x) {
+    match pid_output(
+        &pid_p(SyncCoupling::constant([1.0; 3])),
+        &PidState::default(),
+        &x,
+    ) {
         Err(LawError::NonFinite { joint: 3, .. }) => {}
         other => panic!("{other:?}"),
     }
@@ -256,7 +266,11 @@ fn never_nan_out() {
         for r in all_laws(c, &x) {
             match r {
                 Ok(o) => assert!(
-                    o.tau.iter().chain(&o.eps).chain(&o.e).all(|v| v.is_finite()),
+                    o.tau
+                        .iter()
+                        .chain(&o.eps)
+                        .chain(&o.e)
+                        .all(|v| v.is_finite()),
                     "{o:?} for {x:?}"
                 ),
                 Err(_) => errs += 1,

@@ -161,8 +161,18 @@ fn adaptive_hand_computed_output_and_step() {
     //   j2: [0.5 + 0.01*0.5*(-0.2)*(-0.2), 1 + 0.01*2*(-0.3)*(-0.2), 0 + 0.01*10*(-tanh 3)*(-0.2)]
     //     = [0.5002, 1.0012, 0.02*tanh(3)]
     adaptive_advance(&p, &mut st, &x, 0.01).unwrap();
-    assert_arr("theta_1", &st.theta[0], &[1.0004, 2.0006, 0.3 + 0.01 * th3], 1e-14);
-    assert_arr("theta_2", &st.theta[1], &[0.5002, 1.0012, 0.02 * th3], 1e-14);
+    assert_arr(
+        "theta_1",
+        &st.theta[0],
+        &[1.0004, 2.0006, 0.3 + 0.01 * th3],
+        1e-14,
+    );
+    assert_arr(
+        "theta_2",
+        &st.theta[1],
+        &[0.5002, 1.0012, 0.02 * th3],
+        1e-14,
+    );
     // v_smooth = 0 gives sign(q_r') in the regressor
     let ps = AdaptiveParams {
         v_smooth: 0.0,

@@ -266,7 +266,9 @@ fn reference_tau(
     };
     let dq: Vec<f64> = (0..n).map(|i| qd[i] - q[i]).collect();
     let dv: Vec<f64> = (0..n).map(|i| vd[i] - v[i]).collect();
-    let eps: Vec<f64> = (0..n).map(|i| s[i] * dq[i] - s[nx(i)] * dq[nx(i)]).collect();
+    let eps: Vec<f64> = (0..n)
+        .map(|i| s[i] * dq[i] - s[nx(i)] * dq[nx(i)])
+        .collect();
     let epsd: Vec<f64> = (0..n)
         .map(|i| {
             let j = nx(i);
@@ -280,7 +282,8 @@ fn reference_tau(
         let e = s[i] * dq[i] + beta * integral[i];
         let ed = sd[i] * dq[i] + s[i] * dv[i] + beta * d;
         let u = s[i] * vd[i] + sd[i] * dq[i] + beta * d + lam * e;
-        let ud = sd[i] * vd[i] + s[i] * ad[i] + sdd[i] * dq[i] + sd[i] * dv[i] + beta * dd + lam * ed;
+        let ud =
+            sd[i] * vd[i] + s[i] * ad[i] + sdd[i] * dq[i] + sd[i] * dv[i] + beta * dd + lam * ed;
         let r = u - s[i] * v[i];
         let a = (ud - sd[i] * v[i]) / s[i];
         let kn = dh * a.abs() + dc * (u / s[i]).abs();
@@ -425,8 +428,8 @@ fn command_vector_rate_is_time_derivative_of_u() {
     let phase = [0.0, 2.0, 4.0];
     let sig = |t: f64| -> Signals<3> {
         let mut x = Signals::default();
-        for i in 0..3 {
-            let (q, v, a) = qd(t + phase[i]);
+        for (i, ph_i) in phase.iter().enumerate() {
+            let (q, v, a) = qd(t + ph_i);
             x.q_ref[i] = q;
             x.v_ref[i] = v;
             x.a_ref[i] = a;

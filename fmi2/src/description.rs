@@ -308,3 +308,27 @@ pub fn documentation_html<M: Model>() -> String {
         ver = info.version,
     )
 }
+
+/// `main` of a model's `fmu-description` binary: prints the modelDescription.xml (`xml`) or
+/// documentation/index.html (`html`) of the model, or the problems of its table (`check`).
+pub fn description_main<M: Model>() -> std::process::ExitCode {
+    let arg = std::env::args().nth(1).unwrap_or_default();
+    let problems = check_table(&M::info());
+    if !problems.is_empty() {
+        eprintln!("{}: the variable table has problems:", M::MODEL_IDENTIFIER);
+        for p in &problems {
+            eprintln!("  - {p}");
+        }
+        return std::process::ExitCode::FAILURE;
+    }
+    match arg.as_str() {
+        "xml" => print!("{}", generate::<M>()),
+        "html" => print!("{}", documentation_html::<M>()),
+        "check" => println!("{}: table ok", M::MODEL_IDENTIFIER),
+        _ => {
+            eprintln!("usage: fmu-description xml|html|check");
+            return std::process::ExitCode::from(2);
+        }
+    }
+    std::process::ExitCode::SUCCESS
+}

@@ -1,5 +1,6 @@
 //! The one logging path of every FMU: declared categories, `%` escaped, honouring
-//! fmi2SetDebugLogging. Messages of status Error and Fatal are always forwarded.
+//! fmi2SetDebugLogging. Error and Fatal messages are always forwarded; Warning and Discard are on
+//! unless switched off; logEvents and logAll follow loggingOn.
 
 use std::ffi::CString;
 

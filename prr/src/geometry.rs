@@ -121,11 +121,15 @@ pub const DEFAULT_PLATFORM_RADIUS: f64 = 0.06;
 /// at home each vertex points straight at its guide with that attitude (notes).
 pub const DEFAULT_HOME_PHI_DEG: f64 = 44.3;
 /// Stroke offsets `delta_i` (m): `A_i` is moved back along `-u_i` by `delta_i` from the
-/// point where `q_i = 0` at home, so `q_i = q_i^home + delta_i`. Chosen (rounded to 1 mm)
-/// so that the smallest `q_i^d` of each joint on the paper's triangle is ~20 mm (>= 10 mm
-/// required by the paper's coupling `s_i = 1/q_i^d`); computed in
-/// `tests/geometry_defaults.rs::stroke_offsets_give_20mm_clearance`.
-pub const DEFAULT_STROKE_OFFSET: [f64; 3] = [0.020, 0.110, 0.020];
+/// point where `q_i = 0` at home, so `q_i = q_i^home + delta_i`.
+///
+/// With zero offsets the joints span 5.3..79.9, -87.8..-9.0 and 3.9..79.3 mm on the paper's
+/// triangle (joint 2 negative, joints 1 and 3 within 4-5 mm of zero, where the paper's
+/// coupling `s_i = 1/q_i^d` blows up). The offsets 15 / 108 / 17 mm (20 mm minus the smallest
+/// `q_i`, rounded up to 1 mm) make every `q_i^d` positive with minima 20.34 / 20.21 /
+/// 20.93 mm (>= 10 mm required). Computed by `examples/defaults_report.rs`, asserted in
+/// `tests/geometry_defaults.rs`.
+pub const DEFAULT_STROKE_OFFSET: [f64; 3] = [0.015, 0.108, 0.017];
 
 /// A symmetric design described by the few numbers of the notes; [`SymmetricDesign::geometry`]
 /// turns it into primitive [`Geometry`] parameters.

@@ -19,7 +19,7 @@ use crate::geometry::{Geometry, cross2, perp, rot};
 pub struct SingularityLimits {
     /// Type I: smallest allowed link-guide measure `w_i.u_i / l_i` (cosine of the angle
     /// between link i and guide i; 0 = link perpendicular to its guide). Default 0.1
-    /// (angle 84.3 deg): the default triangle stays above 0.72, so this only trips on a
+    /// (angle 84.3 deg): the default triangle stays above 0.47, so this only trips on a
     /// pose far off the task; at 0.1 the joint speed is 10x the vertex speed along `w_i`.
     pub min_link_guide: f64,
     /// Type II: largest allowed homogenised condition number `cond(J diag(1,1,1/r_p))`.

@@ -169,13 +169,13 @@ pub fn adaptive_advance<const N: usize>(
     let t = adaptive_terms(p, st, x)?;
     let mut theta = st.theta;
     for (i, th) in theta.iter_mut().enumerate() {
-        for k in 0..3 {
-            th[k] += h * p.gamma[k] * t.y[i][k] * t.sliding[i];
-            if !th[k].is_finite() {
+        for ((th_k, g_k), y_k) in th.iter_mut().zip(&p.gamma).zip(&t.y[i]) {
+            *th_k += h * g_k * y_k * t.sliding[i];
+            if !th_k.is_finite() {
                 return Err(LawError::NonFinite {
                     joint: i + 1,
                     quantity: "state theta",
-                    value: th[k],
+                    value: *th_k,
                 });
             }
         }

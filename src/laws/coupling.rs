@@ -99,8 +99,9 @@ impl<const N: usize> SyncCoupling<N> {
                 };
                 for i in 0..N {
                     let q = x.q_ref[i];
-                    // `!(a >= b)` so that a NaN reference is rejected here as well.
-                    if !(q.abs() >= self.q_ref_min) || q == 0.0 {
+                    // NaN compares false, so a NaN reference is rejected here as well.
+                    let far_enough = q.abs() >= self.q_ref_min && q != 0.0;
+                    if !far_enough {
                         return Err(LawError::ReferenceNearZero {
                             joint: i + 1,
                             q_ref: q,

@@ -20,6 +20,21 @@
 //! struct embeds as its `coupling` field (the paper reports `eps` for all three controllers,
 //! Table 2). For PID and adaptive control `e_i = s_i * dq_i` (eq. (7) with `beta = 0`).
 //!
+//! `N < 2` is rejected at compile time by the laws:
+//!
+//! ```compile_fail
+//! use SyncController::laws::*;
+//! let x = Signals::<1>::default();
+//! let _ = sync_diagnostics(&SyncCoupling::constant([1.0]), &x, 0.0, &[0.0]);
+//! ```
+//!
+//! ```
+//! use SyncController::laws::*;
+//! let x = Signals::<2>::default();
+//! let d = sync_diagnostics(&SyncCoupling::constant([1.0; 2]), &x, 0.0, &[0.0; 2]).unwrap();
+//! assert_eq!(d.eps, [0.0; 2]);
+//! ```
+//!
 //! Units: positions in m, velocities in m/s, forces in N. Coupling coefficients `s_i` are in
 //! 1/m, so `eps` and `e` are dimensionless.
 //!
@@ -345,6 +360,9 @@ mod tests {
             requirement: "must be finite and >= 0",
         }
         .to_string();
-        assert_eq!(m, "invalid parameter kr of joint 3: -1 (must be finite and >= 0)");
+        assert_eq!(
+            m,
+            "invalid parameter kr of joint 3: -1 (must be finite and >= 0)"
+        );
     }
 }

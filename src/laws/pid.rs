@@ -48,9 +48,7 @@ pub struct PidState<const N: usize> {
 
 impl<const N: usize> Default for PidState<N> {
     fn default() -> Self {
-        Self {
-            integral: [0.0; N],
-        }
+        Self { integral: [0.0; N] }
     }
 }
 

@@ -79,9 +79,7 @@ pub struct SyncState<const N: usize> {
 
 impl<const N: usize> Default for SyncState<N> {
     fn default() -> Self {
-        Self {
-            integral: [0.0; N],
-        }
+        Self { integral: [0.0; N] }
     }
 }
 
@@ -278,7 +276,9 @@ pub fn sync_terms<const N: usize>(
     check_finite(&de, "e'")?;
     let u = command_vector(s, ds, &x.v_ref, &dq, p.beta, &eps, p.lambda, &e);
     check_finite(&u, "u")?;
-    let du = command_vector_rate(&k, &x.v_ref, &x.a_ref, &dq, &dv, p.beta, &deps, p.lambda, &de);
+    let du = command_vector_rate(
+        &k, &x.v_ref, &x.a_ref, &dq, &dv, p.beta, &deps, p.lambda, &de,
+    );
     check_finite(&du, "u'")?;
     let r = sliding_vector(&u, s, &x.v);
     check_finite(&r, "r")?;
