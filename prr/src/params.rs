@@ -72,10 +72,11 @@ pub struct Friction {
     pub fc: [f64; 3],
     /// Viscous coefficient, 15 / 20 / 25 N s/m (notes), unequal between axes.
     pub b: [f64; 3],
-    /// Coulomb smoothing speed, 1 mm/s: below ~1 mm/s the tanh acts as a stiff damper
-    /// (Fc/v_s up to 25 kN s/m). The RK4 substep must satisfy
-    /// `h_int Fc / (v_s m_axis) < ~2` (2.8 is RK4's real-axis stability limit):
-    /// 1e-4 s x 25 N / (1e-3 m/s x 2.6 kg) ~ 1.0 with the defaults.
+    /// Coulomb smoothing speed, 1 mm/s (0.2-0.3 % of the peak joint speeds): below it the
+    /// tanh acts as a stiff damper (Fc/v_s up to 25 kN s/m), a smooth stand-in for sticking.
+    /// The RK4 substep must satisfy `h_int Fc / (v_s m_axis) < ~2` (2.8 is RK4's real-axis
+    /// stability limit): 5e-5 s x 25 N / (1e-3 m/s x 3.85 kg) = 0.32 with the defaults,
+    /// 1.2 even with `m_act = 0`.
     pub v_s: f64,
 }
 
@@ -147,9 +148,12 @@ pub fn default_initial_pose() -> Vector3<f64> {
     Vector3::new(0.005, 0.005, DEFAULT_HOME_PHI_DEG.to_radians())
 }
 
-/// Default RK4 substep, 1e-4 s: halving it changes the closed-loop triangle run by
-/// < 1e-6 m (measured in `tests/plant.rs::substep_convergence_on_triangle`).
-pub const DEFAULT_H_INT: f64 = 1e-4;
+/// Default RK4 substep, 5e-5 s (20 substeps per 1 ms communication step). Measured in
+/// `tests/plant.rs::substep_convergence_on_triangle` (closed-loop triangle, 1 ms steps):
+/// halving it changes the platform position by at most 4.5e-8 m and the joints by 6.2e-8 m
+/// (1e-4 s would give 2.9e-7 / 5.9e-7 m: within 1e-6 m but with little margin, because the
+/// stiff Coulomb tanh at velocity reversals limits the convergence order).
+pub const DEFAULT_H_INT: f64 = 5e-5;
 
 /// All plant parameters (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
