@@ -283,3 +283,10 @@ fn model_description_is_checked_in_and_current() {
     let problems = fmi2::description::check_table(&<Controller as fmi2::Model>::info());
     assert!(problems.is_empty(), "{problems:?}");
 }
+
+#[test]
+fn readme_variable_table_is_current() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let table = fmi2::description::markdown_table::<Controller>();
+    assert!(readme.contains(&table), "the SyncController table in README.md is stale: run `cargo xtask md` and commit");
+}

@@ -324,11 +324,53 @@ pub fn description_main<M: Model>() -> std::process::ExitCode {
     match arg.as_str() {
         "xml" => print!("{}", generate::<M>()),
         "html" => print!("{}", documentation_html::<M>()),
+        "markdown" => print!("{}", markdown_table::<M>()),
         "check" => println!("{}: table ok", M::MODEL_IDENTIFIER),
         _ => {
-            eprintln!("usage: fmu-description xml|html|check");
+            eprintln!("usage: fmu-description xml|html|markdown|check");
             return std::process::ExitCode::from(2);
         }
     }
     std::process::ExitCode::SUCCESS
+}
+
+/// The variable table as Markdown (README), generated like the XML.
+pub fn markdown_table<M: Model>() -> String {
+    let info = M::info();
+    let mut s = String::from("| name | causality | variability | start | unit | description |\n|---|---|---|---|---|---|\n");
+    let mut k = 0;
+    while k < info.variables.len() {
+        // Collapse families name_1..name_n with equal attributes into one row `name_i`.
+        let v = &info.variables[k];
+        let stem = v.name.strip_suffix("_1");
+        let mut n = 1;
+        if let Some(stem) = stem {
+            while let Some(w) = info.variables.get(k + n) {
+                if w.name == format!("{stem}_{}", n + 1) && w.causality == v.causality && w.start == v.start && w.unit == v.unit {
+                    n += 1;
+                } else {
+                    break;
+                }
+            }
+        }
+        let name = if n > 1 { format!("{}_i (i = 1..{n})", stem.unwrap()) } else { v.name.clone() };
+        let start = match (v.ty, v.start) {
+            (VarType::Enumeration(t), Some(x)) => {
+                let item = info.enum_types.iter().find(|e| e.name == t).and_then(|e| e.items.iter().find(|i| i.value == x as i32));
+                item.map(|i| format!("{} ({})", i.value, i.name)).unwrap_or_default()
+            }
+            (_, Some(x)) => crate::schema::xs_double::format(x),
+            _ => String::new(),
+        };
+        let desc = if n > 1 && !v.description.is_empty() { format!("{} (shown for i = 1)", v.description) } else { v.description.clone() };
+        s.push_str(&format!(
+            "| `{name}` | {} | {} | {start} | {} | {} |\n",
+            causality_str(v.causality),
+            variability_str(v.variability),
+            v.unit.unwrap_or(""),
+            desc.replace('|', "\\|")
+        ));
+        k += n;
+    }
+    s
 }
