@@ -1,0 +1,1 @@
+//! FMU import (work in progress).
