@@ -10,9 +10,15 @@ use prr::*;
 
 fn main() {
     // 1. Zero offsets: where would q be?
-    let design0 = SymmetricDesign { stroke_offset: [0.0; 3], ..Default::default() };
+    let design0 = SymmetricDesign {
+        stroke_offset: [0.0; 3],
+        ..Default::default()
+    };
     let g0 = design0.geometry();
-    let tp = TrajectoryParams { geometry: g0, ..Default::default() };
+    let tp = TrajectoryParams {
+        geometry: g0,
+        ..Default::default()
+    };
     let tr = Trajectory::new(tp).expect("trajectory");
     let n = 20000;
     let mut qmin = [f64::INFINITY; 3];
@@ -25,7 +31,12 @@ fn main() {
             qmax[i] = qmax[i].max(s.q_ref[i]);
         }
     }
-    println!("zero offsets: q range (mm): {:?}", (0..3).map(|i| (qmin[i] * 1e3, qmax[i] * 1e3)).collect::<Vec<_>>());
+    println!(
+        "zero offsets: q range (mm): {:?}",
+        (0..3)
+            .map(|i| (qmin[i] * 1e3, qmax[i] * 1e3))
+            .collect::<Vec<_>>()
+    );
     println!(
         "offset for min q = 20 mm (mm): {:?}",
         (0..3).map(|i| (0.020 - qmin[i]) * 1e3).collect::<Vec<_>>()
@@ -35,15 +46,30 @@ fn main() {
     let pp = PlantParams::default();
     let tr = Trajectory::new(TrajectoryParams::default()).unwrap();
     let kin = Kinematics::new(pp.geometry, pp.limits);
-    println!("duration = {:.6} s, vertex times {:?}", tr.duration(), tr.vertex_times());
+    println!(
+        "duration = {:.6} s, vertex times {:?}",
+        tr.duration(),
+        tr.vertex_times()
+    );
     let mut qmin = [f64::INFINITY; 3];
     let (mut lg_min, mut c_min, mut c_max) = (f64::INFINITY, f64::INFINITY, 0.0_f64);
     let mut vmax = [0.0_f64; 3];
     let mut amax = [0.0_f64; 3];
     let mut fmax = [0.0_f64; 3];
     let mut fmech = [0.0_f64; 3];
-    let mech = Inertia { m_act: [0.0; 3], ..pp.inertia };
-    let pmech = PlantParams { inertia: mech, friction: Friction { fc: [0.0; 3], b: [0.0; 3], ..pp.friction }, ..pp };
+    let mech = Inertia {
+        m_act: [0.0; 3],
+        ..pp.inertia
+    };
+    let pmech = PlantParams {
+        inertia: mech,
+        friction: Friction {
+            fc: [0.0; 3],
+            b: [0.0; 3],
+            ..pp.friction
+        },
+        ..pp
+    };
     for k in 0..=n {
         let t = tr.duration() * k as f64 / n as f64;
         let s = tr.sample(t).unwrap();
@@ -71,9 +97,19 @@ fn main() {
     println!("min link-guide = {lg_min:.4}, cond range = {c_min:.4} .. {c_max:.4}");
     println!("peak |v_ref| = {vmax:?} m/s, peak |a_ref| = {amax:?} m/s^2");
     println!("peak force (mechanism only, no friction) = {fmech:?} N");
-    println!("peak force (full) = {fmax:?} N, tau_max = {:?}", pp.actuators.tau_max);
-    println!("ratio = {:?}", (0..3).map(|i| fmax[i] / pp.actuators.tau_max[i]).collect::<Vec<_>>());
-    let ks = kin.checked_state(&Vector3::new(0.0, 0.0, 44.3_f64.to_radians())).unwrap();
+    println!(
+        "peak force (full) = {fmax:?} N, tau_max = {:?}",
+        pp.actuators.tau_max
+    );
+    println!(
+        "ratio = {:?}",
+        (0..3)
+            .map(|i| fmax[i] / pp.actuators.tau_max[i])
+            .collect::<Vec<_>>()
+    );
+    let ks = kin
+        .checked_state(&Vector3::new(0.0, 0.0, 44.3_f64.to_radians()))
+        .unwrap();
     let js = joint_space(&ks, &mech, &Vector3::zeros()).unwrap();
     println!("H_m at home (mechanism only):\n{}", js.h);
 }

@@ -136,16 +136,26 @@ pub fn inverse_dynamics(
     xdd: &Vector3<f64>,
 ) -> Result<Vector3<f64>, KinematicsError> {
     let ts = task_space(ks, inertia, xd);
-    ts.j.transpose().lu().solve(&(ts.m * xdd + ts.n)).ok_or_else(|| type2(ks))
+    ts.j.transpose()
+        .lu()
+        .solve(&(ts.m * xdd + ts.n))
+        .ok_or_else(|| type2(ks))
 }
 
 /// Joint-space form `H q'' + C q' = tau_net` (notes). Fails only at an exact type-II
 /// singularity (J not invertible).
-pub fn joint_space(ks: &KinematicState, inertia: &Inertia, xd: &Vector3<f64>) -> Result<JointSpace, KinematicsError> {
+pub fn joint_space(
+    ks: &KinematicState,
+    inertia: &Inertia,
+    xd: &Vector3<f64>,
+) -> Result<JointSpace, KinematicsError> {
     let ts = task_space(ks, inertia, xd);
     let jinv = ts.j.try_inverse().ok_or_else(|| type2(ks))?;
     let jinv_t = jinv.transpose();
     let h = jinv_t * ts.m * jinv;
     let c_qd = jinv_t * (ts.n - ts.m * (jinv * ts.jdxd));
-    Ok(JointSpace { h: 0.5 * (h + h.transpose()), c_qd })
+    Ok(JointSpace {
+        h: 0.5 * (h + h.transpose()),
+        c_qd,
+    })
 }

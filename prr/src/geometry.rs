@@ -69,15 +69,21 @@ impl Geometry {
 
     /// Check that every value is finite and the link lengths and platform size are positive.
     pub fn validate(&self) -> Result<(), ParamError> {
-        const A_NAMES: [[&str; 2]; 3] = [["A_1_x", "A_1_y"], ["A_2_x", "A_2_y"], ["A_3_x", "A_3_y"]];
-        const C_NAMES: [[&str; 2]; 3] = [["c_1_x", "c_1_y"], ["c_2_x", "c_2_y"], ["c_3_x", "c_3_y"]];
+        const A_NAMES: [[&str; 2]; 3] =
+            [["A_1_x", "A_1_y"], ["A_2_x", "A_2_y"], ["A_3_x", "A_3_y"]];
+        const C_NAMES: [[&str; 2]; 3] =
+            [["c_1_x", "c_1_y"], ["c_2_x", "c_2_y"], ["c_3_x", "c_3_y"]];
         const ALPHA: [&str; 3] = ["alpha_1", "alpha_2", "alpha_3"];
         const L: [&str; 3] = ["l_1", "l_2", "l_3"];
         let finite = |name, v: f64| {
             if v.is_finite() {
                 Ok(())
             } else {
-                Err(ParamError::Invalid { name, value: v, reason: "must be finite" })
+                Err(ParamError::Invalid {
+                    name,
+                    value: v,
+                    reason: "must be finite",
+                })
             }
         };
         for i in 0..3 {
@@ -87,7 +93,11 @@ impl Geometry {
             finite(C_NAMES[i][1], self.c[i].y)?;
             finite(ALPHA[i], self.alpha[i])?;
             if !(self.l[i] > 0.0 && self.l[i].is_finite()) {
-                return Err(ParamError::Invalid { name: L[i], value: self.l[i], reason: "must be > 0" });
+                return Err(ParamError::Invalid {
+                    name: L[i],
+                    value: self.l[i],
+                    reason: "must be > 0",
+                });
             }
         }
         if !(self.platform_radius() > 0.0) {

@@ -30,9 +30,11 @@ pub struct Inertia {
     /// `a = sqrt(3) r_p` (3.7e-4) plus the bearings at `r_p` (3.2e-4).
     pub j_platform: f64,
     /// Reflected actuator inertia as a mass on the slider, `m_act = J_total (2 pi / pitch)^2`
-    /// (pitch 6 mm, paper section 4), 2.0 / 2.4 / 2.8 kg, i.e. `J_total` = 1.8 / 2.2 / 2.6e-6
+    /// (pitch 6 mm, paper section 4), 2.4 / 2.8 / 2.0 kg, i.e. `J_total` = 2.19 / 2.55 / 1.82e-6
     /// kg m^2 (rotor + screw + coupling of a small low-inertia servo, not the paper's BM200,
     /// whose ~140 kg make the paper's 100 m/s^2 path infeasible — notes, "Feasibility").
+    /// The lightest actuator sits on axis 3, which needs the largest joint acceleration on the
+    /// triangle (172 vs 129 / 127 m/s^2), so that the force demand is balanced.
     pub m_act: [f64; 3],
 }
 
@@ -44,7 +46,7 @@ impl Default for Inertia {
             j_link: [0.20 * 0.30 * 0.30 / 12.0; 3],
             m_platform: 0.50,
             j_platform: 7.0e-4,
-            m_act: [2.0, 2.4, 2.8],
+            m_act: [2.4, 2.8, 2.0],
         }
     }
 }
@@ -53,14 +55,16 @@ impl Default for Inertia {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Actuators {
     /// Force limit per axis, 1000 N (= 0.95 N m motor torque on the 6 mm lead). With the
-    /// default inertia and friction the paper's triangle needs at most ~61-67 % of it
+    /// default inertia and friction the paper's triangle needs at most 47 / 48 / 53 % of it
     /// (`tests/feasibility.rs`), i.e. it is feasible with >= 30 % margin for feedback.
     pub tau_max: [f64; 3],
 }
 
 impl Default for Actuators {
     fn default() -> Self {
-        Self { tau_max: [1000.0; 3] }
+        Self {
+            tau_max: [1000.0; 3],
+        }
     }
 }
 
@@ -75,14 +79,18 @@ pub struct Friction {
     /// Coulomb smoothing speed, 1 mm/s (0.2-0.3 % of the peak joint speeds): below it the
     /// tanh acts as a stiff damper (Fc/v_s up to 25 kN s/m), a smooth stand-in for sticking.
     /// The RK4 substep must satisfy `h_int Fc / (v_s m_axis) < ~2` (2.8 is RK4's real-axis
-    /// stability limit): 5e-5 s x 25 N / (1e-3 m/s x 3.85 kg) = 0.32 with the defaults,
+    /// stability limit): 5e-5 s x 25 N / (1e-3 m/s x 3.05 kg) = 0.41 with the defaults,
     /// 1.2 even with `m_act = 0`.
     pub v_s: f64,
 }
 
 impl Default for Friction {
     fn default() -> Self {
-        Self { fc: [15.0, 20.0, 25.0], b: [15.0, 20.0, 25.0], v_s: 1e-3 }
+        Self {
+            fc: [15.0, 20.0, 25.0],
+            b: [15.0, 20.0, 25.0],
+            v_s: 1e-3,
+        }
     }
 }
 
@@ -109,13 +117,17 @@ pub struct Sensing {
 
 impl Default for Sensing {
     fn default() -> Self {
-        Self { enc_res: 1.5e-6, velocity: VelocityMode::Differenced }
+        Self {
+            enc_res: 1.5e-6,
+            velocity: VelocityMode::Differenced,
+        }
     }
 }
 
 /// A load force on one axis: in the joint equation `H q'' + C q' + F(q') + d(t) = sat(tau)`
 /// `d(t) = dist_force` on axis `dist_axis` for `dist_start <= t < dist_start + dist_duration`
-/// (a positive force opposes positive joint motion).
+/// (so a positive force pushes the slider towards negative `q`, like a load resisting
+/// forward motion). The plant splits its steps at the switching times.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Disturbance {
     /// Axis 1..=3, 0 = no disturbance (default: off, so a plain run is undisturbed).
@@ -130,7 +142,12 @@ pub struct Disturbance {
 
 impl Default for Disturbance {
     fn default() -> Self {
-        Self { axis: 0, force: 20.0, start: 0.2, duration: 0.05 }
+        Self {
+            axis: 0,
+            force: 20.0,
+            start: 0.2,
+            duration: 0.05,
+        }
     }
 }
 
@@ -138,7 +155,9 @@ impl Disturbance {
     /// Whether the disturbance acts at time `t`.
     #[inline]
     pub fn active(&self, t: f64) -> bool {
-        self.axis != 0 && t >= self.start && (self.duration <= 0.0 || t < self.start + self.duration)
+        self.axis != 0
+            && t >= self.start
+            && (self.duration <= 0.0 || t < self.start + self.duration)
     }
 }
 
@@ -150,9 +169,9 @@ pub fn default_initial_pose() -> Vector3<f64> {
 
 /// Default RK4 substep, 5e-5 s (20 substeps per 1 ms communication step). Measured in
 /// `tests/plant.rs::substep_convergence_on_triangle` (closed-loop triangle, 1 ms steps):
-/// halving it changes the platform position by at most 4.5e-8 m and the joints by 6.2e-8 m
-/// (1e-4 s would give 2.9e-7 / 5.9e-7 m: within 1e-6 m but with little margin, because the
-/// stiff Coulomb tanh at velocity reversals limits the convergence order).
+/// halving it changes the platform position by at most 5.7e-8 m and the joints by 9.7e-8 m
+/// (from 1e-4 s to 5e-5 s the position changes by 2.1e-7 m: within 1e-6 m but with less
+/// margin, because the stiff Coulomb tanh at velocity reversals limits the convergence order).
 pub const DEFAULT_H_INT: f64 = 5e-5;
 
 /// All plant parameters (SI units).
@@ -221,7 +240,7 @@ impl ParamValue for usize {
         *self as f64
     }
     fn from_f64(v: f64) -> Option<Self> {
-        (v >= 0.0 && v <= 1e9 && v.fract() == 0.0).then_some(v as usize)
+        ((0.0..=1e9).contains(&v) && v.fract() == 0.0).then_some(v as usize)
     }
 }
 
@@ -403,7 +422,7 @@ with_geometry_params! {
         EncRes => "enc_res", "m", "Encoder resolution per count (0 = exact measurement)", |p| p.sensing.enc_res;
         VelMode => "vel_mode", "1", "Measured velocity: 0 = true velocity, 1 = differenced encoder positions over the communication step", |p| p.sensing.velocity;
         DistAxis => "dist_axis", "1", "Load disturbance axis (1..3, 0 = none)", |p| p.disturbance.axis;
-        DistForce => "dist_force", "N", "Load disturbance force (positive opposes positive joint motion)", |p| p.disturbance.force;
+        DistForce => "dist_force", "N", "Load disturbance force (positive pushes the slider towards negative q)", |p| p.disturbance.force;
         DistStart => "dist_start", "s", "Load disturbance start time", |p| p.disturbance.start;
         DistDuration => "dist_duration", "s", "Load disturbance duration (<= 0: step, never ends)", |p| p.disturbance.duration;
         X0 => "x0", "m", "Initial platform x (at rest)", |p| p.initial_pose.x;
@@ -417,7 +436,11 @@ fn positive(name: &'static str, v: f64) -> Result<(), ParamError> {
     if v > 0.0 && v.is_finite() {
         Ok(())
     } else {
-        Err(ParamError::Invalid { name, value: v, reason: "must be > 0 and finite" })
+        Err(ParamError::Invalid {
+            name,
+            value: v,
+            reason: "must be > 0 and finite",
+        })
     }
 }
 
@@ -425,7 +448,11 @@ fn non_negative(name: &'static str, v: f64) -> Result<(), ParamError> {
     if v >= 0.0 && v.is_finite() {
         Ok(())
     } else {
-        Err(ParamError::Invalid { name, value: v, reason: "must be >= 0 and finite" })
+        Err(ParamError::Invalid {
+            name,
+            value: v,
+            reason: "must be >= 0 and finite",
+        })
     }
 }
 
@@ -440,7 +467,10 @@ impl PlantParams {
             non_negative(PlantParam::MLink1.offset(i).name(), ine.m_link[i])?;
             non_negative(PlantParam::JLink1.offset(i).name(), ine.j_link[i])?;
             non_negative(PlantParam::MAct1.offset(i).name(), ine.m_act[i])?;
-            positive(PlantParam::TauMax1.offset(i).name(), self.actuators.tau_max[i])?;
+            positive(
+                PlantParam::TauMax1.offset(i).name(),
+                self.actuators.tau_max[i],
+            )?;
             non_negative(PlantParam::Fc1.offset(i).name(), self.friction.fc[i])?;
             non_negative(PlantParam::B1.offset(i).name(), self.friction.b[i])?;
         }
@@ -450,20 +480,44 @@ impl PlantParams {
         non_negative("enc_res", self.sensing.enc_res)?;
         let d = &self.disturbance;
         if d.axis > 3 {
-            return Err(ParamError::Invalid { name: "dist_axis", value: d.axis as f64, reason: "must be 0, 1, 2 or 3" });
+            return Err(ParamError::Invalid {
+                name: "dist_axis",
+                value: d.axis as f64,
+                reason: "must be 0, 1, 2 or 3",
+            });
         }
-        for (name, v) in [("dist_force", d.force), ("dist_start", d.start), ("dist_duration", d.duration)] {
+        for (name, v) in [
+            ("dist_force", d.force),
+            ("dist_start", d.start),
+            ("dist_duration", d.duration),
+        ] {
             if !v.is_finite() {
-                return Err(ParamError::Invalid { name, value: v, reason: "must be finite" });
+                return Err(ParamError::Invalid {
+                    name,
+                    value: v,
+                    reason: "must be finite",
+                });
             }
         }
-        for (name, v) in [("x0", self.initial_pose.x), ("y0", self.initial_pose.y), ("phi0", self.initial_pose.z)] {
+        for (name, v) in [
+            ("x0", self.initial_pose.x),
+            ("y0", self.initial_pose.y),
+            ("phi0", self.initial_pose.z),
+        ] {
             if !v.is_finite() {
-                return Err(ParamError::Invalid { name, value: v, reason: "must be finite" });
+                return Err(ParamError::Invalid {
+                    name,
+                    value: v,
+                    reason: "must be finite",
+                });
             }
         }
         if !(self.h_int > 0.0 && self.h_int <= 0.01) {
-            return Err(ParamError::Invalid { name: "h_int", value: self.h_int, reason: "must be in (0, 0.01] s" });
+            return Err(ParamError::Invalid {
+                name: "h_int",
+                value: self.h_int,
+                reason: "must be in (0, 0.01] s",
+            });
         }
         Ok(())
     }

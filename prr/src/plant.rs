@@ -44,7 +44,17 @@ impl PlantState {
     pub fn to_array(&self) -> [f64; STATE_LEN] {
         let mut a = [0.0; STATE_LEN];
         a[0] = self.t;
-        for (k, v) in [&self.x, &self.xd, &self.q, &self.qd, &self.q_meas, &self.v_meas].into_iter().enumerate() {
+        for (k, v) in [
+            &self.x,
+            &self.xd,
+            &self.q,
+            &self.qd,
+            &self.q_meas,
+            &self.v_meas,
+        ]
+        .into_iter()
+        .enumerate()
+        {
             a[1 + 3 * k..4 + 3 * k].copy_from_slice(v.as_slice());
         }
         a
@@ -56,7 +66,15 @@ impl PlantState {
             return None;
         }
         let v = |k: usize| Vector3::new(s[1 + 3 * k], s[2 + 3 * k], s[3 + 3 * k]);
-        Some(Self { t: s[0], x: v(0), xd: v(1), q: v(2), qd: v(3), q_meas: v(4), v_meas: v(5) })
+        Some(Self {
+            t: s[0],
+            x: v(0),
+            xd: v(1),
+            q: v(2),
+            qd: v(3),
+            q_meas: v(4),
+            v_meas: v(5),
+        })
     }
 }
 
@@ -69,7 +87,11 @@ pub fn friction_force(f: &Friction, qd: &Vector3<f64>) -> Vector3<f64> {
 /// Encoder reading of `q`: `round(q / res) res` (exact if `res == 0`).
 #[inline]
 pub fn quantize(q: &Vector3<f64>, res: f64) -> Vector3<f64> {
-    if res > 0.0 { q.map(|v| (v / res).round() * res) } else { *q }
+    if res > 0.0 {
+        q.map(|v| (v / res).round() * res)
+    } else {
+        *q
+    }
 }
 
 /// Actuator forces needed to follow `(X, X', X'')` with the plant's inertia (incl. actuators)
@@ -128,14 +150,26 @@ impl Plant {
 
     /// Start at time `t` in pose `x` with pose velocity `xd`; measured values are the encoder
     /// reading of `IK(x)` and (in both velocity modes) the true `J xd`.
-    pub fn reset_to(&mut self, t: f64, x: Vector3<f64>, xd: Vector3<f64>) -> Result<(), PlantError> {
+    pub fn reset_to(
+        &mut self,
+        t: f64,
+        x: Vector3<f64>,
+        xd: Vector3<f64>,
+    ) -> Result<(), PlantError> {
         if !xd.iter().all(|v| v.is_finite()) {
-            return Err(PlantError::InvalidInput { what: "initial velocity", value: xd.amax() });
+            return Err(PlantError::InvalidInput {
+                what: "initial velocity",
+                value: xd.amax(),
+            });
         }
         let ks = self
             .kin
             .checked_state(&x)
-            .map_err(|source| PlantError::Kinematics { t, t_good: t, source })?;
+            .map_err(|source| PlantError::Kinematics {
+                t,
+                t_good: t,
+                source,
+            })?;
         let qd = ks.jacobian() * xd;
         self.state = PlantState {
             t,
@@ -155,7 +189,10 @@ impl Plant {
     pub fn set_state(&mut self, s: PlantState) -> Result<(), PlantError> {
         let (qm, vm) = (s.q_meas, s.v_meas);
         if !(qm.iter().chain(vm.iter()).all(|v| v.is_finite()) && s.t.is_finite()) {
-            return Err(PlantError::InvalidInput { what: "state", value: f64::NAN });
+            return Err(PlantError::InvalidInput {
+                what: "state",
+                value: f64::NAN,
+            });
         }
         self.reset_to(s.t, s.x, s.xd)?;
         self.state.q_meas = qm;
@@ -238,16 +275,31 @@ impl Plant {
         if xdd.iter().all(|v| v.is_finite()) {
             Ok(xdd)
         } else {
-            Err(KinematicsError::NonFinite { what: "acceleration", value: [xdd.x, xdd.y, xdd.z] })
+            Err(KinematicsError::NonFinite {
+                what: "acceleration",
+                value: [xdd.x, xdd.y, xdd.z],
+            })
         }
     }
 
     /// One RK4 substep of length `h` from the current state at time `t`; commits only if the
     /// end pose passes all checks.
-    fn substep(&mut self, t: f64, h: f64, tau: &Vector3<f64>, dist: &Vector3<f64>) -> Result<(), PlantError> {
+    fn substep(
+        &mut self,
+        t: f64,
+        h: f64,
+        tau: &Vector3<f64>,
+        dist: &Vector3<f64>,
+    ) -> Result<(), PlantError> {
         let (x, v) = (self.state.x, self.state.xd);
         let t_good = self.state.t;
-        let err = |tt: f64| move |source| PlantError::Kinematics { t: tt, t_good, source };
+        let err = |tt: f64| {
+            move |source| PlantError::Kinematics {
+                t: tt,
+                t_good,
+                source,
+            }
+        };
         let a1 = self.accel(&x, &v, tau, dist).map_err(err(t))?;
         let (x2, v2) = (x + 0.5 * h * v, v + 0.5 * h * a1);
         let a2 = self.accel(&x2, &v2, tau, dist).map_err(err(t + 0.5 * h))?;
@@ -258,7 +310,10 @@ impl Plant {
         let xn = x + (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4);
         let vn = v + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
         if !vn.iter().all(|c| c.is_finite()) {
-            return Err(err(t + h)(KinematicsError::NonFinite { what: "velocity", value: [vn.x, vn.y, vn.z] }));
+            return Err(err(t + h)(KinematicsError::NonFinite {
+                what: "velocity",
+                value: [vn.x, vn.y, vn.z],
+            }));
         }
         let ks = self.kin.checked_state(&xn).map_err(err(t + h))?;
         self.state.t = t + h;
@@ -271,12 +326,22 @@ impl Plant {
 
     /// Integrate `[a, b]` with constant inputs in substeps of `h_int` (the last one shorter;
     /// a remainder below 1e-9 h_int is merged into the previous substep).
-    fn integrate(&mut self, a: f64, b: f64, tau: &Vector3<f64>, dist: &Vector3<f64>) -> Result<(), PlantError> {
+    fn integrate(
+        &mut self,
+        a: f64,
+        b: f64,
+        tau: &Vector3<f64>,
+        dist: &Vector3<f64>,
+    ) -> Result<(), PlantError> {
         let hi = self.params.h_int;
         let span = b - a;
         let nf = (span / hi + SPLIT_TOL).floor().max(0.0) as usize;
         let rem = span - nf as f64 * hi;
-        let (n_full, last) = if rem > SPLIT_TOL * hi || nf == 0 { (nf, rem) } else { (nf - 1, hi + rem) };
+        let (n_full, last) = if rem > SPLIT_TOL * hi || nf == 0 {
+            (nf, rem)
+        } else {
+            (nf - 1, hi + rem)
+        };
         let mut t = a;
         for _ in 0..n_full {
             self.substep(t, hi, tau, dist)?;
@@ -297,18 +362,28 @@ impl Plant {
     /// substep and the measurements are those of the previous step.
     pub fn step(&mut self, t: f64, h: f64, tau: [f64; 3]) -> Result<(), PlantError> {
         if !(h > 0.0 && h.is_finite()) {
-            return Err(PlantError::InvalidInput { what: "step size h", value: h });
+            return Err(PlantError::InvalidInput {
+                what: "step size h",
+                value: h,
+            });
         }
         if !t.is_finite() {
-            return Err(PlantError::InvalidInput { what: "time t", value: t });
+            return Err(PlantError::InvalidInput {
+                what: "time t",
+                value: t,
+            });
         }
         for &v in &tau {
             if !v.is_finite() {
-                return Err(PlantError::InvalidInput { what: "actuator force tau", value: v });
+                return Err(PlantError::InvalidInput {
+                    what: "actuator force tau",
+                    value: v,
+                });
             }
         }
         let p = &self.params;
-        let tau_sat = Vector3::from_fn(|i, _| tau[i].clamp(-p.actuators.tau_max[i], p.actuators.tau_max[i]));
+        let tau_sat =
+            Vector3::from_fn(|i, _| tau[i].clamp(-p.actuators.tau_max[i], p.actuators.tau_max[i]));
         self.applied = tau_sat;
         let dist_cfg = p.disturbance;
         let t_end = t + h;

@@ -85,13 +85,21 @@ impl TrajectoryParams {
             for j in 0..3 {
                 if !w[j].is_finite() {
                     let id = TrajectoryParam::ALL[TrajectoryParam::Wp1X.index() + 3 * k + j];
-                    return Err(ParamError::Invalid { name: id.name(), value: w[j], reason: "must be finite" });
+                    return Err(ParamError::Invalid {
+                        name: id.name(),
+                        value: w[j],
+                        reason: "must be finite",
+                    });
                 }
             }
         }
         for (name, v) in [("v_max", self.v_max), ("a_max", self.a_max)] {
             if !(v > 0.0 && v.is_finite()) {
-                return Err(ParamError::Invalid { name, value: v, reason: "must be > 0 and finite" });
+                return Err(ParamError::Invalid {
+                    name,
+                    value: v,
+                    reason: "must be > 0 and finite",
+                });
             }
         }
         Ok(())
@@ -138,12 +146,24 @@ impl SpeedProfile {
     /// Trapezoid if `L >= v_max^2 / a_max`, else triangle with `v_peak = sqrt(L a_max)`.
     pub fn new(length: f64, v_max: f64, a_max: f64) -> Self {
         if length <= 0.0 {
-            return Self { length: 0.0, accel: a_max, v_peak: 0.0, t_acc: 0.0, duration: 0.0 };
+            return Self {
+                length: 0.0,
+                accel: a_max,
+                v_peak: 0.0,
+                t_acc: 0.0,
+                duration: 0.0,
+            };
         }
         let v_peak = v_max.min((length * a_max).sqrt());
         let t_acc = v_peak / a_max;
         let t_cruise = ((length - v_peak * t_acc) / v_peak).max(0.0);
-        Self { length, accel: a_max, v_peak, t_acc, duration: 2.0 * t_acc + t_cruise }
+        Self {
+            length,
+            accel: a_max,
+            v_peak,
+            t_acc,
+            duration: 2.0 * t_acc + t_cruise,
+        }
     }
 
     /// `(s, s', s'')` at time `tau` since the segment start (clamped to `[0, duration]`).
@@ -206,10 +226,20 @@ impl Trajectory {
                 length = kin.r_p * delta.z.abs();
             }
             let profile = SpeedProfile::new(length, params.v_max, params.a_max);
-            *seg = Segment { from, delta, t0, profile };
+            *seg = Segment {
+                from,
+                delta,
+                t0,
+                profile,
+            };
             t0 += profile.duration;
         }
-        let traj = Self { params, kin, segments, duration: t0 };
+        let traj = Self {
+            params,
+            kin,
+            segments,
+            duration: t0,
+        };
         for seg in &traj.segments {
             for j in 0..=CHECK_POINTS {
                 let t = seg.t0 + seg.profile.duration * j as f64 / CHECK_POINTS as f64;
@@ -231,7 +261,12 @@ impl Trajectory {
 
     /// Times at which the waypoints 1, 2, 3, 1 are reached.
     pub fn vertex_times(&self) -> [f64; 4] {
-        [self.segments[0].t0, self.segments[1].t0, self.segments[2].t0, self.duration]
+        [
+            self.segments[0].t0,
+            self.segments[1].t0,
+            self.segments[2].t0,
+            self.duration,
+        ]
     }
 
     /// Speed profile of segment `k` (0..3).
@@ -242,25 +277,56 @@ impl Trajectory {
     /// Reference pose and its derivatives `(X_d, X_d', X_d'', segment)` at `t`.
     pub fn pose(&self, t: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, usize) {
         if !(t > 0.0) {
-            return (self.params.waypoints[0], Vector3::zeros(), Vector3::zeros(), 0);
+            return (
+                self.params.waypoints[0],
+                Vector3::zeros(),
+                Vector3::zeros(),
+                0,
+            );
         }
         for (k, seg) in self.segments.iter().enumerate() {
             if t < seg.t0 + seg.profile.duration {
                 let (s, sd, sdd) = seg.profile.eval(t - seg.t0);
-                let inv = if seg.profile.length > 0.0 { 1.0 / seg.profile.length } else { 0.0 };
-                return (seg.from + (s * inv) * seg.delta, (sd * inv) * seg.delta, (sdd * inv) * seg.delta, k);
+                let inv = if seg.profile.length > 0.0 {
+                    1.0 / seg.profile.length
+                } else {
+                    0.0
+                };
+                return (
+                    seg.from + (s * inv) * seg.delta,
+                    (sd * inv) * seg.delta,
+                    (sdd * inv) * seg.delta,
+                    k,
+                );
             }
         }
-        (self.params.waypoints[0], Vector3::zeros(), Vector3::zeros(), 3)
+        (
+            self.params.waypoints[0],
+            Vector3::zeros(),
+            Vector3::zeros(),
+            3,
+        )
     }
 
     /// Reference sample at `t` (pose, its derivatives and the joint references).
     pub fn sample(&self, t: f64) -> Result<TrajectorySample, TrajectoryError> {
         let (x, xd, xdd, segment) = self.pose(t);
-        let ks = self.kin.checked_state(&x).map_err(|source| TrajectoryError::Kinematics { t, source })?;
+        let ks = self
+            .kin
+            .checked_state(&x)
+            .map_err(|source| TrajectoryError::Kinematics { t, source })?;
         let j = ks.jacobian();
         let v_ref = j * xd;
         let a_ref = j * xdd + ks.jdot_xdot_with(&xd, &v_ref);
-        Ok(TrajectorySample { t, x_ref: x, xd, xdd, q_ref: ks.q, v_ref, a_ref, segment })
+        Ok(TrajectorySample {
+            t,
+            x_ref: x,
+            xd,
+            xdd,
+            q_ref: ks.q,
+            v_ref,
+            a_ref,
+            segment,
+        })
     }
 }

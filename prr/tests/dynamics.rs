@@ -43,8 +43,11 @@ fn t_independent(k: &Kinematics, x: &Vector3<f64>, xd: &Vector3<f64>) -> f64 {
     let b = |t: f64| bodies(k, &(x + t * xd));
     let (m2, m1, p1, p2) = (b(-2.0 * h), b(-h), b(h), b(2.0 * h));
     let d = |f2: f64, f1: f64, g1: f64, g2: f64| (f2 - 8.0 * f1 + 8.0 * g1 - g2) / (12.0 * h);
-    let dv = |a: Vector2<f64>, bb: Vector2<f64>, c: Vector2<f64>, e: Vector2<f64>| (a - 8.0 * bb + 8.0 * c - e) / (12.0 * h);
-    let mut t = 0.5 * ine.m_platform * (xd.x * xd.x + xd.y * xd.y) + 0.5 * ine.j_platform * xd.z * xd.z;
+    let dv = |a: Vector2<f64>, bb: Vector2<f64>, c: Vector2<f64>, e: Vector2<f64>| {
+        (a - 8.0 * bb + 8.0 * c - e) / (12.0 * h)
+    };
+    let mut t =
+        0.5 * ine.m_platform * (xd.x * xd.x + xd.y * xd.y) + 0.5 * ine.j_platform * xd.z * xd.z;
     for i in 0..3 {
         let vs = dv(m2.0[i], m1.0[i], p1.0[i], p2.0[i]);
         let vg = dv(m2.1[i], m1.1[i], p1.1[i], p2.1[i]);
@@ -66,7 +69,12 @@ fn noc_mass_matrix_matches_body_by_body_kinetic_energy() {
         let (a, b) = (t_noc(&k, &x, &xd), t_independent(&k, &x, &xd));
         worst = worst.max((a - b).abs() / b);
         // Symmetric positive definite.
-        let m = task_space(&KinematicState::new(&k.geometry, &x).unwrap(), &inertia(), &xd).m;
+        let m = task_space(
+            &KinematicState::new(&k.geometry, &x).unwrap(),
+            &inertia(),
+            &xd,
+        )
+        .m;
         assert!((m - m.transpose()).amax() < 1e-12 * m.amax());
         assert!(m.cholesky().is_some());
     }
@@ -76,7 +84,12 @@ fn noc_mass_matrix_matches_body_by_body_kinetic_energy() {
 
 /// `d/dt(dT/dX') - dT/dX` along `X(t) = X + X' t + X'' t^2/2`, all by finite differences of
 /// `T(X, X') = 1/2 X'^T M(X) X'`.
-fn lagrangian_force(k: &Kinematics, x: &Vector3<f64>, xd: &Vector3<f64>, xdd: &Vector3<f64>) -> Vector3<f64> {
+fn lagrangian_force(
+    k: &Kinematics,
+    x: &Vector3<f64>,
+    xd: &Vector3<f64>,
+    xdd: &Vector3<f64>,
+) -> Vector3<f64> {
     // dT/dX' (T is quadratic in X', so a central difference is exact up to rounding).
     let ev = 0.1;
     let dt_dv = |x: &Vector3<f64>, v: &Vector3<f64>| {
@@ -108,7 +121,11 @@ fn noc_generalized_force_matches_lagrangian() {
     for _ in 0..100 {
         let x = random_pose(&mut rng);
         let xd = random_velocity(&mut rng);
-        let xdd = Vector3::new(rng.range(-100.0, 100.0), rng.range(-100.0, 100.0), rng.range(-500.0, 500.0));
+        let xdd = Vector3::new(
+            rng.range(-100.0, 100.0),
+            rng.range(-100.0, 100.0),
+            rng.range(-500.0, 500.0),
+        );
         let ks = KinematicState::new(&k.geometry, &x).unwrap();
         let ts = task_space(&ks, &inertia(), &xd);
         let noc = ts.m * xdd + ts.n;
@@ -119,7 +136,9 @@ fn noc_generalized_force_matches_lagrangian() {
         let lag0 = lagrangian_force(&k, &x, &xd, &Vector3::zeros());
         worst_n = worst_n.max((ts.n - lag0).amax() / ts.n.amax());
     }
-    println!("relative |M X'' + n - Lagrange| = {worst:.2e}; |n - Lagrange(X''=0)| / |n| = {worst_n:.2e}");
+    println!(
+        "relative |M X'' + n - Lagrange| = {worst:.2e}; |n - Lagrange(X''=0)| / |n| = {worst_n:.2e}"
+    );
     assert!(worst < 1e-9, "{worst:.3e}");
     assert!(worst_n < 1e-7, "{worst_n:.3e}");
 }
@@ -135,7 +154,11 @@ fn power_balance_instantaneous() {
     for _ in 0..100 {
         let x = random_pose(&mut rng);
         let xd = random_velocity(&mut rng);
-        let tau = Vector3::new(rng.range(-500.0, 500.0), rng.range(-500.0, 500.0), rng.range(-500.0, 500.0));
+        let tau = Vector3::new(
+            rng.range(-500.0, 500.0),
+            rng.range(-500.0, 500.0),
+            rng.range(-500.0, 500.0),
+        );
         let ks = KinematicState::new(&k.geometry, &x).unwrap();
         let ts = task_space(&ks, &ine, &xd);
         let xdd = forward_dynamics(&ts, &tau);
@@ -157,7 +180,11 @@ fn joint_space_form_and_inverse_dynamics_are_consistent() {
     for _ in 0..100 {
         let x = random_pose(&mut rng);
         let xd = random_velocity(&mut rng);
-        let tau = Vector3::new(rng.range(-500.0, 500.0), rng.range(-500.0, 500.0), rng.range(-500.0, 500.0));
+        let tau = Vector3::new(
+            rng.range(-500.0, 500.0),
+            rng.range(-500.0, 500.0),
+            rng.range(-500.0, 500.0),
+        );
         let ks = KinematicState::new(&k.geometry, &x).unwrap();
         let ts = task_space(&ks, &ine, &xd);
         let xdd = forward_dynamics(&ts, &tau);
@@ -181,7 +208,10 @@ fn joint_space_inertia_is_coupled() {
     // The true H is not diagonal (the paper's H = diag{H_i} is an approximation): with the
     // mechanism alone the off-diagonal terms are ~4 % of the diagonal at home.
     let k = kin();
-    let mech = Inertia { m_act: [0.0; 3], ..inertia() };
+    let mech = Inertia {
+        m_act: [0.0; 3],
+        ..inertia()
+    };
     let home = Vector3::new(0.0, 0.0, 44.3_f64.to_radians());
     let ks = k.checked_state(&home).unwrap();
     let h: Matrix3<f64> = joint_space(&ks, &mech, &Vector3::zeros()).unwrap().h;

@@ -47,22 +47,30 @@ fn jdot_xdot_matches_finite_differences() {
     for _ in 0..200 {
         let x = random_pose(&mut rng);
         let xd = random_velocity(&mut rng);
-        let xdd = Vector3::new(rng.range(-100.0, 100.0), rng.range(-100.0, 100.0), rng.range(-500.0, 500.0));
+        let xdd = Vector3::new(
+            rng.range(-100.0, 100.0),
+            rng.range(-100.0, 100.0),
+            rng.range(-500.0, 500.0),
+        );
         let jdxd = k.jdot_xdot(&x, &xd).unwrap();
         // (a) d/dt [J(X + t X')] X' at t = 0.
         let eps = 1e-5;
         let jt = |t: f64| k.jacobian(&(x + t * xd)).unwrap();
-        let fd = (jt(-2.0 * eps) - 8.0 * jt(-eps) + 8.0 * jt(eps) - jt(2.0 * eps)) * xd / (12.0 * eps);
+        let fd =
+            (jt(-2.0 * eps) - 8.0 * jt(-eps) + 8.0 * jt(eps) - jt(2.0 * eps)) * xd / (12.0 * eps);
         worst_j = worst_j.max(max_abs_diff(&jdxd, &fd) / (1.0 + fd.amax()));
         // (b) q'' of the curve X(t) = X + X' t + X'' t^2 / 2 by second differences of IK.
         let h = 1e-4;
         let xc = |t: f64| x + xd * t + xdd * (0.5 * t * t);
         let q = |t: f64| k.ik(&xc(t)).unwrap();
-        let qdd_fd = (-q(2.0 * h) + 16.0 * q(h) - 30.0 * q(0.0) + 16.0 * q(-h) - q(-2.0 * h)) / (12.0 * h * h);
+        let qdd_fd = (-q(2.0 * h) + 16.0 * q(h) - 30.0 * q(0.0) + 16.0 * q(-h) - q(-2.0 * h))
+            / (12.0 * h * h);
         let qdd = k.jacobian(&x).unwrap() * xdd + jdxd;
         worst_q = worst_q.max(max_abs_diff(&qdd, &qdd_fd) / (1.0 + qdd.amax()));
     }
-    println!("relative error of J'X' vs FD of J: {worst_j:.2e}; q'' vs 2nd differences: {worst_q:.2e}");
+    println!(
+        "relative error of J'X' vs FD of J: {worst_j:.2e}; q'' vs 2nd differences: {worst_q:.2e}"
+    );
     assert!(worst_j < 1e-9, "J'X' error {worst_j:.3e}");
     assert!(worst_q < 1e-7, "q'' error {worst_q:.3e}");
 }
@@ -77,7 +85,11 @@ fn forward_kinematics_inverts_inverse_kinematics() {
         let x = random_pose(&mut rng);
         let q = k.ik(&x).unwrap();
         // Start from a perturbed pose (previous pose ~ a few mm / 1 deg away).
-        let start = x + Vector3::new(rng.range(-3e-3, 3e-3), rng.range(-3e-3, 3e-3), rng.range(-0.02, 0.02));
+        let start = x + Vector3::new(
+            rng.range(-3e-3, 3e-3),
+            rng.range(-3e-3, 3e-3),
+            rng.range(-0.02, 0.02),
+        );
         let xf = k.fk(&q, &start).unwrap();
         let mut d = xf - x;
         d.z *= k.r_p;
@@ -92,10 +104,44 @@ fn forward_kinematics_inverts_inverse_kinematics() {
 fn forward_kinematics_reports_non_convergence_without_nan() {
     let k = kin();
     // Joint values that no pose reaches (all sliders 1 m out).
-    let err = k.fk(&Vector3::new(1.0, 1.0, 1.0), &Vector3::new(0.005, 0.005, 44.3_f64.to_radians()));
+    let err = k.fk(
+        &Vector3::new(1.0, 1.0, 1.0),
+        &Vector3::new(0.005, 0.005, 44.3_f64.to_radians()),
+    );
     assert!(err.is_err(), "{err:?}");
-    let err = k.fk(&Vector3::new(f64::NAN, 0.0, 0.0), &Vector3::zeros()).unwrap_err();
+    let err = k
+        .fk(&Vector3::new(f64::NAN, 0.0, 0.0), &Vector3::zeros())
+        .unwrap_err();
     assert!(matches!(err, KinematicsError::NonFinite { .. }));
+}
+
+#[test]
+fn fast_condition_number_matches_svd() {
+    let k = kin();
+    let mut rng = Rng::new(4);
+    let mut worst = 0.0_f64;
+    for i in 0..2000 {
+        // Triangle poses and rotations towards the type-II singularity (cond up to ~1e4).
+        let x = if i % 2 == 0 {
+            random_pose(&mut rng)
+        } else {
+            Vector3::new(
+                rng.range(-0.01, 0.01),
+                rng.range(-0.01, 0.01),
+                rng.range(-5.0, 44.0).to_radians(),
+            )
+        };
+        let Ok(st) = KinematicState::new(&k.geometry, &x) else {
+            continue;
+        };
+        let (c_svd, _) = st.condition_with_leg(k.r_p);
+        let c = st.condition(k.r_p);
+        if c_svd < 1e4 {
+            worst = worst.max((c - c_svd).abs() / c_svd);
+        }
+    }
+    println!("closed-form vs SVD condition number: max relative difference {worst:.2e}");
+    assert!(worst < 1e-12, "{worst:.3e}");
 }
 
 #[test]
@@ -131,7 +177,12 @@ fn unreachable_pose_is_an_error_naming_leg_and_pose() {
     let x = Vector3::new(0.5, 0.0, 0.7);
     let err = k.ik(&x).unwrap_err();
     match err {
-        KinematicsError::Unreachable { leg, pose, offset, length } => {
+        KinematicsError::Unreachable {
+            leg,
+            pose,
+            offset,
+            length,
+        } => {
             assert!((1..=3).contains(&leg));
             assert_eq!(pose, [0.5, 0.0, 0.7]);
             assert!(offset > length);
@@ -141,7 +192,10 @@ fn unreachable_pose_is_an_error_naming_leg_and_pose() {
     let msg = err.to_string();
     assert!(msg.contains("leg") && msg.contains("0.500000"), "{msg}");
     assert!(k.jacobian(&x).is_err() && k.jdot_xdot(&x, &Vector3::zeros()).is_err());
-    assert!(matches!(k.ik(&Vector3::new(f64::NAN, 0.0, 0.0)), Err(KinematicsError::NonFinite { .. })));
+    assert!(matches!(
+        k.ik(&Vector3::new(f64::NAN, 0.0, 0.0)),
+        Err(KinematicsError::NonFinite { .. })
+    ));
 }
 
 #[test]
@@ -161,7 +215,12 @@ fn moving_away_from_guide_1_gives_type_one_then_unreachable() {
                     seen.push("ok");
                 }
             }
-            Err(KinematicsError::LinkGuideSingular { leg, measure, limit, .. }) => {
+            Err(KinematicsError::LinkGuideSingular {
+                leg,
+                measure,
+                limit,
+                ..
+            }) => {
                 assert_eq!(leg, 1);
                 assert!(measure < limit && measure >= 0.0);
                 if seen.last() != Some(&"type1") {
@@ -195,7 +254,9 @@ fn rotating_into_type_two_singularity_is_an_error() {
             cmax = cmax.max(c.min(1e30));
         }
         match k.ik(&x) {
-            Err(KinematicsError::IllConditioned { cond, limit, leg, .. }) => {
+            Err(KinematicsError::IllConditioned {
+                cond, limit, leg, ..
+            }) => {
                 assert!(cond > limit && (1..=3).contains(&leg));
                 found.get_or_insert(phi.to_degrees());
             }

@@ -22,8 +22,18 @@ fn substep_convergence_on_triangle() {
         .collect();
     let d_coarse = max_position_diff(&runs[0].poses, &runs[1].poses);
     let d_default = max_position_diff(&runs[1].poses, &runs[2].poses);
-    let dq = runs[1].q.iter().zip(&runs[2].q).map(|(a, b)| (a - b).amax()).fold(0.0, f64::max);
-    let dphi = runs[1].poses.iter().zip(&runs[2].poses).map(|(a, b)| (a.z - b.z).abs()).fold(0.0, f64::max);
+    let dq = runs[1]
+        .q
+        .iter()
+        .zip(&runs[2].q)
+        .map(|(a, b)| (a - b).amax())
+        .fold(0.0, f64::max);
+    let dphi = runs[1]
+        .poses
+        .iter()
+        .zip(&runs[2].poses)
+        .map(|(a, b)| (a.z - b.z).abs())
+        .fold(0.0, f64::max);
     let emax = runs[1].err.iter().map(|e| e.amax()).fold(0.0, f64::max);
     println!(
         "h_int = {h0:e} s: max |dp| vs h_int/2 = {d_default:.2e} m, max |dq| = {dq:.2e} m, max |dphi| = {dphi:.2e} rad; \
@@ -40,7 +50,9 @@ fn energy_drift_without_forces_and_friction() {
     let p = no_friction(exact_sensing(PlantParams::default()));
     let mut plant = Plant::new(p).unwrap();
     let x0 = p.initial_pose + Vector3::new(0.02, 0.02, 0.0);
-    plant.reset_to(0.0, x0, Vector3::new(0.02, 0.015, 0.1)).unwrap();
+    plant
+        .reset_to(0.0, x0, Vector3::new(0.02, 0.015, 0.1))
+        .unwrap();
     let e0 = plant.kinetic_energy();
     let mut worst = 0.0_f64;
     for k in 0..1000 {
@@ -48,12 +60,16 @@ fn energy_drift_without_forces_and_friction() {
         worst = worst.max((plant.kinetic_energy() - e0).abs() / e0);
     }
     let moved = (plant.pose() - x0).xy().norm();
-    println!("free motion 1 s: relative energy drift {worst:.2e} (E0 = {e0:.3e} J, moved {moved:.4} m)");
+    println!(
+        "free motion 1 s: relative energy drift {worst:.2e} (E0 = {e0:.3e} J, moved {moved:.4} m)"
+    );
     assert!(moved > 0.01, "the platform should really move");
     assert!(worst < 1e-12, "{worst:.3e}");
     // Fast free motion (0.32 m/s, 1 rad/s) for 0.1 s from the triangle's centre.
     let xc = Vector3::new(0.037, 0.035, 43.6_f64.to_radians());
-    plant.reset_to(0.0, xc, Vector3::new(0.25, -0.2, 1.0)).unwrap();
+    plant
+        .reset_to(0.0, xc, Vector3::new(0.25, -0.2, 1.0))
+        .unwrap();
     let e0 = plant.kinetic_energy();
     let mut worst_fast = 0.0_f64;
     for k in 0..100 {
@@ -86,15 +102,23 @@ fn power_balance_over_closed_loop_run() {
         emax = emax.max(e);
         worst = worst.max((e - e0 - work).abs());
     }
-    println!("power balance: max |dKE - W| = {worst:.2e} J (peak KE {emax:.3} J, relative {:.2e})", worst / emax);
+    println!(
+        "power balance: max |dKE - W| = {worst:.2e} J (peak KE {emax:.3} J, relative {:.2e})",
+        worst / emax
+    );
     assert!(worst < 1e-8 * emax, "{worst:.3e}");
 }
 
 #[test]
 fn encoder_quantization_and_velocity_modes() {
     let res = 1.5e-6;
-    let mut p = PlantParams::default();
-    p.sensing = Sensing { enc_res: res, velocity: VelocityMode::Differenced };
+    let mut p = PlantParams {
+        sensing: Sensing {
+            enc_res: res,
+            velocity: VelocityMode::Differenced,
+        },
+        ..Default::default()
+    };
     let mut diff = Plant::new(p).unwrap();
     p.sensing.velocity = VelocityMode::True;
     let mut truev = Plant::new(p).unwrap();
@@ -109,7 +133,10 @@ fn encoder_quantization_and_velocity_modes() {
         let qm = diff.q_measured();
         for i in 0..3 {
             let counts = qm[i] / res;
-            assert!((counts - counts.round()).abs() < 1e-6, "not a whole count: {counts}");
+            assert!(
+                (counts - counts.round()).abs() < 1e-6,
+                "not a whole count: {counts}"
+            );
             max_err = max_err.max((qm[i] - diff.q_true()[i]).abs());
         }
         let v = (qm - q_prev) / H;
@@ -120,7 +147,10 @@ fn encoder_quantization_and_velocity_modes() {
         }
         q_prev = qm;
     }
-    println!("max |q_meas - q| = {max_err:.3e} m (half count {:.3e})", res / 2.0);
+    println!(
+        "max |q_meas - q| = {max_err:.3e} m (half count {:.3e})",
+        res / 2.0
+    );
     assert!(max_err <= res / 2.0 * (1.0 + 1e-9));
     assert!(max_err > 0.1 * res, "quantization should be visible");
     assert!(distinct > 40);
@@ -138,7 +168,12 @@ fn disturbance_pulse_does_the_expected_work() {
     // Its work -F dq_k must appear as kinetic energy, which stays constant after the pulse.
     let mut p = no_friction(exact_sensing(PlantParams::default()));
     let (ts, dur, f) = (0.0123, 0.0207, 20.0);
-    p.disturbance = Disturbance { axis: 2, force: f, start: ts, duration: dur };
+    p.disturbance = Disturbance {
+        axis: 2,
+        force: f,
+        start: ts,
+        duration: dur,
+    };
     let mut plant = Plant::new(p).unwrap();
     let x0 = plant.pose();
     plant.step(0.0, ts, [0.0; 3]).unwrap();
@@ -148,7 +183,10 @@ fn disturbance_pulse_does_the_expected_work() {
     let q_e = plant.q_true();
     let ke = plant.kinetic_energy();
     let w = -f * (q_e[1] - q_s[1]);
-    println!("disturbance work {w:.6e} J, kinetic energy {ke:.6e} J, dq_2 = {:.3e} m", q_e[1] - q_s[1]);
+    println!(
+        "disturbance work {w:.6e} J, kinetic energy {ke:.6e} J, dq_2 = {:.3e} m",
+        q_e[1] - q_s[1]
+    );
     assert!(q_e[1] < q_s[1], "a positive force pushes axis 2 back");
     assert!((ke - w).abs() < 1e-9 * ke);
     let mut t = ts + dur;
@@ -164,7 +202,12 @@ fn disturbance_edges_inside_a_step_are_resolved() {
     // Pulse edges that fall inside communication steps give the same motion as steps that
     // end exactly at the edges.
     let mut p = exact_sensing(PlantParams::default());
-    p.disturbance = Disturbance { axis: 3, force: 50.0, start: 0.01234, duration: 0.00456 };
+    p.disturbance = Disturbance {
+        axis: 3,
+        force: 50.0,
+        start: 0.01234,
+        duration: 0.00456,
+    };
     let tau = [30.0, -20.0, 10.0];
     let mut a = Plant::new(p).unwrap();
     for k in 0..30 {
@@ -185,7 +228,14 @@ fn disturbance_edges_inside_a_step_are_resolved() {
     println!("pulse edges inside steps vs at step ends: max pose difference {d:.2e}");
     assert!(d < 1e-11, "{d:.3e}");
     // And the pulse does something.
-    let mut c = Plant::new(PlantParams { disturbance: Disturbance { axis: 0, ..p.disturbance }, ..p }).unwrap();
+    let mut c = Plant::new(PlantParams {
+        disturbance: Disturbance {
+            axis: 0,
+            ..p.disturbance
+        },
+        ..p
+    })
+    .unwrap();
     for k in 0..30 {
         c.step(k as f64 * H, H, tau).unwrap();
     }
@@ -195,12 +245,29 @@ fn disturbance_edges_inside_a_step_are_resolved() {
 #[test]
 fn disturbance_degrades_closed_loop_tracking_on_its_axis() {
     let base = PlantParams::default();
-    let dist = PlantParams { disturbance: Disturbance { axis: 2, force: 100.0, start: 0.2, duration: 0.05 }, ..base };
+    let dist = PlantParams {
+        disturbance: Disturbance {
+            axis: 2,
+            force: 100.0,
+            start: 0.2,
+            duration: 0.05,
+        },
+        ..base
+    };
     let r0 = run_triangle(base, H, 0.35);
     let r1 = run_triangle(dist, H, 0.35);
     let before = r0.t.iter().position(|&t| t > 0.2).unwrap();
-    assert_eq!(r0.poses[..before], r1.poses[..before], "identical before the disturbance");
-    let peak = |r: &Run, i: usize| r.err[before..].iter().map(|e| e[i].abs()).fold(0.0, f64::max);
+    assert_eq!(
+        r0.poses[..before],
+        r1.poses[..before],
+        "identical before the disturbance"
+    );
+    let peak = |r: &Run, i: usize| {
+        r.err[before..]
+            .iter()
+            .map(|e| e[i].abs())
+            .fold(0.0, f64::max)
+    };
     println!(
         "peak |e_2| after 0.2 s: {:.3e} m undisturbed, {:.3e} m with 100 N on axis 2 (axis 1: {:.3e} -> {:.3e})",
         peak(&r0, 1),
@@ -218,8 +285,16 @@ fn actuator_saturation() {
     let mut a = Plant::new(p).unwrap();
     let mut b = Plant::new(p).unwrap();
     a.step(0.0, H, [1e6, -1e6, 5.0]).unwrap();
-    b.step(0.0, H, [p.actuators.tau_max[0], -p.actuators.tau_max[1], 5.0]).unwrap();
-    assert_eq!(a.applied_force(), Vector3::new(p.actuators.tau_max[0], -p.actuators.tau_max[1], 5.0));
+    b.step(
+        0.0,
+        H,
+        [p.actuators.tau_max[0], -p.actuators.tau_max[1], 5.0],
+    )
+    .unwrap();
+    assert_eq!(
+        a.applied_force(),
+        Vector3::new(p.actuators.tau_max[0], -p.actuators.tau_max[1], 5.0)
+    );
     assert_eq!(a.pose(), b.pose());
 }
 
@@ -236,7 +311,14 @@ fn leaving_the_workspace_is_an_error_and_keeps_the_last_good_state() {
         assert!(t < 2.0, "expected to leave the workspace");
     };
     println!("error after {t:.3} s: {err}");
-    let PlantError::Kinematics { t: t_fail, t_good, source } = err else { panic!("{err:?}") };
+    let PlantError::Kinematics {
+        t: t_fail,
+        t_good,
+        source,
+    } = err
+    else {
+        panic!("{err:?}")
+    };
     assert!(t_fail >= t && t_fail <= t + H + 1e-12);
     assert!(t_good >= t && t_good <= t_fail);
     assert!(source.leg().is_some() || matches!(source, KinematicsError::IllConditioned { .. }));
@@ -249,8 +331,14 @@ fn leaving_the_workspace_is_an_error_and_keeps_the_last_good_state() {
     let ks = plant.kinematics().checked_state(&s.x).unwrap();
     assert_eq!(ks.q, s.q);
     // Invalid inputs are errors too.
-    assert!(matches!(plant.step(t, 0.0, [0.0; 3]), Err(PlantError::InvalidInput { .. })));
-    assert!(matches!(plant.step(t, H, [f64::NAN, 0.0, 0.0]), Err(PlantError::InvalidInput { .. })));
+    assert!(matches!(
+        plant.step(t, 0.0, [0.0; 3]),
+        Err(PlantError::InvalidInput { .. })
+    ));
+    assert!(matches!(
+        plant.step(t, H, [f64::NAN, 0.0, 0.0]),
+        Err(PlantError::InvalidInput { .. })
+    ));
 }
 
 #[test]

@@ -13,10 +13,17 @@ fn traj() -> Trajectory {
 fn duration_matches_hand_computation() {
     // Segment lengths sqrt(40^2 + 65^2), sqrt(15^2 + 40^2), sqrt(55^2 + 25^2) mm, all longer
     // than v^2/a = 0.9 mm, so trapezoids: T = sum L / v + 3 v / a.
-    let l: f64 = [5825.0_f64, 1825.0, 3650.0].iter().map(|v| v.sqrt() * 1e-3).sum();
+    let l: f64 = [5825.0_f64, 1825.0, 3650.0]
+        .iter()
+        .map(|v| v.sqrt() * 1e-3)
+        .sum();
     let expect = l / 0.3 + 3.0 * 0.3 / 100.0;
     let tr = traj();
-    println!("duration {:.9} s (hand: {expect:.9} s), vertex times {:?}", tr.duration(), tr.vertex_times());
+    println!(
+        "duration {:.9} s (hand: {expect:.9} s), vertex times {:?}",
+        tr.duration(),
+        tr.vertex_times()
+    );
     assert!((tr.duration() - expect).abs() < 1e-12);
     assert!((expect - 0.607190).abs() < 1e-6);
     for k in 0..3 {
@@ -91,19 +98,29 @@ fn analytic_derivatives_match_finite_differences() {
         let near_switch = (0..3).any(|k| {
             let t0 = tr.vertex_times()[k];
             let p = tr.profile(k);
-            [t0, t0 + p.t_acc, t0 + p.duration - p.t_acc, t0 + p.duration].iter().any(|&ts| (t - ts).abs() < 3.0 * h)
+            [t0, t0 + p.t_acc, t0 + p.duration - p.t_acc, t0 + p.duration]
+                .iter()
+                .any(|&ts| (t - ts).abs() < 3.0 * h)
         });
         if near_switch {
             continue;
         }
         n += 1;
-        let (sm, s0, sp) = (tr.sample(t - h).unwrap(), tr.sample(t).unwrap(), tr.sample(t + h).unwrap());
+        let (sm, s0, sp) = (
+            tr.sample(t - h).unwrap(),
+            tr.sample(t).unwrap(),
+            tr.sample(t + h).unwrap(),
+        );
         let xd = (sp.x_ref - sm.x_ref) / (2.0 * h);
         let xdd = (sp.xd - sm.xd) / (2.0 * h);
         let qd = (sp.q_ref - sm.q_ref) / (2.0 * h);
         let qdd = (sp.v_ref - sm.v_ref) / (2.0 * h);
-        ex = ex.max((xd - s0.xd).amax() / 0.3).max((xdd - s0.xdd).amax() / 100.0);
-        eq = eq.max((qd - s0.v_ref).amax() / 0.5).max((qdd - s0.a_ref).amax() / 170.0);
+        ex = ex
+            .max((xd - s0.xd).amax() / 0.3)
+            .max((xdd - s0.xdd).amax() / 100.0);
+        eq = eq
+            .max((qd - s0.v_ref).amax() / 0.5)
+            .max((qdd - s0.a_ref).amax() / 170.0);
     }
     println!("{n} samples: relative FD error of X', X'' {ex:.2e}; of q', q'' {eq:.2e}");
     assert!(ex < 1e-7, "{ex:.3e}");
@@ -131,7 +148,10 @@ fn joint_references_keep_clear_of_zero() {
     );
     for q in qmin {
         assert!(q >= 0.010, "q_ref too close to zero: {q}");
-        assert!(q > 0.019 && q < 0.022, "stroke offsets should give ~20 mm: {q}");
+        assert!(
+            q > 0.019 && q < 0.022,
+            "stroke offsets should give ~20 mm: {q}"
+        );
     }
 }
 
@@ -139,10 +159,24 @@ fn joint_references_keep_clear_of_zero() {
 fn holds_first_waypoint_before_and_after() {
     let tr = traj();
     let w0 = default_waypoints()[0];
-    for t in [-1.0, 0.0, tr.duration(), tr.duration() + 1e-9, tr.duration() + 10.0] {
+    for t in [
+        -1.0,
+        0.0,
+        tr.duration(),
+        tr.duration() + 1e-9,
+        tr.duration() + 10.0,
+    ] {
         let s = tr.sample(t).unwrap();
         assert_eq!(s.x_ref, w0);
-        assert_eq!((s.xd, s.xdd, s.v_ref, s.a_ref), (Vector3::zeros(), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()));
+        assert_eq!(
+            (s.xd, s.xdd, s.v_ref, s.a_ref),
+            (
+                Vector3::zeros(),
+                Vector3::zeros(),
+                Vector3::zeros(),
+                Vector3::zeros()
+            )
+        );
         assert_eq!(s.q_ref, tr.sample(0.0).unwrap().q_ref);
     }
     assert_eq!(tr.sample(tr.duration() + 1.0).unwrap().segment, 3);
@@ -171,7 +205,12 @@ fn unreachable_waypoint_is_rejected() {
     params.waypoints[1] = Vector3::new(0.3, 0.3, 0.7);
     let err = Trajectory::new(params).unwrap_err();
     assert!(matches!(err, TrajectoryError::Kinematics { .. }), "{err}");
-    let mut params = TrajectoryParams::default();
-    params.v_max = 0.0;
-    assert!(matches!(Trajectory::new(params), Err(TrajectoryError::Param(_))));
+    let params = TrajectoryParams {
+        v_max: 0.0,
+        ..Default::default()
+    };
+    assert!(matches!(
+        Trajectory::new(params),
+        Err(TrajectoryError::Param(_))
+    ));
 }

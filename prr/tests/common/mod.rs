@@ -28,14 +28,26 @@ impl Rng {
 pub fn random_pose(rng: &mut Rng) -> Vector3<f64> {
     let w = prr::trajectory::default_waypoints();
     let (a, b) = (rng.next(), rng.next());
-    let (a, b) = if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) };
+    let (a, b) = if a + b > 1.0 {
+        (1.0 - a, 1.0 - b)
+    } else {
+        (a, b)
+    };
     let x = w[0] + a * (w[1] - w[0]) + b * (w[2] - w[0]);
-    x + Vector3::new(rng.range(-5e-3, 5e-3), rng.range(-5e-3, 5e-3), rng.range(-2.0, 2.0).to_radians())
+    x + Vector3::new(
+        rng.range(-5e-3, 5e-3),
+        rng.range(-5e-3, 5e-3),
+        rng.range(-2.0, 2.0).to_radians(),
+    )
 }
 
 /// Random pose velocity (|p'| ~ 0.5 m/s, |phi'| ~ 3 rad/s).
 pub fn random_velocity(rng: &mut Rng) -> Vector3<f64> {
-    Vector3::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5), rng.range(-3.0, 3.0))
+    Vector3::new(
+        rng.range(-0.5, 0.5),
+        rng.range(-0.5, 0.5),
+        rng.range(-3.0, 3.0),
+    )
 }
 
 pub fn kin() -> Kinematics {
@@ -66,10 +78,19 @@ pub struct Run {
 /// Closed loop on the triangle: inverse-dynamics feedforward (incl. friction) + joint PD on
 /// the measured q, v, force held over each communication step `h` (ZOH), for `t_end` s.
 pub fn run_triangle(params: PlantParams, h: f64, t_end: f64) -> Run {
-    let tr = Trajectory::new(TrajectoryParams { geometry: params.geometry, ..Default::default() }).unwrap();
+    let tr = Trajectory::new(TrajectoryParams {
+        geometry: params.geometry,
+        ..Default::default()
+    })
+    .unwrap();
     let mut plant = Plant::new(params).unwrap();
     let n = (t_end / h).round() as usize;
-    let mut run = Run { poses: vec![], q: vec![], err: vec![], t: vec![] };
+    let mut run = Run {
+        poses: vec![],
+        q: vec![],
+        err: vec![],
+        t: vec![],
+    };
     for k in 0..n {
         let t = k as f64 * h;
         let s = tr.sample(t).unwrap();
@@ -88,12 +109,18 @@ pub fn run_triangle(params: PlantParams, h: f64, t_end: f64) -> Run {
 
 /// Max over time of the position (x, y) difference, m.
 pub fn max_position_diff(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> f64 {
-    a.iter().zip(b).map(|(p, q)| (p.xy() - q.xy()).norm()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| (p.xy() - q.xy()).norm())
+        .fold(0.0, f64::max)
 }
 
 /// Exact sensing (no quantization, true velocity): makes runs smooth in the parameters.
 pub fn exact_sensing(mut p: PlantParams) -> PlantParams {
-    p.sensing = Sensing { enc_res: 0.0, velocity: VelocityMode::True };
+    p.sensing = Sensing {
+        enc_res: 0.0,
+        velocity: VelocityMode::True,
+    };
     p
 }
 
