@@ -13,7 +13,9 @@ mod hot_path;
 #[global_allocator]
 static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 
-use ::SyncController::laws::{Signals, SyncCoupling, SyncParams, SyncState, sync_advance, sync_output};
+use ::SyncController::laws::{
+    Signals, SyncCoupling, SyncParams, SyncState, sync_advance, sync_output,
+};
 use ::SyncController::model::defaults as d;
 
 fn pure_setup() -> (SyncParams<3>, SyncState<3>, Signals<3>) {
@@ -51,8 +53,12 @@ fn benches(c: &mut Criterion) {
     let mut hot = hot_path::Hot::new(&sink, 1);
     let (p, mut st, x) = pure_setup();
     let mut g = c.benchmark_group("controller_period");
-    g.bench_function("fmi_boundary_set15_get9_dostep", |b| b.iter(|| black_box(hot.period())));
-    g.bench_function("pure_law_output_advance", |b| b.iter(|| black_box(pure_period(&p, &mut st, black_box(&x)))));
+    g.bench_function("fmi_boundary_set15_get9_dostep", |b| {
+        b.iter(|| black_box(hot.period()))
+    });
+    g.bench_function("pure_law_output_advance", |b| {
+        b.iter(|| black_box(pure_period(&p, &mut st, black_box(&x))))
+    });
     g.finish();
 }
 
@@ -74,7 +80,12 @@ fn ratio_report() {
         black_box(pure_period(&p, &mut st, black_box(&x)));
     }
     let pure = t0.elapsed().as_secs_f64() / n as f64;
-    println!("controller period through the FMI boundary: {:.1} ns; pure law: {:.1} ns; ratio FMI/pure = {:.2}; allocations in {n} FMI periods: {allocs}", fmi * 1e9, pure * 1e9, fmi / pure);
+    println!(
+        "controller period through the FMI boundary: {:.1} ns; pure law: {:.1} ns; ratio FMI/pure = {:.2}; allocations in {n} FMI periods: {allocs}",
+        fmi * 1e9,
+        pure * 1e9,
+        fmi / pure
+    );
     assert_eq!(allocs, 0, "the hot path allocated");
 }
 
@@ -83,5 +94,7 @@ criterion_group!(group, benches);
 fn main() {
     group();
     ratio_report();
-    criterion::Criterion::default().configure_from_args().final_summary();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
 }

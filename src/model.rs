@@ -4,8 +4,9 @@
 use fmi2::{Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Store, Variable};
 
 use crate::laws::{
-    AdaptiveParams, AdaptiveState, Coupling, Law, LawError, LawOutput, PidParams, PidState, Signals, SyncCoupling,
-    SyncParams, SyncState, adaptive_advance, adaptive_output, pid_advance, pid_output, sync_advance, sync_output,
+    AdaptiveParams, AdaptiveState, Coupling, Law, LawError, LawOutput, PidParams, PidState,
+    Signals, SyncCoupling, SyncParams, SyncState, adaptive_advance, adaptive_output, pid_advance,
+    pid_output, sync_advance, sync_output,
 };
 
 /// Number of actuators of the P-R-R manipulator.
@@ -84,7 +85,9 @@ pub struct SyncController {
 }
 
 fn family(name: &str, vr0: u32, make: impl Fn(String, u32, usize) -> Variable) -> Vec<Variable> {
-    (0..N).map(|i| make(format!("{name}_{}", i + 1), vr0 + i as u32, i + 1)).collect()
+    (0..N)
+        .map(|i| make(format!("{name}_{}", i + 1), vr0 + i as u32, i + 1))
+        .collect()
 }
 
 /// Ring neighbours of joint index `i` (0-based): i - 1, i, i + 1.
@@ -153,7 +156,11 @@ impl SyncController {
         let p = AdaptiveParams {
             lambda: v.real(vr::LAMBDA_A),
             ka: v.reals_at(vr::KA),
-            gamma: [v.real(vr::GAMMA_M), v.real(vr::GAMMA_B), v.real(vr::GAMMA_C)],
+            gamma: [
+                v.real(vr::GAMMA_M),
+                v.real(vr::GAMMA_B),
+                v.real(vr::GAMMA_C),
+            ],
             v_smooth: v.real(vr::V_SMOOTH),
             tau_max: v.real(vr::TAU_MAX),
             coupling: Self::coupling(v)?,
@@ -178,7 +185,9 @@ impl SyncController {
         match Self::law(v)? {
             Law::Synchronous => sync_advance(&Self::sync_params(v)?, &mut self.sync, &x, h),
             Law::Pid => pid_advance(&Self::pid_params(v)?, &mut self.pid, &x, h),
-            Law::Adaptive => adaptive_advance(&Self::adaptive_params(v)?, &mut self.adaptive, &x, h),
+            Law::Adaptive => {
+                adaptive_advance(&Self::adaptive_params(v)?, &mut self.adaptive, &x, h)
+            }
         }
     }
 }
@@ -200,29 +209,63 @@ impl Model for SyncController {
             deps
         };
         v.extend(family("q_ref", vr::Q_REF, |n, r, i| {
-            Variable::real(n, r).input(d::Q_START).unit("m").display_unit("mm").describe(format!("desired position of joint {i}, q^d_{i}"))
+            Variable::real(n, r)
+                .input(d::Q_START)
+                .unit("m")
+                .display_unit("mm")
+                .describe(format!("desired position of joint {i}, q^d_{i}"))
         }));
         v.extend(family("v_ref", vr::V_REF, |n, r, i| {
-            Variable::real(n, r).input(0.0).unit("m/s").display_unit("mm/s").describe(format!("desired velocity of joint {i}"))
+            Variable::real(n, r)
+                .input(0.0)
+                .unit("m/s")
+                .display_unit("mm/s")
+                .describe(format!("desired velocity of joint {i}"))
         }));
         v.extend(family("a_ref", vr::A_REF, |n, r, i| {
-            Variable::real(n, r).input(0.0).unit("m/s2").describe(format!("desired acceleration of joint {i}"))
+            Variable::real(n, r)
+                .input(0.0)
+                .unit("m/s2")
+                .describe(format!("desired acceleration of joint {i}"))
         }));
         v.extend(family("q", vr::Q, |n, r, i| {
-            Variable::real(n, r).input(d::Q_START).unit("m").display_unit("mm").describe(format!("measured position of joint {i}"))
+            Variable::real(n, r)
+                .input(d::Q_START)
+                .unit("m")
+                .display_unit("mm")
+                .describe(format!("measured position of joint {i}"))
         }));
         v.extend(family("v", vr::V, |n, r, i| {
-            Variable::real(n, r).input(0.0).unit("m/s").display_unit("mm/s").describe(format!("measured velocity of joint {i}"))
+            Variable::real(n, r)
+                .input(0.0)
+                .unit("m/s")
+                .display_unit("mm/s")
+                .describe(format!("measured velocity of joint {i}"))
         }));
         v.extend(family("tau", vr::TAU, |n, r, i| {
-            Variable::real(n, r).output().unit("N").depends_on(all_inputs(i - 1)).describe(format!("actuator force of joint {i}, eq. (11) (or PID / adaptive)"))
+            Variable::real(n, r)
+                .output()
+                .unit("N")
+                .depends_on(all_inputs(i - 1))
+                .describe(format!(
+                    "actuator force of joint {i}, eq. (11) (or PID / adaptive)"
+                ))
         }));
         v.extend(family("eps", vr::EPS, |n, r, i| {
             let (a, b) = (i - 1, i % N);
             Variable::real(n, r)
                 .output()
-                .depends_on([vr::Q_REF + a as u32, vr::Q + a as u32, vr::Q_REF + b as u32, vr::Q + b as u32])
-                .describe(format!("synchronization error eps_{i} = s_{i} dq_{i} - s_{} dq_{}, eq. (6)", b + 1, b + 1))
+                .depends_on([
+                    vr::Q_REF + a as u32,
+                    vr::Q + a as u32,
+                    vr::Q_REF + b as u32,
+                    vr::Q + b as u32,
+                ])
+                .describe(format!(
+                    "synchronization error eps_{i} = s_{i} dq_{i} - s_{} dq_{}, eq. (6)",
+                    b + 1,
+                    b + 1
+                ))
         }));
         v.extend(family("e", vr::E, |n, r, i| {
             Variable::real(n, r)
@@ -232,27 +275,152 @@ impl Model for SyncController {
         }));
         v.push(Variable::enumeration("controller", vr::CONTROLLER, "ControllerType").fixed(1.0).describe("control law: synchronous (the paper, eq. 6-12), pid, adaptive (Slotine-Li, eq. 24-25)"));
         v.push(Variable::enumeration("coupling", vr::COUPLING, "CouplingType").fixed(1.0).describe("coupling coefficients: inverse_reference s_i = 1/q_ref_i (eq. 23) or constant s_i"));
-        v.extend(family("s", vr::S, |n, r, i| Variable::real(n, r).tunable(d::S).unit("1/m").describe(format!("constant coupling coefficient s_{i} (coupling = constant), nonzero"))));
+        v.extend(family("s", vr::S, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::S)
+                .unit("1/m")
+                .describe(format!(
+                    "constant coupling coefficient s_{i} (coupling = constant), nonzero"
+                ))
+        }));
         v.push(Variable::real("q_ref_min", vr::Q_REF_MIN).tunable(d::Q_REF_MIN).unit("m").display_unit("mm").min(0.0).describe("inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN"));
-        v.push(Variable::real("beta", vr::BETA).tunable(d::BETA).unit("1/s").min(0.0).describe("weight of the synchronization integral, eq. (7)"));
-        v.push(Variable::real("Lambda", vr::LAMBDA).tunable(d::LAMBDA).unit("1/s").min(0.0).describe("command vector gain, eq. (9)"));
-        v.extend(family("KH", vr::KH, |n, r, i| Variable::real(n, r).tunable(d::KH).unit("kg").min(0.0).describe(format!("feedforward gain K^H_{i}, eq. (11)"))));
-        v.extend(family("KC", vr::KC, |n, r, i| Variable::real(n, r).tunable(d::KC).unit("N.s/m").min(0.0).describe(format!("feedforward gain K^C_{i}, eq. (11)"))));
-        v.extend(family("Kr", vr::KR, |n, r, i| Variable::real(n, r).tunable(d::KR).unit("N.s/m").min(0.0).describe(format!("feedback gain K_r{i}, eq. (11)"))));
-        v.push(Variable::real("Keps", vr::KEPS).tunable(d::KEPS).unit("N.m").min(0.0).describe("synchronization feedback gain K_eps, eq. (11)"));
-        v.push(Variable::real("DeltaH", vr::DELTA_H).tunable(d::DELTA_H).unit("kg").min(0.0).describe("robust gain Delta^H, eq. (12)"));
-        v.push(Variable::real("DeltaC", vr::DELTA_C).tunable(d::DELTA_C).unit("N.s/m").min(0.0).describe("robust gain Delta^C, eq. (12)"));
-        v.push(Variable::real("sat_width", vr::SAT_WIDTH).tunable(d::SAT_WIDTH).unit("m/s").display_unit("mm/s").min(0.0).describe("0: sign() in eq. (11); > 0: tanh(x / sat_width) against chattering"));
-        v.push(Variable::real("tau_max", vr::TAU_MAX).tunable(0.0).unit("N").min(0.0).describe("output saturation |tau_i| <= tau_max for every law (0 = none)"));
-        v.extend(family("Kp", vr::KP, |n, r, i| Variable::real(n, r).tunable(d::KP).unit("N/m").min(0.0).describe(format!("PID proportional gain, joint {i}"))));
-        v.extend(family("Ki", vr::KI, |n, r, i| Variable::real(n, r).tunable(d::KI).unit("N/(m.s)").min(0.0).describe(format!("PID integral gain, joint {i} (conditional-integration anti-windup)"))));
-        v.extend(family("Kd", vr::KD, |n, r, i| Variable::real(n, r).tunable(d::KD).unit("N.s/m").min(0.0).describe(format!("PID derivative gain, joint {i}"))));
-        v.push(Variable::real("Lambda_a", vr::LAMBDA_A).tunable(d::LAMBDA_A).unit("1/s").min(0.0).describe("adaptive: sliding surface gain, s = dq' + Lambda_a dq"));
-        v.extend(family("Ka", vr::KA, |n, r, i| Variable::real(n, r).tunable(d::KA).unit("N.s/m").min(0.0).describe(format!("adaptive: feedback gain K_a, joint {i}, eq. (24)"))));
-        v.push(Variable::real("Gamma_m", vr::GAMMA_M).tunable(d::GAMMA_M).unit("kg.s2/m2").min(0.0).describe("adaptive: adaptation gain of the mass estimate, eq. (25)"));
-        v.push(Variable::real("Gamma_b", vr::GAMMA_B).tunable(d::GAMMA_B).unit("kg/m2").min(0.0).describe("adaptive: adaptation gain of the viscous-friction estimate, eq. (25)"));
-        v.push(Variable::real("Gamma_c", vr::GAMMA_C).tunable(d::GAMMA_C).unit("N/m").min(0.0).describe("adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)"));
-        v.push(Variable::real("v_smooth", vr::V_SMOOTH).tunable(d::V_SMOOTH).unit("m/s").display_unit("mm/s").min(0.0).describe("adaptive: velocity scale of the Coulomb regressor tanh(q_r'/v_smooth)"));
+        v.push(
+            Variable::real("beta", vr::BETA)
+                .tunable(d::BETA)
+                .unit("1/s")
+                .min(0.0)
+                .describe("weight of the synchronization integral, eq. (7)"),
+        );
+        v.push(
+            Variable::real("Lambda", vr::LAMBDA)
+                .tunable(d::LAMBDA)
+                .unit("1/s")
+                .min(0.0)
+                .describe("command vector gain, eq. (9)"),
+        );
+        v.extend(family("KH", vr::KH, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::KH)
+                .unit("kg")
+                .min(0.0)
+                .describe(format!("feedforward gain K^H_{i}, eq. (11)"))
+        }));
+        v.extend(family("KC", vr::KC, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::KC)
+                .unit("N.s/m")
+                .min(0.0)
+                .describe(format!("feedforward gain K^C_{i}, eq. (11)"))
+        }));
+        v.extend(family("Kr", vr::KR, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::KR)
+                .unit("N.s/m")
+                .min(0.0)
+                .describe(format!("feedback gain K_r{i}, eq. (11)"))
+        }));
+        v.push(
+            Variable::real("Keps", vr::KEPS)
+                .tunable(d::KEPS)
+                .unit("N.m")
+                .min(0.0)
+                .describe("synchronization feedback gain K_eps, eq. (11)"),
+        );
+        v.push(
+            Variable::real("DeltaH", vr::DELTA_H)
+                .tunable(d::DELTA_H)
+                .unit("kg")
+                .min(0.0)
+                .describe("robust gain Delta^H, eq. (12)"),
+        );
+        v.push(
+            Variable::real("DeltaC", vr::DELTA_C)
+                .tunable(d::DELTA_C)
+                .unit("N.s/m")
+                .min(0.0)
+                .describe("robust gain Delta^C, eq. (12)"),
+        );
+        v.push(
+            Variable::real("sat_width", vr::SAT_WIDTH)
+                .tunable(d::SAT_WIDTH)
+                .unit("m/s")
+                .display_unit("mm/s")
+                .min(0.0)
+                .describe("0: sign() in eq. (11); > 0: tanh(x / sat_width) against chattering"),
+        );
+        v.push(
+            Variable::real("tau_max", vr::TAU_MAX)
+                .tunable(0.0)
+                .unit("N")
+                .min(0.0)
+                .describe("output saturation |tau_i| <= tau_max for every law (0 = none)"),
+        );
+        v.extend(family("Kp", vr::KP, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::KP)
+                .unit("N/m")
+                .min(0.0)
+                .describe(format!("PID proportional gain, joint {i}"))
+        }));
+        v.extend(family("Ki", vr::KI, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::KI)
+                .unit("N/(m.s)")
+                .min(0.0)
+                .describe(format!(
+                    "PID integral gain, joint {i} (conditional-integration anti-windup)"
+                ))
+        }));
+        v.extend(family("Kd", vr::KD, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::KD)
+                .unit("N.s/m")
+                .min(0.0)
+                .describe(format!("PID derivative gain, joint {i}"))
+        }));
+        v.push(
+            Variable::real("Lambda_a", vr::LAMBDA_A)
+                .tunable(d::LAMBDA_A)
+                .unit("1/s")
+                .min(0.0)
+                .describe("adaptive: sliding surface gain, s = dq' + Lambda_a dq"),
+        );
+        v.extend(family("Ka", vr::KA, |n, r, i| {
+            Variable::real(n, r)
+                .tunable(d::KA)
+                .unit("N.s/m")
+                .min(0.0)
+                .describe(format!("adaptive: feedback gain K_a, joint {i}, eq. (24)"))
+        }));
+        v.push(
+            Variable::real("Gamma_m", vr::GAMMA_M)
+                .tunable(d::GAMMA_M)
+                .unit("kg.s2/m2")
+                .min(0.0)
+                .describe("adaptive: adaptation gain of the mass estimate, eq. (25)"),
+        );
+        v.push(
+            Variable::real("Gamma_b", vr::GAMMA_B)
+                .tunable(d::GAMMA_B)
+                .unit("kg/m2")
+                .min(0.0)
+                .describe("adaptive: adaptation gain of the viscous-friction estimate, eq. (25)"),
+        );
+        v.push(
+            Variable::real("Gamma_c", vr::GAMMA_C)
+                .tunable(d::GAMMA_C)
+                .unit("N/m")
+                .min(0.0)
+                .describe("adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)"),
+        );
+        v.push(
+            Variable::real("v_smooth", vr::V_SMOOTH)
+                .tunable(d::V_SMOOTH)
+                .unit("m/s")
+                .display_unit("mm/s")
+                .min(0.0)
+                .describe("adaptive: velocity scale of the Coulomb regressor tanh(q_r'/v_smooth)"),
+        );
 
         ModelInfo {
             model_name: "SyncController",
@@ -268,17 +436,37 @@ impl Model for SyncController {
                     name: "ControllerType",
                     description: "control law",
                     items: vec![
-                        EnumItem { name: "synchronous", value: 1, description: "synchronous control, eq. (6)-(12)" },
-                        EnumItem { name: "pid", value: 2, description: "independent joint PID" },
-                        EnumItem { name: "adaptive", value: 3, description: "Slotine-Li adaptive control, eq. (24)-(25)" },
+                        EnumItem {
+                            name: "synchronous",
+                            value: 1,
+                            description: "synchronous control, eq. (6)-(12)",
+                        },
+                        EnumItem {
+                            name: "pid",
+                            value: 2,
+                            description: "independent joint PID",
+                        },
+                        EnumItem {
+                            name: "adaptive",
+                            value: 3,
+                            description: "Slotine-Li adaptive control, eq. (24)-(25)",
+                        },
                     ],
                 },
                 EnumType {
                     name: "CouplingType",
                     description: "coupling coefficients s_i",
                     items: vec![
-                        EnumItem { name: "inverse_reference", value: 1, description: "s_i = 1/q_ref_i, eq. (23)" },
-                        EnumItem { name: "constant", value: 2, description: "constant s_i" },
+                        EnumItem {
+                            name: "inverse_reference",
+                            value: 1,
+                            description: "s_i = 1/q_ref_i, eq. (23)",
+                        },
+                        EnumItem {
+                            name: "constant",
+                            value: 2,
+                            description: "constant s_i",
+                        },
                     ],
                 },
             ],
@@ -320,7 +508,7 @@ impl Model for SyncController {
         }
     }
 
-    fn restore(&mut self, d: &[f64]) -> Option<()> {
+    fn restore(&mut self, _values: &Store, d: &[f64]) -> Option<()> {
         if d.len() != 2 * N + 3 * N {
             return None;
         }

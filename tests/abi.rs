@@ -1,16 +1,26 @@
 //! The SyncController through its exported C functions (the same symbols a master loads):
 //! GUID, state machine, parameter guards, NaN, time checks, reset, FMU state, threads.
-use ::SyncController::model::vr;
 use ::SyncController::SyncController as Controller;
+use ::SyncController::model::vr;
+use ::SyncController::{
+    fmi2DeSerializeFMUstate, fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode,
+    fmi2FreeFMUstate, fmi2FreeInstance, fmi2GetFMUstate, fmi2GetInteger, fmi2GetReal,
+    fmi2Instantiate, fmi2Reset, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize, fmi2SetFMUstate,
+    fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment, fmi2Terminate,
+};
 use fmi2::testing::{LogSink, callbacks};
 use fmi2::types::fmi2Status::*;
 use fmi2::types::*;
-use ::SyncController::{fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeFMUstate, fmi2FreeInstance, fmi2GetFMUstate, fmi2GetInteger, fmi2GetReal, fmi2Instantiate, fmi2Reset, fmi2DeSerializeFMUstate, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize, fmi2SetFMUstate, fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment, fmi2Terminate};
 use std::ffi::CString;
 
 fn guid() -> CString {
     let xml = fmi2::description::generate::<Controller>();
-    CString::new(fmi2::schema::FmiModelDescription::from_xml(&xml).unwrap().guid).unwrap()
+    CString::new(
+        fmi2::schema::FmiModelDescription::from_xml(&xml)
+            .unwrap()
+            .guid,
+    )
+    .unwrap()
 }
 
 struct Inst<'a> {
@@ -23,7 +33,17 @@ impl<'a> Inst<'a> {
         let cb = callbacks(sink);
         let g = guid();
         // SAFETY: valid strings and callbacks; `sink` outlives the instance.
-        let c = unsafe { fmi2Instantiate(c"ctrl".as_ptr(), 1, g.as_ptr(), c"file:///tmp/res%20dir".as_ptr(), &cb, 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(
+                c"ctrl".as_ptr(),
+                1,
+                g.as_ptr(),
+                c"file:///tmp/res%20dir".as_ptr(),
+                &cb,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null(), "{}", sink.text());
         Inst { c, _sink: sink }
     }
@@ -92,27 +112,59 @@ fn wrong_guid_is_refused_with_a_message() {
     let sink = LogSink::default();
     let cb = callbacks(&sink);
     // SAFETY: valid arguments, wrong GUID.
-    let c = unsafe { fmi2Instantiate(c"ctrl".as_ptr(), 1, c"{00000000-0000-0000-0000-000000000000}".as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            c"ctrl".as_ptr(),
+            1,
+            c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
     let t = sink.text();
-    assert!(t.contains("GUID") && t.contains("does not match") && t.contains("rebuild"), "{t}");
+    assert!(
+        t.contains("GUID") && t.contains("does not match") && t.contains("rebuild"),
+        "{t}"
+    );
 }
 
 #[test]
 fn illegal_call_sequences_return_error() {
     let sink = LogSink::default();
     let i = Inst::new(&sink);
-    assert_eq!(fmi2DoStep(i.c, 0.0, H, 1), fmi2Error, "doStep before initialization");
-    assert!(sink.text().contains("fmi2DoStep: illegal call sequence"), "{}", sink.text());
+    assert_eq!(
+        fmi2DoStep(i.c, 0.0, H, 1),
+        fmi2Error,
+        "doStep before initialization"
+    );
+    assert!(
+        sink.text().contains("fmi2DoStep: illegal call sequence"),
+        "{}",
+        sink.text()
+    );
     assert_eq!(fmi2ExitInitializationMode(i.c), fmi2Error);
     let (s, _) = i.get(&OUTPUTS);
-    assert_eq!(s, fmi2Error, "outputs are not defined before initialization mode");
+    assert_eq!(
+        s, fmi2Error,
+        "outputs are not defined before initialization mode"
+    );
     i.init();
     assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), fmi2Error);
     assert_eq!(fmi2EnterInitializationMode(i.c), fmi2Error);
     assert_eq!(fmi2Terminate(i.c), fmi2OK);
-    assert_eq!(fmi2DoStep(i.c, 0.0, H, 1), fmi2Error, "doStep after terminate");
-    assert_eq!(i.set(&[vr::Q_REF], &[0.1]), fmi2Error, "no set in terminated");
+    assert_eq!(
+        fmi2DoStep(i.c, 0.0, H, 1),
+        fmi2Error,
+        "doStep after terminate"
+    );
+    assert_eq!(
+        i.set(&[vr::Q_REF], &[0.1]),
+        fmi2Error,
+        "no set in terminated"
+    );
     let (s, y) = i.get(&OUTPUTS);
     assert_eq!(s, fmi2OK, "outputs can be read after terminate");
     assert!(y.iter().all(|v| v.is_finite()));
@@ -122,17 +174,49 @@ fn illegal_call_sequences_return_error() {
 fn parameter_guards_by_causality_and_variability() {
     let sink = LogSink::default();
     let i = Inst::new(&sink);
-    assert_eq!(i.set_int(vr::CONTROLLER, 2), fmi2OK, "fixed parameter before init");
-    assert_eq!(i.set_int(vr::CONTROLLER, 4), fmi2Error, "not an item of ControllerType");
-    assert_eq!(i.set(&[vr::TAU], &[1.0]), fmi2Error, "outputs cannot be set");
-    assert_eq!(i.set(&[vr::BETA], &[-1.0]), fmi2Error, "beta >= 0 (declared min)");
+    assert_eq!(
+        i.set_int(vr::CONTROLLER, 2),
+        fmi2OK,
+        "fixed parameter before init"
+    );
+    assert_eq!(
+        i.set_int(vr::CONTROLLER, 4),
+        fmi2Error,
+        "not an item of ControllerType"
+    );
+    assert_eq!(
+        i.set(&[vr::TAU], &[1.0]),
+        fmi2Error,
+        "outputs cannot be set"
+    );
+    assert_eq!(
+        i.set(&[vr::BETA], &[-1.0]),
+        fmi2Error,
+        "beta >= 0 (declared min)"
+    );
     i.init();
-    assert_eq!(i.set_int(vr::CONTROLLER, 1), fmi2Error, "fixed parameter after init");
-    assert!(sink.text().contains("'controller'") && sink.text().contains("cannot be set in state StepComplete"), "{}", sink.text());
-    assert_eq!(i.set(&[vr::KP], &[1234.0]), fmi2OK, "tunable parameter after init");
+    assert_eq!(
+        i.set_int(vr::CONTROLLER, 1),
+        fmi2Error,
+        "fixed parameter after init"
+    );
+    assert!(
+        sink.text().contains("'controller'")
+            && sink.text().contains("cannot be set in state StepComplete"),
+        "{}",
+        sink.text()
+    );
+    assert_eq!(
+        i.set(&[vr::KP], &[1234.0]),
+        fmi2OK,
+        "tunable parameter after init"
+    );
     let mut v = 0;
     // SAFETY: one element.
-    assert_eq!(unsafe { fmi2GetInteger(i.c, &vr::CONTROLLER, 1, &mut v) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2GetInteger(i.c, &vr::CONTROLLER, 1, &mut v) },
+        fmi2OK
+    );
     assert_eq!(v, 2, "the rejected set changed nothing");
 }
 
@@ -144,11 +228,18 @@ fn nan_and_inf_inputs_are_rejected_and_not_applied() {
     run(&i, 0, 3);
     let before = i.get(&OUTPUTS).1;
     assert_eq!(i.set(&[vr::Q, vr::Q + 1], &[0.05, f64::NAN]), fmi2Error);
-    assert!(sink.text().contains("'q_2'") && sink.text().contains("not a finite number"), "{}", sink.text());
+    assert!(
+        sink.text().contains("'q_2'") && sink.text().contains("not a finite number"),
+        "{}",
+        sink.text()
+    );
     assert_eq!(i.set(&[vr::V_REF + 2], &[f64::INFINITY]), fmi2Error);
     let after = i.get(&OUTPUTS);
     assert_eq!(after.0, fmi2OK, "the instance stays usable");
-    assert_eq!(before, after.1, "nothing of the rejected call was applied (q_1 included)");
+    assert_eq!(
+        before, after.1,
+        "nothing of the rejected call was applied (q_1 included)"
+    );
 }
 
 #[test]
@@ -160,7 +251,11 @@ fn step_size_and_time_are_checked() {
     assert_eq!(fmi2DoStep(i.c, 0.0, -H, 1), fmi2Error);
     assert_eq!(fmi2DoStep(i.c, 0.0, f64::NAN, 1), fmi2Error);
     assert_eq!(fmi2DoStep(i.c, 0.5, H, 1), fmi2Error, "a jump in time");
-    assert!(sink.text().contains("does not match the FMU's time 0"), "{}", sink.text());
+    assert!(
+        sink.text().contains("does not match the FMU's time 0"),
+        "{}",
+        sink.text()
+    );
     assert_eq!(fmi2DoStep(i.c, 0.0, H, 1), fmi2OK);
     // Masters send time with round-off: 2.95000000000300 for 2.95 is accepted.
     assert_eq!(fmi2DoStep(i.c, H * (1.0 + 1e-12), H, 1), fmi2OK);
@@ -171,8 +266,16 @@ fn step_size_and_time_are_checked() {
     assert_eq!(fmi2ExitInitializationMode(j.c), fmi2OK);
     assert_eq!(fmi2DoStep(j.c, 0.0, H, 1), fmi2OK);
     assert_eq!(fmi2DoStep(j.c, H, H, 1), fmi2OK);
-    assert_eq!(fmi2DoStep(j.c, 2.0 * H, H, 1), fmi2Error, "past the stop time");
-    assert!(sink2.text().contains("past the stop time"), "{}", sink2.text());
+    assert_eq!(
+        fmi2DoStep(j.c, 2.0 * H, H, 1),
+        fmi2Error,
+        "past the stop time"
+    );
+    assert!(
+        sink2.text().contains("past the stop time"),
+        "{}",
+        sink2.text()
+    );
 }
 
 #[test]
@@ -183,9 +286,15 @@ fn reference_near_zero_gives_a_clear_error_not_nan() {
     assert_eq!(i.set(&[vr::Q_REF + 1], &[2e-4]), fmi2OK);
     let (s, y) = i.get(&OUTPUTS);
     assert_eq!(s, fmi2Error);
-    assert!(y.iter().all(|v| v.is_nan()), "outputs are not written on error (NaN is the test's fill value)");
+    assert!(
+        y.iter().all(|v| v.is_nan()),
+        "outputs are not written on error (NaN is the test's fill value)"
+    );
     let t = sink.text();
-    assert!(t.contains("joint 2") && t.contains("q_ref_min") && t.contains("coupling = constant"), "{t}");
+    assert!(
+        t.contains("joint 2") && t.contains("q_ref_min") && t.contains("coupling = constant"),
+        "{t}"
+    );
     // The instance is in the error state: reset makes it usable again.
     assert_eq!(fmi2DoStep(i.c, 0.0, H, 1), fmi2Error);
     assert_eq!(fmi2Reset(i.c), fmi2OK);
@@ -201,7 +310,10 @@ fn reset_restores_start_values_and_gives_the_same_run() {
     let first = run(&i, 0, 50);
     assert_eq!(fmi2Reset(i.c), fmi2OK);
     let (s, _) = i.get(&OUTPUTS);
-    assert_eq!(s, fmi2Error, "after reset the instance is instantiated again");
+    assert_eq!(
+        s, fmi2Error,
+        "after reset the instance is instantiated again"
+    );
     i.init();
     assert_eq!(run(&i, 0, 50), first);
 }
@@ -220,7 +332,11 @@ fn fmu_state_round_trip_continues_bit_identically() {
         let reference = run(&i, 40, 100);
         // SAFETY: a state of this instance.
         assert_eq!(unsafe { fmi2SetFMUstate(i.c, st) }, fmi2OK);
-        assert_eq!(run(&i, 40, 100), reference, "law {law}: continuation after SetFMUstate");
+        assert_eq!(
+            run(&i, 40, 100),
+            reference,
+            "law {law}: continuation after SetFMUstate"
+        );
         // Reuse of the buffer (*FMUstate != NULL): overwritten in place.
         let old = st;
         // SAFETY: valid pointer to our state.
@@ -243,11 +359,18 @@ fn fmu_state_round_trip_continues_bit_identically() {
         let mut st2: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: bytes from SerializeFMUstate of the same model.
         unsafe {
-            assert_eq!(fmi2DeSerializeFMUstate(j.c, bytes.as_ptr(), size, &mut st2), fmi2OK);
+            assert_eq!(
+                fmi2DeSerializeFMUstate(j.c, bytes.as_ptr(), size, &mut st2),
+                fmi2OK
+            );
             assert_eq!(fmi2SetFMUstate(j.c, st2), fmi2OK);
             assert_eq!(fmi2FreeFMUstate(j.c, &mut st2), fmi2OK);
         }
-        assert_eq!(run(&j, 100, 150), after, "law {law}: fresh instance from serialized state");
+        assert_eq!(
+            run(&j, 100, 150),
+            after,
+            "law {law}: fresh instance from serialized state"
+        );
     }
 }
 
@@ -275,18 +398,9 @@ fn two_instances_in_two_threads_match_one_alone() {
 }
 
 #[test]
-fn model_description_is_checked_in_and_current() {
-    let xml = fmi2::description::generate::<Controller>();
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/SyncController.xml");
-    let file = std::fs::read_to_string(path).unwrap_or_default();
-    assert!(file == xml, "{path} differs from the variable table: run `cargo xtask md` and commit the file");
-    let problems = fmi2::description::check_table(&<Controller as fmi2::Model>::info());
-    assert!(problems.is_empty(), "{problems:?}");
-}
-
-#[test]
-fn readme_variable_table_is_current() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let table = fmi2::description::markdown_table::<Controller>();
-    assert!(readme.contains(&table), "the SyncController table in README.md is stale: run `cargo xtask md` and commit");
+fn model_description_and_readme_table_are_current() {
+    let problems = fmi2::description::checked_in_problems::<Controller>(std::path::Path::new(
+        env!("CARGO_MANIFEST_DIR"),
+    ));
+    assert!(problems.is_empty(), "{problems:#?}");
 }

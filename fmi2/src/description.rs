@@ -55,7 +55,10 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
             start: v.start.map(|x| x as i32),
             ..Default::default()
         }),
-        VarType::Boolean => VariableKind::Boolean(BooleanXml { start: v.start.map(|x| x != 0.0), ..Default::default() }),
+        VarType::Boolean => VariableKind::Boolean(BooleanXml {
+            start: v.start.map(|x| x != 0.0),
+            ..Default::default()
+        }),
         VarType::Enumeration(t) => VariableKind::Enumeration(EnumerationXml {
             declared_type: t.into(),
             start: v.start.map(|x| x as i32),
@@ -79,35 +82,66 @@ pub fn check_table(info: &ModelInfo) -> Vec<String> {
             p.push(format!("variable '{}' has value reference {} but position {i}: value references must be dense and ordered", v.name, v.vr));
         }
         for u in v.unit.iter().chain(v.display_unit.iter()) {
-            if units::find(u).is_none() && !units::UNITS.iter().any(|x| x.display.iter().any(|d| d.name == *u)) {
+            if units::find(u).is_none()
+                && !units::UNITS
+                    .iter()
+                    .any(|x| x.display.iter().any(|d| d.name == *u))
+            {
                 p.push(format!("variable '{}' uses undeclared unit '{u}'", v.name));
             }
         }
         if let (Some(u), Some(d)) = (v.unit, v.display_unit) {
             if !units::find(u).is_some_and(|x| x.display.iter().any(|du| du.name == d)) {
-                p.push(format!("variable '{}': display unit '{d}' is not a display unit of '{u}'", v.name));
+                p.push(format!(
+                    "variable '{}': display unit '{d}' is not a display unit of '{u}'",
+                    v.name
+                ));
             }
         }
         if let VarType::Enumeration(t) = v.ty {
             match info.enum_types.iter().find(|e| e.name == t) {
-                None => p.push(format!("variable '{}' has undeclared enumeration type '{t}'", v.name)),
+                None => p.push(format!(
+                    "variable '{}' has undeclared enumeration type '{t}'",
+                    v.name
+                )),
                 Some(e) => {
                     if let Some(s) = v.start {
                         if !e.contains(s as i32) {
-                            p.push(format!("variable '{}' start {s} is not an item of '{t}'", v.name));
+                            p.push(format!(
+                                "variable '{}' start {s} is not an item of '{t}'",
+                                v.name
+                            ));
                         }
                     }
                 }
             }
         }
-        let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter) || v.initial.is_some_and(|i| i != Initial::Calculated);
+        let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter)
+            || v.initial.is_some_and(|i| i != Initial::Calculated);
         if needs_start != v.start.is_some() {
-            p.push(format!("variable '{}': start value {} but causality {:?} / initial {:?}", v.name, if v.start.is_some() { "present" } else { "missing" }, v.causality, v.initial));
+            p.push(format!(
+                "variable '{}': start value {} but causality {:?} / initial {:?}",
+                v.name,
+                if v.start.is_some() {
+                    "present"
+                } else {
+                    "missing"
+                },
+                v.causality,
+                v.initial
+            ));
         }
         if let Dependencies::On(d) = &v.dependencies {
             for vr in d {
-                if !info.variables.get(*vr as usize).is_some_and(|x| x.causality == Causality::Input) {
-                    p.push(format!("output '{}' depends on value reference {vr}, which is not an input", v.name));
+                if !info
+                    .variables
+                    .get(*vr as usize)
+                    .is_some_and(|x| x.causality == Causality::Input)
+                {
+                    p.push(format!(
+                        "output '{}' depends on value reference {vr}, which is not an input",
+                        v.name
+                    ));
                 }
             }
         }
@@ -125,10 +159,18 @@ pub fn check_table(info: &ModelInfo) -> Vec<String> {
 /// The model description with the given GUID.
 pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiModelDescription {
     let vars = &info.variables;
-    let index_of = |vr: u32| vars.iter().position(|v| v.vr == vr).map(|p| p as u32 + 1).unwrap_or(0);
+    let index_of = |vr: u32| {
+        vars.iter()
+            .position(|v| v.vr == vr)
+            .map(|p| p as u32 + 1)
+            .unwrap_or(0)
+    };
 
     // Units used by the variables, in the order of the registry.
-    let used: Vec<&units::Unit> = units::UNITS.iter().filter(|u| vars.iter().any(|v| v.unit == Some(u.name))).collect();
+    let used: Vec<&units::Unit> = units::UNITS
+        .iter()
+        .filter(|u| vars.iter().any(|v| v.unit == Some(u.name)))
+        .collect();
     let unit_definitions = (!used.is_empty()).then(|| UnitDefinitions {
         units: used
             .iter()
@@ -151,7 +193,11 @@ pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiMo
                     display_units: u
                         .display
                         .iter()
-                        .map(|d| DisplayUnitXml { name: d.name.into(), factor: Some(d.factor), offset: (d.offset != 0.0).then_some(d.offset) })
+                        .map(|d| DisplayUnitXml {
+                            name: d.name.into(),
+                            factor: Some(d.factor),
+                            offset: (d.offset != 0.0).then_some(d.offset),
+                        })
                         .collect(),
                 }
             })
@@ -169,7 +215,11 @@ pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiMo
                     items: e
                         .items
                         .iter()
-                        .map(|i| ItemXml { name: i.name.into(), value: i.value, description: (!i.description.is_empty()).then(|| i.description.into()) })
+                        .map(|i| ItemXml {
+                            name: i.name.into(),
+                            value: i.value,
+                            description: (!i.description.is_empty()).then(|| i.description.into()),
+                        })
                         .collect(),
                 }),
             })
@@ -183,7 +233,12 @@ pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiMo
             index: index_of(v.vr),
             dependencies: match &v.dependencies {
                 Dependencies::All => None,
-                Dependencies::On(d) => Some(d.iter().map(|vr| index_of(*vr).to_string()).collect::<Vec<_>>().join(" ")),
+                Dependencies::On(d) => Some(
+                    d.iter()
+                        .map(|vr| index_of(*vr).to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ),
             },
             dependencies_kind: None,
         })
@@ -191,10 +246,18 @@ pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiMo
     let initial_unknowns: Vec<Unknown> = vars
         .iter()
         .filter(|v| {
-            (v.causality == Causality::Output && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated) | None))
+            (v.causality == Causality::Output
+                && matches!(
+                    v.initial,
+                    Some(Initial::Approx) | Some(Initial::Calculated) | None
+                ))
                 || v.causality == Causality::CalculatedParameter
         })
-        .map(|v| Unknown { index: index_of(v.vr), dependencies: None, dependencies_kind: None })
+        .map(|v| Unknown {
+            index: index_of(v.vr),
+            dependencies: None,
+            dependencies_kind: None,
+        })
         .collect();
 
     FmiModelDescription {
@@ -225,7 +288,13 @@ pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiMo
         unit_definitions,
         type_definitions,
         log_categories: Some(LogCategories {
-            categories: CATEGORIES.iter().map(|c| CategoryXml { name: c.1.into(), description: Some(c.2.into()) }).collect(),
+            categories: CATEGORIES
+                .iter()
+                .map(|c| CategoryXml {
+                    name: c.1.into(),
+                    description: Some(c.2.into()),
+                })
+                .collect(),
         }),
         default_experiment: Some(DefaultExperiment {
             start_time: Some(info.start_time),
@@ -233,18 +302,24 @@ pub fn model_description_struct<M: Model>(info: &ModelInfo, guid: &str) -> FmiMo
             tolerance: None,
             step_size: Some(info.step_size),
         }),
-        model_variables: ModelVariables { variables: vars.iter().map(scalar_variable).collect() },
+        model_variables: ModelVariables {
+            variables: vars.iter().map(scalar_variable).collect(),
+        },
         model_structure: ModelStructure {
             outputs: (!outputs.is_empty()).then_some(UnknownList { unknowns: outputs }),
             derivatives: None,
-            initial_unknowns: (!initial_unknowns.is_empty()).then_some(UnknownList { unknowns: initial_unknowns }),
+            initial_unknowns: (!initial_unknowns.is_empty()).then_some(UnknownList {
+                unknowns: initial_unknowns,
+            }),
         },
     }
 }
 
 /// The modelDescription.xml text with the given GUID.
 pub fn model_description<M: Model>(info: &ModelInfo, guid: &str) -> String {
-    model_description_struct::<M>(info, guid).to_xml().expect("the schema types always serialize")
+    model_description_struct::<M>(info, guid)
+        .to_xml()
+        .expect("the schema types always serialize")
 }
 
 /// The GUID: a hash of the model description written with an empty GUID, so that any change
@@ -255,7 +330,14 @@ pub fn guid(xml_without_guid: &str) -> String {
     let h2 = fnv1a64(b, 0x6c62_272e_07bb_0142);
     let x = ((h1 as u128) << 64) | h2 as u128;
     let s = format!("{x:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &s[0..8], &s[8..12], &s[12..16], &s[16..20], &s[20..32])
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &s[0..8],
+        &s[8..12],
+        &s[12..16],
+        &s[16..20],
+        &s[20..32]
+    )
 }
 
 /// The final modelDescription.xml of model `M`.
@@ -266,7 +348,9 @@ pub fn generate<M: Model>() -> String {
 }
 
 fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// documentation/index.html: the model's description and its variable table.
@@ -280,7 +364,10 @@ pub fn documentation_html<M: Model>() -> String {
             VarType::Boolean => "Boolean".into(),
             VarType::Enumeration(t) => format!("Enumeration ({t})"),
         };
-        let start = v.start.map(crate::schema::xs_double::format).unwrap_or_default();
+        let start = v
+            .start
+            .map(crate::schema::xs_double::format)
+            .unwrap_or_default();
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             html_escape(&v.name),
@@ -295,9 +382,18 @@ pub fn documentation_html<M: Model>() -> String {
     }
     let mut enums = String::new();
     for e in &info.enum_types {
-        enums.push_str(&format!("<h3>{}</h3><p>{}</p><ul>", e.name, html_escape(e.description)));
+        enums.push_str(&format!(
+            "<h3>{}</h3><p>{}</p><ul>",
+            e.name,
+            html_escape(e.description)
+        ));
         for i in &e.items {
-            enums.push_str(&format!("<li>{} = {}: {}</li>", i.value, i.name, html_escape(i.description)));
+            enums.push_str(&format!(
+                "<li>{} = {}: {}</li>",
+                i.value,
+                i.name,
+                html_escape(i.description)
+            ));
         }
         enums.push_str("</ul>\n");
     }
@@ -337,7 +433,9 @@ pub fn description_main<M: Model>() -> std::process::ExitCode {
 /// The variable table as Markdown (README), generated like the XML.
 pub fn markdown_table<M: Model>() -> String {
     let info = M::info();
-    let mut s = String::from("| name | causality | variability | start | unit | description |\n|---|---|---|---|---|---|\n");
+    let mut s = String::from(
+        "| name | causality | variability | start | unit | description |\n|---|---|---|---|---|---|\n",
+    );
     let mut k = 0;
     while k < info.variables.len() {
         // Collapse families name_1..name_n with equal attributes into one row `name_i`.
@@ -346,23 +444,40 @@ pub fn markdown_table<M: Model>() -> String {
         let mut n = 1;
         if let Some(stem) = stem {
             while let Some(w) = info.variables.get(k + n) {
-                if w.name == format!("{stem}_{}", n + 1) && w.causality == v.causality && w.start == v.start && w.unit == v.unit {
+                if w.name == format!("{stem}_{}", n + 1)
+                    && w.causality == v.causality
+                    && w.start == v.start
+                    && w.unit == v.unit
+                {
                     n += 1;
                 } else {
                     break;
                 }
             }
         }
-        let name = if n > 1 { format!("{}_i (i = 1..{n})", stem.unwrap()) } else { v.name.clone() };
+        let name = if n > 1 {
+            format!("{}_i (i = 1..{n})", stem.unwrap())
+        } else {
+            v.name.clone()
+        };
         let start = match (v.ty, v.start) {
             (VarType::Enumeration(t), Some(x)) => {
-                let item = info.enum_types.iter().find(|e| e.name == t).and_then(|e| e.items.iter().find(|i| i.value == x as i32));
-                item.map(|i| format!("{} ({})", i.value, i.name)).unwrap_or_default()
+                let item = info
+                    .enum_types
+                    .iter()
+                    .find(|e| e.name == t)
+                    .and_then(|e| e.items.iter().find(|i| i.value == x as i32));
+                item.map(|i| format!("{} ({})", i.value, i.name))
+                    .unwrap_or_default()
             }
             (_, Some(x)) => crate::schema::xs_double::format(x),
             _ => String::new(),
         };
-        let desc = if n > 1 && !v.description.is_empty() { format!("{} (shown for i = 1)", v.description) } else { v.description.clone() };
+        let desc = if n > 1 && !v.description.is_empty() {
+            format!("{} (shown for i = 1)", v.description)
+        } else {
+            v.description.clone()
+        };
         s.push_str(&format!(
             "| `{name}` | {} | {} | {start} | {} | {} |\n",
             causality_str(v.causality),
@@ -373,4 +488,26 @@ pub fn markdown_table<M: Model>() -> String {
         k += n;
     }
     s
+}
+
+/// For a model's drift test: the checked-in `modelDescription/<id>.xml` and the README's
+/// variable table under `repo_root` must equal what the table generates, and the table must
+/// have no problems. Returns the problems found (empty = all current).
+pub fn checked_in_problems<M: Model>(repo_root: &std::path::Path) -> Vec<String> {
+    let mut p: Vec<String> = check_table(&M::info());
+    let id = M::MODEL_IDENTIFIER;
+    let xml_path = repo_root.join("modelDescription").join(format!("{id}.xml"));
+    if std::fs::read_to_string(&xml_path).ok().as_deref() != Some(generate::<M>().as_str()) {
+        p.push(format!(
+            "{} differs from the variable table of {id}: run `cargo xtask md` and commit it",
+            xml_path.display()
+        ));
+    }
+    let readme = std::fs::read_to_string(repo_root.join("README.md")).unwrap_or_default();
+    if !readme.contains(&markdown_table::<M>()) {
+        p.push(format!(
+            "the {id} variable table in README.md is stale: run `cargo xtask md` and commit it"
+        ));
+    }
+    p
 }

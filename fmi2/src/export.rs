@@ -13,7 +13,10 @@ use crate::types::fmi2Status::{self, *};
 use crate::types::*;
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
-    p.downcast_ref::<&str>().copied().or_else(|| p.downcast_ref::<String>().map(|s| s.as_str())).unwrap_or("(no message)")
+    p.downcast_ref::<&str>()
+        .copied()
+        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
+        .unwrap_or("(no message)")
 }
 
 /// Run `f` on the instance behind `c` if `func` is allowed in its state; contain panics.
@@ -37,7 +40,10 @@ fn with_instance<M: Model>(
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
         Ok(s) => s,
         Err(p) => {
-            let msg = format!("{func}: internal error (panic: {}); the instance is unusable, free it", panic_text(&*p));
+            let msg = format!(
+                "{func}: internal error (panic: {}); the instance is unusable, free it",
+                panic_text(&*p)
+            );
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 inst.set_fatal();
                 inst.logger().status(fmi2Fatal, &msg);
@@ -120,7 +126,16 @@ pub unsafe fn instantiate<M: Model>(
         let cb = unsafe { *functions };
         // SAFETY: FMI strings are NUL-terminated or NULL.
         let name = unsafe { str_arg(instance_name) }.unwrap_or("");
-        let logger = Logger::new(cb.logger, cb.componentEnvironment, if name.is_empty() { M::MODEL_IDENTIFIER } else { name }, logging_on != 0);
+        let logger = Logger::new(
+            cb.logger,
+            cb.componentEnvironment,
+            if name.is_empty() {
+                M::MODEL_IDENTIFIER
+            } else {
+                name
+            },
+            logging_on != 0,
+        );
         if cb.logger.is_none() {
             return std::ptr::null_mut();
         }
@@ -135,7 +150,12 @@ pub unsafe fn instantiate<M: Model>(
         };
         // SAFETY: as above.
         let res = unsafe { str_arg(resource_location) };
-        match Instance::<M>::new(logger, guid, fmu_type == fmi2Type::fmi2CoSimulation as c_int, res) {
+        match Instance::<M>::new(
+            logger,
+            guid,
+            fmu_type == fmi2Type::fmi2CoSimulation as c_int,
+            res,
+        ) {
             Ok(inst) => Box::into_raw(Box::new(inst)) as fmi2Component,
             Err((logger, msg)) => {
                 logger.status(fmi2Error, &msg);
@@ -162,13 +182,22 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
 
 /// # Safety
 /// FMI contract for fmi2SetDebugLogging.
-pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    cats: *const fmi2String,
+) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |inst| {
         // SAFETY: `cats` has n entries by the FMI contract.
-        let Some(cats) = (unsafe { slice(cats, n) }) else { return null_arg(inst, "fmi2SetDebugLogging", "categories") };
+        let Some(cats) = (unsafe { slice(cats, n) }) else {
+            return null_arg(inst, "fmi2SetDebugLogging", "categories");
+        };
         let mut names: [&str; 16] = [""; 16];
         if cats.len() > names.len() {
-            inst.log_error("fmi2SetDebugLogging: more than 16 categories given; this FMU declares 6");
+            inst.log_error(
+                "fmi2SetDebugLogging: more than 16 categories given; this FMU declares 6",
+            );
             return fmi2Error;
         }
         for (i, p) in cats.iter().enumerate() {
@@ -182,16 +211,35 @@ pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, on: fmi2Boolean, n: 
     })
 }
 
-pub fn setup_experiment<M: Model>(c: fmi2Component, _tol_defined: fmi2Boolean, _tol: f64, start: f64, stop_defined: fmi2Boolean, stop: f64) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| i.setup_experiment(start, (stop_defined != 0).then_some(stop)))
+pub fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tol_defined: fmi2Boolean,
+    _tol: f64,
+    start: f64,
+    stop_defined: fmi2Boolean,
+    stop: f64,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| {
+        i.setup_experiment(start, (stop_defined != 0).then_some(stop))
+    })
 }
 
 pub fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2EnterInitializationMode", mask::ENTER_INITIALIZATION_MODE, |i| i.enter_initialization_mode())
+    with_instance::<M>(
+        c,
+        "fmi2EnterInitializationMode",
+        mask::ENTER_INITIALIZATION_MODE,
+        |i| i.enter_initialization_mode(),
+    )
 }
 
 pub fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2ExitInitializationMode", mask::EXIT_INITIALIZATION_MODE, |i| i.exit_initialization_mode())
+    with_instance::<M>(
+        c,
+        "fmi2ExitInitializationMode",
+        mask::EXIT_INITIALIZATION_MODE,
+        |i| i.exit_initialization_mode(),
+    )
 }
 
 pub fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
@@ -206,10 +254,17 @@ macro_rules! getter {
     ($name:ident, $fname:literal, $t:ty, $method:ident) => {
         /// # Safety
         /// FMI contract: `vr` and `value` have `n` elements.
-        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut $t) -> fmi2Status {
+        pub unsafe fn $name<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
             with_instance::<M>(c, $fname, mask::GET, |inst| {
                 // SAFETY: n elements each, by the FMI contract.
-                let (Some(vr), Some(out)) = (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) }) else {
+                let (Some(vr), Some(out)) =
+                    (unsafe { slice(vr, n) }, unsafe { slice_mut(value, n) })
+                else {
                     return null_arg(inst, $fname, "vr or value");
                 };
                 inst.$method(vr, out)
@@ -225,10 +280,16 @@ macro_rules! setter {
     ($name:ident, $fname:literal, $t:ty, $mask:expr, $method:ident) => {
         /// # Safety
         /// FMI contract: `vr` and `value` have `n` elements.
-        pub unsafe fn $name<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const $t) -> fmi2Status {
+        pub unsafe fn $name<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *const $t,
+        ) -> fmi2Status {
             with_instance::<M>(c, $fname, $mask, |inst| {
                 // SAFETY: n elements each, by the FMI contract.
-                let (Some(vr), Some(v)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) }) else {
+                let (Some(vr), Some(v)) = (unsafe { slice(vr, n) }, unsafe { slice(value, n) })
+                else {
                     return null_arg(inst, $fname, "vr or value");
                 };
                 inst.$method(vr, v)
@@ -237,16 +298,36 @@ macro_rules! setter {
     };
 }
 setter!(set_real, "fmi2SetReal", fmi2Real, mask::SET_REAL, set_real);
-setter!(set_integer, "fmi2SetInteger", fmi2Integer, mask::SET_INTEGER, set_integer);
-setter!(set_boolean, "fmi2SetBoolean", fmi2Boolean, mask::SET_BOOLEAN, set_boolean);
+setter!(
+    set_integer,
+    "fmi2SetInteger",
+    fmi2Integer,
+    mask::SET_INTEGER,
+    set_integer
+);
+setter!(
+    set_boolean,
+    "fmi2SetBoolean",
+    fmi2Boolean,
+    mask::SET_BOOLEAN,
+    set_boolean
+);
 
 /// fmi2GetString / fmi2SetString: this layer's models have no String variables.
-pub fn string_access<M: Model>(c: fmi2Component, func: &'static str, allowed: u32, n: usize) -> fmi2Status {
+pub fn string_access<M: Model>(
+    c: fmi2Component,
+    func: &'static str,
+    allowed: u32,
+    n: usize,
+) -> fmi2Status {
     with_instance::<M>(c, func, allowed, |inst| {
         if n == 0 {
             fmi2OK
         } else {
-            inst.log_error(&format!("{func}: {} has no String variables", M::MODEL_IDENTIFIER));
+            inst.log_error(&format!(
+                "{func}: {} has no String variables",
+                M::MODEL_IDENTIFIER
+            ));
             fmi2Error
         }
     })
@@ -306,7 +387,11 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 
 /// # Safety
 /// FMI contract.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with_instance::<M>(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |inst| {
         if state.is_null() || size.is_null() {
             return null_arg(inst, "fmi2SerializedFMUstateSize", "FMUstate or size");
@@ -319,7 +404,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2F
 
 /// # Safety
 /// FMI contract: `bytes` has `size` writable bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     with_instance::<M>(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |inst| {
         if state.is_null() || bytes.is_null() {
             return null_arg(inst, "fmi2SerializeFMUstate", "FMUstate or serializedState");
@@ -338,7 +428,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstat
 
 /// # Safety
 /// FMI contract: `bytes` has `size` bytes; `state` writable, pointing to NULL or a state.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     with_instance::<M>(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |inst| {
         if state.is_null() {
             return null_arg(inst, "fmi2DeSerializeFMUstate", "FMUstate");
@@ -369,18 +464,31 @@ pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fm
 
 pub fn not_supported<M: Model>(c: fmi2Component, func: &'static str, allowed: u32) -> fmi2Status {
     with_instance::<M>(c, func, allowed, |inst| {
-        inst.log_error(&format!("{func} is not supported by {} (see the capability flags in modelDescription.xml)", M::MODEL_IDENTIFIER));
+        inst.log_error(&format!(
+            "{func} is not supported by {} (see the capability flags in modelDescription.xml)",
+            M::MODEL_IDENTIFIER
+        ));
         fmi2Error
     })
 }
 
-pub fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior: fmi2Boolean) -> fmi2Status {
+pub fn do_step<M: Model>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
     with_instance::<M>(c, "fmi2DoStep", mask::DO_STEP, |i| i.do_step(t, h))
 }
 
 /// # Safety
 /// FMI contract: `value` writable.
-pub unsafe fn get_status<M: Model>(c: fmi2Component, func: &'static str, kind: c_int, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    func: &'static str,
+    kind: c_int,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     with_instance::<M>(c, func, mask::GET_STATUS, |inst| {
         if value.is_null() {
             return null_arg(inst, func, "value");
@@ -388,17 +496,29 @@ pub unsafe fn get_status<M: Model>(c: fmi2Component, func: &'static str, kind: c
         if kind == fmi2StatusKind::fmi2DoStepStatus as c_int {
             // Steps are never asynchronous: the last step's status is final.
             // SAFETY: writable.
-            unsafe { *value = if inst.terminated() { fmi2Discard } else { fmi2OK } };
+            unsafe {
+                *value = if inst.terminated() {
+                    fmi2Discard
+                } else {
+                    fmi2OK
+                }
+            };
             return fmi2OK;
         }
-        inst.log_error(&format!("{func}: status kind {kind} is not available (fmi2DoStepStatus is)"));
+        inst.log_error(&format!(
+            "{func}: status kind {kind} is not available (fmi2DoStepStatus is)"
+        ));
         fmi2Discard
     })
 }
 
 /// # Safety
 /// FMI contract: `value` writable.
-pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut f64) -> fmi2Status {
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut f64,
+) -> fmi2Status {
     with_instance::<M>(c, "fmi2GetRealStatus", mask::GET_STATUS, |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetRealStatus", "value");
@@ -408,14 +528,20 @@ pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: c_int, value: *m
             unsafe { *value = inst.last_successful_time() };
             return fmi2OK;
         }
-        inst.log_error(&format!("fmi2GetRealStatus: status kind {kind} is not available (fmi2LastSuccessfulTime is)"));
+        inst.log_error(&format!(
+            "fmi2GetRealStatus: status kind {kind} is not available (fmi2LastSuccessfulTime is)"
+        ));
         fmi2Discard
     })
 }
 
 /// # Safety
 /// FMI contract: `value` writable.
-pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     with_instance::<M>(c, "fmi2GetBooleanStatus", mask::GET_STATUS, |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetBooleanStatus", "value");
@@ -425,7 +551,9 @@ pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_int, value:
             unsafe { *value = inst.terminated() as fmi2Boolean };
             return fmi2OK;
         }
-        inst.log_error(&format!("fmi2GetBooleanStatus: status kind {kind} is not available (fmi2Terminated is)"));
+        inst.log_error(&format!(
+            "fmi2GetBooleanStatus: status kind {kind} is not available (fmi2Terminated is)"
+        ));
         fmi2Discard
     })
 }
@@ -444,16 +572,33 @@ macro_rules! export_fmu {
             type M = $model;
 
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { x::get_types_platform() }
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                x::get_types_platform()
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char { x::get_version() }
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                x::get_version()
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_debug_logging::<M>(c, on, n, cats) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: c_int, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging: fmi2Boolean) -> fmi2Component {
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: c_int,
+                guid: fmi2String,
+                res: fmi2String,
+                f: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging: fmi2Boolean,
+            ) -> fmi2Component {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::instantiate::<M>(name, ty, guid, res, f, visible, logging) }
             }
@@ -463,108 +608,255 @@ macro_rules! export_fmu {
                 unsafe { x::free_instance::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, t0: fmi2Real, sd: fmi2Boolean, t1: fmi2Real) -> fmi2Status { x::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            pub extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                td: fmi2Boolean,
+                tol: fmi2Real,
+                t0: fmi2Real,
+                sd: fmi2Boolean,
+                t1: fmi2Real,
+            ) -> fmi2Status {
+                x::setup_experiment::<M>(c, td, tol, t0, sd, t1)
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { x::enter_initialization_mode::<M>(c) }
+            pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                x::enter_initialization_mode::<M>(c)
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { x::exit_initialization_mode::<M>(c) }
+            pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                x::exit_initialization_mode::<M>(c)
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { x::terminate::<M>(c) }
+            pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                x::terminate::<M>(c)
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { x::reset::<M>(c) }
+            pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                x::reset::<M>(c)
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetString(c: fmi2Component, _vr: *const fmi2ValueReference, n: usize, _v: *mut fmi2String) -> fmi2Status { x::string_access::<M>(c, "fmi2GetString", mask::GET, n) }
+            pub extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                n: usize,
+                _v: *mut fmi2String,
+            ) -> fmi2Status {
+                x::string_access::<M>(c, "fmi2GetString", mask::GET, n)
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2SetString(c: fmi2Component, _vr: *const fmi2ValueReference, n: usize, _v: *const fmi2String) -> fmi2Status { x::string_access::<M>(c, "fmi2SetString", mask::SET_REAL, n) }
+            pub extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                n: usize,
+                _v: *const fmi2String,
+            ) -> fmi2Status {
+                x::string_access::<M>(c, "fmi2SetString", mask::SET_REAL, n)
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::free_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::serialize_fmu_state::<M>(c, s, b, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                b: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::deserialize_fmu_state::<M>(c, b, size, s) }
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetDirectionalDerivative", mask::DIRECTIONAL_DERIVATIVE) }
+            pub extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _k: *const fmi2ValueReference,
+                _nk: usize,
+                _dk: *const fmi2Real,
+                _du: *mut fmi2Real,
+            ) -> fmi2Status {
+                x::not_supported::<M>(
+                    c,
+                    "fmi2GetDirectionalDerivative",
+                    mask::DIRECTIONAL_DERIVATIVE,
+                )
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status { x::not_supported::<M>(c, "fmi2SetRealInputDerivatives", mask::INPUT_DERIVATIVES) }
+            pub extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
+                x::not_supported::<M>(c, "fmi2SetRealInputDerivatives", mask::INPUT_DERIVATIVES)
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetRealOutputDerivatives", mask::OUTPUT_DERIVATIVES) }
+            pub extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
+                x::not_supported::<M>(c, "fmi2GetRealOutputDerivatives", mask::OUTPUT_DERIVATIVES)
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status { x::do_step::<M>(c, t, h, no_prior) }
+            pub extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_prior: fmi2Boolean,
+            ) -> fmi2Status {
+                x::do_step::<M>(c, t, h, no_prior)
+            }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { x::not_supported::<M>(c, "fmi2CancelStep", mask::CANCEL_STEP) }
+            pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                x::not_supported::<M>(c, "fmi2CancelStep", mask::CANCEL_STEP)
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: c_int, v: *mut fmi2Status) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: c_int,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_status::<M>(c, "fmi2GetStatus", k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: c_int, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: c_int,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_real_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _k: c_int, _v: *mut fmi2Integer) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetIntegerStatus", mask::GET_STATUS) }
+            pub extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                _k: c_int,
+                _v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                x::not_supported::<M>(c, "fmi2GetIntegerStatus", mask::GET_STATUS)
+            }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: c_int, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: c_int,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_boolean_status::<M>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetStringStatus(c: fmi2Component, _k: c_int, _v: *mut fmi2String) -> fmi2Status { x::not_supported::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS) }
+            pub extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                _k: c_int,
+                _v: *mut fmi2String,
+            ) -> fmi2Status {
+                x::not_supported::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS)
+            }
         }
         pub use __fmi2_exports::*;
     };

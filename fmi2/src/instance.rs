@@ -28,9 +28,17 @@ impl State {
     }
     pub(crate) fn from_u32(v: u32) -> Option<State> {
         use State::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal]
-            .into_iter()
-            .find(|s| *s as u32 == v)
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .into_iter()
+        .find(|s| *s as u32 == v)
     }
 }
 
@@ -46,14 +54,27 @@ pub mod mask {
         }
         r
     }
-    pub const ANY: u32 = m(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const ANY: u32 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
     pub const SET_DEBUG_LOGGING: u32 = ANY;
     pub const SETUP_EXPERIMENT: u32 = m(&[Instantiated]);
     pub const ENTER_INITIALIZATION_MODE: u32 = m(&[Instantiated]);
     pub const EXIT_INITIALIZATION_MODE: u32 = m(&[InitializationMode]);
     pub const TERMINATE: u32 = m(&[StepComplete, StepFailed]);
     pub const RESET: u32 = ANY;
-    pub const GET: u32 = m(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const GET: u32 = m(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
     pub const SET_REAL: u32 = m(&[Instantiated, InitializationMode, StepComplete]);
     pub const SET_INTEGER: u32 = SET_REAL;
     pub const SET_BOOLEAN: u32 = SET_REAL;
@@ -61,7 +82,13 @@ pub mod mask {
     pub const DO_STEP: u32 = m(&[StepComplete]);
     pub const CANCEL_STEP: u32 = 0;
     pub const GET_STATUS: u32 = m(&[StepComplete, StepFailed, Terminated]);
-    pub const DIRECTIONAL_DERIVATIVE: u32 = m(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const DIRECTIONAL_DERIVATIVE: u32 = m(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
     pub const INPUT_DERIVATIVES: u32 = m(&[Instantiated, InitializationMode, StepComplete]);
     pub const OUTPUT_DERIVATIVES: u32 = m(&[StepComplete, StepFailed, Terminated, Error]);
 }
@@ -108,16 +135,22 @@ impl<M: Model> Instance<M> {
         let info = M::info();
         let expected = guid(&model_description::<M>(&info, ""));
         if guid_given != expected {
-            return Err((logger, format!(
-                "fmi2Instantiate: GUID '{guid_given}' does not match this binary's GUID '{expected}' of {}: the modelDescription.xml and the binary come from different builds; rebuild the FMU",
-                M::MODEL_IDENTIFIER
-            )));
+            return Err((
+                logger,
+                format!(
+                    "fmi2Instantiate: GUID '{guid_given}' does not match this binary's GUID '{expected}' of {}: the modelDescription.xml and the binary come from different builds; rebuild the FMU",
+                    M::MODEL_IDENTIFIER
+                ),
+            ));
         }
         if !cosimulation {
-            return Err((logger, format!(
-                "fmi2Instantiate: {} supports only fmuType fmi2CoSimulation, not Model Exchange",
-                M::MODEL_IDENTIFIER
-            )));
+            return Err((
+                logger,
+                format!(
+                    "fmi2Instantiate: {} supports only fmuType fmi2CoSimulation, not Model Exchange",
+                    M::MODEL_IDENTIFIER
+                ),
+            ));
         }
         let resource_dir = resource_location.and_then(crate::uri::file_uri_to_path);
         let start_values = Store::from_start_values(&info.variables);
@@ -162,13 +195,21 @@ impl<M: Model> Instance<M> {
     /// Check the state mask of function `func`; log "illegal call sequence" if not allowed.
     pub fn allowed(&self, func: &str, mask: u32) -> Result<(), fmi2Status> {
         if self.cur.state == State::Fatal {
-            self.logger.status(fmi2Fatal, &format!("{func}: the instance had a fatal error; only fmi2FreeInstance is allowed"));
+            self.logger.status(
+                fmi2Fatal,
+                &format!(
+                    "{func}: the instance had a fatal error; only fmi2FreeInstance is allowed"
+                ),
+            );
             return Err(fmi2Fatal);
         }
         if self.cur.state as u32 & mask == 0 {
             self.logger.status(
                 fmi2Error,
-                &format!("{func}: illegal call sequence: not allowed in state {:?}", self.cur.state),
+                &format!(
+                    "{func}: illegal call sequence: not allowed in state {:?}",
+                    self.cur.state
+                ),
             );
             return Err(fmi2Error);
         }
@@ -176,7 +217,10 @@ impl<M: Model> Instance<M> {
     }
 
     fn fail(&mut self, func: &str, e: ModelError) -> fmi2Status {
-        self.logger.status(e.status, &format!("{func} at t = {}: {}", self.cur.time, e.message));
+        self.logger.status(
+            e.status,
+            &format!("{func} at t = {}: {}", self.cur.time, e.message),
+        );
         match e.status {
             fmi2Error => self.cur.state = State::Error,
             fmi2Fatal => self.cur.state = State::Fatal,
@@ -186,7 +230,12 @@ impl<M: Model> Instance<M> {
     }
 
     fn ctx_run<R>(&mut self, f: impl FnOnce(&mut M, &mut Context) -> R) -> R {
-        let Snapshot { values, model, time, .. } = &mut self.cur;
+        let Snapshot {
+            values,
+            model,
+            time,
+            ..
+        } = &mut self.cur;
         let mut ctx = Context::new(values, *time, &self.logger);
         f(model, &mut ctx)
     }
@@ -250,7 +299,8 @@ impl<M: Model> Instance<M> {
         if st == fmi2OK {
             self.cur.state = State::StepComplete;
             let t = self.cur.time;
-            self.logger.log(fmi2OK, Category::Events, &format!("initialized at t = {t}"));
+            self.logger
+                .log(fmi2OK, Category::Events, &format!("initialized at t = {t}"));
         }
         st
     }
@@ -283,7 +333,13 @@ impl<M: Model> Instance<M> {
                 Err(fmi2Error)
             }
             _ => {
-                self.logger.status(fmi2Error, &format!("{func}: unknown value reference {vr} of {}", M::MODEL_IDENTIFIER));
+                self.logger.status(
+                    fmi2Error,
+                    &format!(
+                        "{func}: unknown value reference {vr} of {}",
+                        M::MODEL_IDENTIFIER
+                    ),
+                );
                 Err(fmi2Error)
             }
         }
@@ -387,17 +443,32 @@ impl<M: Model> Instance<M> {
             if let Err(s) = self.check_settable(func, v) {
                 return s;
             }
-            let mut bad = v.min.is_some_and(|m| (*x as f64) < m) || v.max.is_some_and(|m| (*x as f64) > m);
+            let mut bad =
+                v.min.is_some_and(|m| (*x as f64) < m) || v.max.is_some_and(|m| (*x as f64) > m);
             if let crate::variables::VarType::Enumeration(t) = v.ty {
-                bad |= !self.enums.iter().find(|e| e.name == t).is_some_and(|e| e.contains(*x));
+                bad |= !self
+                    .enums
+                    .iter()
+                    .find(|e| e.name == t)
+                    .is_some_and(|e| e.contains(*x));
             }
             if bad {
-                self.logger.status(fmi2Error, &format!("{func}: value {x} is not allowed for '{}'; the value was not applied", v.name));
+                self.logger.status(
+                    fmi2Error,
+                    &format!(
+                        "{func}: value {x} is not allowed for '{}'; the value was not applied",
+                        v.name
+                    ),
+                );
                 return fmi2Error;
             }
         }
         for (vr, x) in vrs.iter().zip(vals) {
-            self.cur.values.ints[*vr as usize] = if acc == Accessor::Boolean { (*x != 0) as i32 } else { *x };
+            self.cur.values.ints[*vr as usize] = if acc == Accessor::Boolean {
+                (*x != 0) as i32
+            } else {
+                *x
+            };
         }
         if !vrs.is_empty() {
             self.cur.dirty = true;
@@ -473,7 +544,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, SnapshotError> {
-        let template = Snapshot { model: M::new(&self.start_values), values: self.start_values.clone(), ..self.cur.clone() };
+        let template = Snapshot {
+            model: M::new(&self.start_values),
+            values: self.start_values.clone(),
+            ..self.cur.clone()
+        };
         snapshot::deserialize(&self.guid, bytes, template)
     }
 

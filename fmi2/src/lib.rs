@@ -22,4 +22,7 @@ pub mod variables;
 
 pub use instance::{Instance, State};
 pub use model::{Context, Model, ModelError, ModelInfo, Store};
-pub use variables::{Causality, Dependencies, EnumItem, EnumType, Initial, VarType, Variability, Variable};
+pub use variables::{
+    Causality, Dependencies, EnumItem, EnumType, Initial, VarType, Variability, Variable,
+    real_parameter,
+};

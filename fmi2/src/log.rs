@@ -18,11 +18,31 @@ pub enum Category {
 }
 
 pub const CATEGORIES: [(Category, &str, &str); 6] = [
-    (Category::Events, "logEvents", "Events: initialization, parameter changes, steps"),
-    (Category::StatusWarning, "logStatusWarning", "Functions that return fmi2Warning"),
-    (Category::StatusDiscard, "logStatusDiscard", "Functions that return fmi2Discard"),
-    (Category::StatusError, "logStatusError", "Functions that return fmi2Error"),
-    (Category::StatusFatal, "logStatusFatal", "Functions that return fmi2Fatal"),
+    (
+        Category::Events,
+        "logEvents",
+        "Events: initialization, parameter changes, steps",
+    ),
+    (
+        Category::StatusWarning,
+        "logStatusWarning",
+        "Functions that return fmi2Warning",
+    ),
+    (
+        Category::StatusDiscard,
+        "logStatusDiscard",
+        "Functions that return fmi2Discard",
+    ),
+    (
+        Category::StatusError,
+        "logStatusError",
+        "Functions that return fmi2Error",
+    ),
+    (
+        Category::StatusFatal,
+        "logStatusFatal",
+        "Functions that return fmi2Fatal",
+    ),
     (Category::All, "logAll", "All messages"),
 ];
 
@@ -101,7 +121,8 @@ impl Logger {
     }
 
     pub fn enabled(&self, cat: Category) -> bool {
-        self.callback.is_some() && (self.enabled[cat as usize] || self.enabled[Category::All as usize])
+        self.callback.is_some()
+            && (self.enabled[cat as usize] || self.enabled[Category::All as usize])
     }
 
     /// Send a message (errors and fatal errors always; others when their category is on).
@@ -116,7 +137,15 @@ impl Logger {
         // SAFETY: `cb` is the master's fmi2CallbackLogger; all strings are valid NUL-terminated
         // C strings that outlive the call, and the message has every `%` escaped, so it is a
         // printf format that reads no variadic arguments.
-        unsafe { cb(self.env, self.instance_name.as_ptr(), status, category.as_ptr(), msg.as_ptr()) };
+        unsafe {
+            cb(
+                self.env,
+                self.instance_name.as_ptr(),
+                status,
+                category.as_ptr(),
+                msg.as_ptr(),
+            )
+        };
     }
 
     /// Log a message whose category follows from its status.

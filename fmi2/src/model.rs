@@ -2,8 +2,8 @@
 //! guards, logging, FMU state, XML) is the framework's.
 
 use crate::log::{Category, Logger};
-use crate::variables::{EnumType, Variable};
 use crate::types::fmi2Status;
+use crate::variables::{EnumType, Variable};
 
 /// Static facts about a model besides its variables.
 #[derive(Clone, Debug)]
@@ -31,7 +31,10 @@ impl Store {
     /// The start values of a table (variables without start get 0).
     pub fn from_start_values(vars: &[Variable]) -> Self {
         let n = vars.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
-        let mut s = Store { reals: vec![0.0; n], ints: vec![0; n] };
+        let mut s = Store {
+            reals: vec![0.0; n],
+            ints: vec![0; n],
+        };
         for v in vars {
             let x = v.start.unwrap_or(0.0);
             match v.ty.accessor() {
@@ -81,11 +84,17 @@ pub struct ModelError {
 
 impl ModelError {
     pub fn error(message: impl Into<String>) -> Self {
-        ModelError { status: fmi2Status::fmi2Error, message: message.into() }
+        ModelError {
+            status: fmi2Status::fmi2Error,
+            message: message.into(),
+        }
     }
     /// The step could not be completed; the master may stop or retry (CS fmi2Discard).
     pub fn discard(message: impl Into<String>) -> Self {
-        ModelError { status: fmi2Status::fmi2Discard, message: message.into() }
+        ModelError {
+            status: fmi2Status::fmi2Discard,
+            message: message.into(),
+        }
     }
 }
 
@@ -98,17 +107,23 @@ pub struct Context<'a> {
 
 impl<'a> Context<'a> {
     pub(crate) fn new(values: &'a mut Store, time: f64, logger: &'a Logger) -> Self {
-        Context { values, time, logger }
+        Context {
+            values,
+            time,
+            logger,
+        }
     }
     /// Log an event (category logEvents), shown only when the master enabled it.
     pub fn log_event(&self, message: impl FnOnce() -> String) {
         if self.logger.enabled(Category::Events) {
-            self.logger.log(fmi2Status::fmi2OK, Category::Events, &message());
+            self.logger
+                .log(fmi2Status::fmi2OK, Category::Events, &message());
         }
     }
     /// Log a warning (category logStatusWarning).
     pub fn log_warning(&self, message: &str) {
-        self.logger.log(fmi2Status::fmi2Warning, Category::StatusWarning, message);
+        self.logger
+            .log(fmi2Status::fmi2Warning, Category::StatusWarning, message);
     }
 }
 
@@ -138,6 +153,7 @@ pub trait Model: Clone + Send + 'static {
     /// The internal states as numbers, for fmi2SerializeFMUstate.
     fn save(&self, out: &mut Vec<f64>);
 
-    /// Restore from `save`'s numbers; `None` if they do not fit this model.
-    fn restore(&mut self, data: &[f64]) -> Option<()>;
+    /// Restore from `save`'s numbers, with the variable values already restored; `None` if
+    /// they do not fit this model.
+    fn restore(&mut self, values: &Store, data: &[f64]) -> Option<()>;
 }

@@ -26,7 +26,9 @@ pub mod xs_double {
             "INF" | "+INF" | "inf" | "Infinity" => Ok(f64::INFINITY),
             "-INF" | "-inf" | "-Infinity" => Ok(f64::NEG_INFINITY),
             "NaN" | "nan" => Ok(f64::NAN),
-            t => t.parse::<f64>().map_err(|e| format!("'{t}' is not an xs:double: {e}")),
+            t => t
+                .parse::<f64>()
+                .map_err(|e| format!("'{t}' is not an xs:double: {e}")),
         }
     }
 
@@ -58,31 +60,71 @@ pub struct FmiModelDescription {
     pub model_name: String,
     #[serde(rename = "@guid")]
     pub guid: String,
-    #[serde(rename = "@description", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@description",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub description: Option<String>,
     #[serde(rename = "@author", skip_serializing_if = "Option::is_none", default)]
     pub author: Option<String>,
     #[serde(rename = "@version", skip_serializing_if = "Option::is_none", default)]
     pub version: Option<String>,
-    #[serde(rename = "@copyright", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@copyright",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub copyright: Option<String>,
     #[serde(rename = "@license", skip_serializing_if = "Option::is_none", default)]
     pub license: Option<String>,
-    #[serde(rename = "@generationTool", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@generationTool",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub generation_tool: Option<String>,
-    #[serde(rename = "@variableNamingConvention", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@variableNamingConvention",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub variable_naming_convention: Option<String>,
-    #[serde(rename = "@numberOfEventIndicators", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@numberOfEventIndicators",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub number_of_event_indicators: Option<u32>,
-    #[serde(rename = "CoSimulation", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "CoSimulation",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub co_simulation: Option<CoSimulation>,
-    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "UnitDefinitions",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(rename = "TypeDefinitions", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "TypeDefinitions",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub type_definitions: Option<TypeDefinitions>,
-    #[serde(rename = "LogCategories", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "LogCategories",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub log_categories: Option<LogCategories>,
-    #[serde(rename = "DefaultExperiment", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "DefaultExperiment",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables", default)]
     pub model_variables: ModelVariables,
@@ -94,25 +136,65 @@ pub struct FmiModelDescription {
 pub struct CoSimulation {
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: String,
-    #[serde(rename = "@needsExecutionTool", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@needsExecutionTool",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub needs_execution_tool: Option<bool>,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@canHandleVariableCommunicationStepSize",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub can_handle_variable_communication_step_size: Option<bool>,
-    #[serde(rename = "@canInterpolateInputs", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@canInterpolateInputs",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub can_interpolate_inputs: Option<bool>,
-    #[serde(rename = "@maxOutputDerivativeOrder", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@maxOutputDerivativeOrder",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub max_output_derivative_order: Option<u32>,
-    #[serde(rename = "@canRunAsynchronuously", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@canRunAsynchronuously",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub can_run_asynchronuously: Option<bool>,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@canBeInstantiatedOnlyOncePerProcess",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub can_be_instantiated_only_once_per_process: Option<bool>,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@canNotUseMemoryManagementFunctions",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub can_not_use_memory_management_functions: Option<bool>,
-    #[serde(rename = "@canGetAndSetFMUstate", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@canGetAndSetFMUstate",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub can_get_and_set_fmu_state: Option<bool>,
-    #[serde(rename = "@canSerializeFMUstate", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@canSerializeFMUstate",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub can_serialize_fmu_state: Option<bool>,
-    #[serde(rename = "@providesDirectionalDerivative", skip_serializing_if = "is_false", default)]
+    #[serde(
+        rename = "@providesDirectionalDerivative",
+        skip_serializing_if = "is_false",
+        default
+    )]
     pub provides_directional_derivative: Option<bool>,
 }
 
@@ -150,9 +232,19 @@ pub struct BaseUnitXml {
     pub cd: Option<i32>,
     #[serde(rename = "@rad", skip_serializing_if = "Option::is_none", default)]
     pub rad: Option<i32>,
-    #[serde(rename = "@factor", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@factor",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub factor: Option<f64>,
-    #[serde(rename = "@offset", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@offset",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub offset: Option<f64>,
 }
 
@@ -160,9 +252,19 @@ pub struct BaseUnitXml {
 pub struct DisplayUnitXml {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "@factor", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@factor",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub factor: Option<f64>,
-    #[serde(rename = "@offset", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@offset",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub offset: Option<f64>,
 }
 
@@ -176,9 +278,17 @@ pub struct TypeDefinitions {
 pub struct SimpleType {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "@description", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@description",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub description: Option<String>,
-    #[serde(rename = "Enumeration", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "Enumeration",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub enumeration: Option<EnumerationType>,
 }
 
@@ -194,7 +304,11 @@ pub struct ItemXml {
     pub name: String,
     #[serde(rename = "@value")]
     pub value: i32,
-    #[serde(rename = "@description", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@description",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub description: Option<String>,
 }
 
@@ -208,19 +322,43 @@ pub struct LogCategories {
 pub struct CategoryXml {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename = "@description", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@description",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub description: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct DefaultExperiment {
-    #[serde(rename = "@startTime", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@startTime",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub start_time: Option<f64>,
-    #[serde(rename = "@stopTime", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@stopTime",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub stop_time: Option<f64>,
-    #[serde(rename = "@tolerance", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@tolerance",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub tolerance: Option<f64>,
-    #[serde(rename = "@stepSize", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@stepSize",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub step_size: Option<f64>,
 }
 
@@ -236,11 +374,23 @@ pub struct ScalarVariable {
     pub name: String,
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
-    #[serde(rename = "@description", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@description",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub description: Option<String>,
-    #[serde(rename = "@causality", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@causality",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub causality: Option<String>,
-    #[serde(rename = "@variability", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@variability",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub variability: Option<String>,
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none", default)]
     pub initial: Option<String>,
@@ -252,7 +402,11 @@ pub struct ScalarVariable {
     pub boolean: Option<BooleanXml>,
     #[serde(rename = "String", skip_serializing_if = "Option::is_none", default)]
     pub string: Option<StringXml>,
-    #[serde(rename = "Enumeration", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "Enumeration",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub enumeration: Option<EnumerationXml>,
 }
 
@@ -337,25 +491,52 @@ impl VariableKind {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct RealXml {
-    #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@declaredType",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub declared_type: Option<String>,
     #[serde(rename = "@quantity", skip_serializing_if = "Option::is_none", default)]
     pub quantity: Option<String>,
     #[serde(rename = "@unit", skip_serializing_if = "Option::is_none", default)]
     pub unit: Option<String>,
-    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@displayUnit",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub display_unit: Option<String>,
-    #[serde(rename = "@min", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@min",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub min: Option<f64>,
-    #[serde(rename = "@max", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@max",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub max: Option<f64>,
-    #[serde(rename = "@start", with = "xs_double", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@start",
+        with = "xs_double",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub start: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct IntegerXml {
-    #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@declaredType",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub declared_type: Option<String>,
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none", default)]
     pub min: Option<i32>,
@@ -367,7 +548,11 @@ pub struct IntegerXml {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct BooleanXml {
-    #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@declaredType",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub declared_type: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
     pub start: Option<bool>,
@@ -375,7 +560,11 @@ pub struct BooleanXml {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct StringXml {
-    #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@declaredType",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub declared_type: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
     pub start: Option<String>,
@@ -397,9 +586,17 @@ pub struct EnumerationXml {
 pub struct ModelStructure {
     #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none", default)]
     pub outputs: Option<UnknownList>,
-    #[serde(rename = "Derivatives", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "Derivatives",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub derivatives: Option<UnknownList>,
-    #[serde(rename = "InitialUnknowns", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "InitialUnknowns",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub initial_unknowns: Option<UnknownList>,
 }
 
@@ -415,9 +612,17 @@ pub struct Unknown {
     #[serde(rename = "@index")]
     pub index: u32,
     /// Space-separated 1-based indices; absent = depends on all, empty = on none.
-    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@dependencies",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub dependencies: Option<String>,
-    #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@dependenciesKind",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub dependencies_kind: Option<String>,
 }
 
@@ -428,7 +633,10 @@ impl Unknown {
             None => Ok(None),
             Some(s) => s
                 .split_whitespace()
-                .map(|t| t.parse::<u32>().map_err(|e| format!("bad dependency index '{t}': {e}")))
+                .map(|t| {
+                    t.parse::<u32>()
+                        .map_err(|e| format!("bad dependency index '{t}': {e}"))
+                })
                 .collect::<Result<Vec<_>, _>>()
                 .map(Some),
         }
@@ -456,12 +664,17 @@ impl FmiModelDescription {
         let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
             .map_err(|e| SchemaError::Write(e.to_string()))?;
         ser.indent(' ', 2);
-        self.serialize(ser).map_err(|e| SchemaError::Write(e.to_string()))?;
-        Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+        self.serialize(ser)
+            .map_err(|e| SchemaError::Write(e.to_string()))?;
+        Ok(format!(
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
+        ))
     }
 
     /// The variable with this 1-based index.
     pub fn variable_by_index(&self, index: u32) -> Option<&ScalarVariable> {
-        self.model_variables.variables.get((index as usize).checked_sub(1)?)
+        self.model_variables
+            .variables
+            .get((index as usize).checked_sub(1)?)
     }
 }

@@ -12,11 +12,17 @@ const FORMAT_VERSION: u32 = 1;
 pub enum SnapshotError {
     #[error("not a serialized FMU state of this project (bad magic)")]
     Magic,
-    #[error("serialized FMU state format {0} is not supported (this binary writes {FORMAT_VERSION})")]
+    #[error(
+        "serialized FMU state format {0} is not supported (this binary writes {FORMAT_VERSION})"
+    )]
     Version(u32),
-    #[error("serialized FMU state belongs to another model or build (GUID {found}, expected {expected})")]
+    #[error(
+        "serialized FMU state belongs to another model or build (GUID {found}, expected {expected})"
+    )]
     Guid { found: String, expected: String },
-    #[error("serialized FMU state is truncated or has trailing bytes ({got} bytes, expected {expected})")]
+    #[error(
+        "serialized FMU state is truncated or has trailing bytes ({got} bytes, expected {expected})"
+    )]
     Length { got: usize, expected: usize },
     #[error("serialized FMU state is corrupted (checksum mismatch)")]
     Checksum,
@@ -100,26 +106,36 @@ pub(crate) fn deserialize<M: Model>(
     if r.take(8).map_err(|_| SnapshotError::Magic)? != MAGIC {
         return Err(SnapshotError::Magic);
     }
-    let version = r.u32().map_err(|_| SnapshotError::Length { got: bytes.len(), expected: 0 })?;
+    let version = r.u32().map_err(|_| SnapshotError::Length {
+        got: bytes.len(),
+        expected: 0,
+    })?;
     if version != FORMAT_VERSION {
         return Err(SnapshotError::Version(version));
     }
     let glen = r.u32()? as usize;
     let g = r.take(glen)?;
     if g != guid.as_bytes() {
-        return Err(SnapshotError::Guid { found: String::from_utf8_lossy(g).into_owned(), expected: guid.into() });
+        return Err(SnapshotError::Guid {
+            found: String::from_utf8_lossy(g).into_owned(),
+            expected: guid.into(),
+        });
     }
     let plen = r.u64()? as usize;
     let expected = 8 + 4 + 4 + glen + 8 + plen + 8;
     if bytes.len() != expected {
-        return Err(SnapshotError::Length { got: bytes.len(), expected });
+        return Err(SnapshotError::Length {
+            got: bytes.len(),
+            expected,
+        });
     }
     let payload = r.take(plen)?;
     if r.u64()? != fnv1a64(payload, FNV_OFFSET) {
         return Err(SnapshotError::Checksum);
     }
     let mut r = Reader { b: payload };
-    into.state = State::from_u32(r.u32()?).ok_or(SnapshotError::Content("unknown instance state"))?;
+    into.state =
+        State::from_u32(r.u32()?).ok_or(SnapshotError::Content("unknown instance state"))?;
     into.time = r.f64()?;
     into.last_successful_time = r.f64()?;
     into.dirty = r.take(1)?[0] != 0;
@@ -130,12 +146,17 @@ pub(crate) fn deserialize<M: Model>(
     if n != into.values.reals.len() {
         return Err(SnapshotError::Content("number of variables differs"));
     }
-    let mut values = Store { reals: Vec::with_capacity(n), ints: Vec::with_capacity(n) };
+    let mut values = Store {
+        reals: Vec::with_capacity(n),
+        ints: Vec::with_capacity(n),
+    };
     for _ in 0..n {
         values.reals.push(r.f64()?);
     }
     for _ in 0..n {
-        values.ints.push(i32::from_le_bytes(r.take(4)?.try_into().unwrap()));
+        values
+            .ints
+            .push(i32::from_le_bytes(r.take(4)?.try_into().unwrap()));
     }
     into.values = values;
     let k = r.u64()? as usize;
@@ -149,6 +170,8 @@ pub(crate) fn deserialize<M: Model>(
     if !r.b.is_empty() {
         return Err(SnapshotError::Content("trailing bytes in payload"));
     }
-    into.model.restore(&m).ok_or(SnapshotError::Content("model states do not fit this model"))?;
+    into.model
+        .restore(&into.values, &m)
+        .ok_or(SnapshotError::Content("model states do not fit this model"))?;
     Ok(into)
 }

@@ -15,7 +15,12 @@ pub struct LogSink {
 impl LogSink {
     /// All messages joined, one per line.
     pub fn text(&self) -> String {
-        self.lines.lock().unwrap().iter().map(|(s, c, m)| format!("[{s:?}][{c}] {m}\n")).collect()
+        self.lines
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|(s, c, m)| format!("[{s:?}][{c}] {m}\n"))
+            .collect()
     }
     pub fn clear(&self) {
         self.lines.lock().unwrap().clear();
@@ -42,12 +47,16 @@ extern "C" fn capture_logger(
     }
     // SAFETY: `env` is the &LogSink given in `callbacks`, which outlives the instance.
     let sink = unsafe { &*(env as *const LogSink) };
-    sink.lines.lock().unwrap().push((status, s(category), s(message)));
+    sink.lines
+        .lock()
+        .unwrap()
+        .push((status, s(category), s(message)));
 }
 
 /// Callbacks whose logger records into `sink` (which must outlive every instance using them).
 pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
-    type Fixed = extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+    type Fixed =
+        extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
     let f: Fixed = capture_logger;
     // SAFETY: the FMUs of this project always pass a pre-formatted message with every `%`
     // escaped and no variadic arguments, so a callee with the five fixed parameters reads
@@ -55,7 +64,14 @@ pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
     let logger = unsafe {
         std::mem::transmute::<
             Fixed,
-            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
         >(f)
     };
     fmi2CallbackFunctions {

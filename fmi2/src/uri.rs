@@ -46,9 +46,18 @@ mod tests {
 
     #[test]
     fn uri_forms() {
-        assert_eq!(file_uri_to_path("file:///tmp/a%20b/res").unwrap(), PathBuf::from("/tmp/a b/res"));
-        assert_eq!(file_uri_to_path("file:/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
-        assert_eq!(file_uri_to_path("file://localhost/tmp/x/").unwrap(), PathBuf::from("/tmp/x/"));
+        assert_eq!(
+            file_uri_to_path("file:///tmp/a%20b/res").unwrap(),
+            PathBuf::from("/tmp/a b/res")
+        );
+        assert_eq!(
+            file_uri_to_path("file:/tmp/x").unwrap(),
+            PathBuf::from("/tmp/x")
+        );
+        assert_eq!(
+            file_uri_to_path("file://localhost/tmp/x/").unwrap(),
+            PathBuf::from("/tmp/x/")
+        );
         assert_eq!(file_uri_to_path("file://server/share"), None);
         assert_eq!(file_uri_to_path("http://x/y"), None);
         assert_eq!(file_uri_to_path("file:///bad%2"), None);

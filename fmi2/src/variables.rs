@@ -243,3 +243,24 @@ impl EnumType {
         self.items.iter().any(|i| i.value == value)
     }
 }
+
+/// A Real parameter from a flat table row (name, default, SI unit, description) of a pure
+/// model crate: unit "1" or "" means dimensionless; display units mm/deg where they exist.
+pub fn real_parameter(
+    name: &'static str,
+    vr: u32,
+    default: f64,
+    unit: &'static str,
+    description: &'static str,
+    variability: Variability,
+) -> Variable {
+    let mut v = Variable::real(name, vr)
+        .fixed(default)
+        .describe(description);
+    v.variability = variability;
+    if !unit.is_empty() && unit != "1" {
+        v.unit = Some(unit);
+        v.display_unit = crate::units::default_display(unit);
+    }
+    v
+}

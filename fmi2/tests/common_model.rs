@@ -26,9 +26,16 @@ impl Model for Gain {
             stop_time: Some(1.0),
             step_size: 0.01,
             variables: vec![
-                Variable::real("u", U).input(0.0).unit("m").describe("input"),
+                Variable::real("u", U)
+                    .input(0.0)
+                    .unit("m")
+                    .describe("input"),
                 Variable::real("k", K).tunable(2.0).describe("gain"),
-                Variable::real("y", Y).output().unit("m").display_unit("mm").depends_on([U]),
+                Variable::real("y", Y)
+                    .output()
+                    .unit("m")
+                    .display_unit("mm")
+                    .depends_on([U]),
                 Variable::enumeration("mode", MODE, "Mode").fixed(1.0),
                 Variable::boolean("flag", FLAG).tunable(0.0),
                 Variable::integer("n", N).fixed(3.0).min(0.0).max(10.0),
@@ -37,8 +44,16 @@ impl Model for Gain {
                 name: "Mode",
                 description: "a mode",
                 items: vec![
-                    EnumItem { name: "a", value: 1, description: "first" },
-                    EnumItem { name: "b", value: 2, description: "second" },
+                    EnumItem {
+                        name: "a",
+                        value: 1,
+                        description: "first",
+                    },
+                    EnumItem {
+                        name: "b",
+                        value: 2,
+                        description: "second",
+                    },
                 ],
             }],
         }
@@ -70,7 +85,7 @@ impl Model for Gain {
     fn save(&self, out: &mut Vec<f64>) {
         out.push(self.x);
     }
-    fn restore(&mut self, d: &[f64]) -> Option<()> {
+    fn restore(&mut self, _v: &Store, d: &[f64]) -> Option<()> {
         let [x] = d else { return None };
         self.x = *x;
         Some(())

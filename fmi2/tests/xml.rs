@@ -1,27 +1,43 @@
 mod common_model;
 use common_model::Gain;
+use fmi2::Model;
 use fmi2::description::{check_table, generate};
 use fmi2::schema::FmiModelDescription;
-use fmi2::Model;
 
 #[test]
 fn xml_round_trip_and_structure() {
     let xml = generate::<Gain>();
     println!("{xml}");
-    assert!(check_table(&Gain::info()).is_empty(), "{:?}", check_table(&Gain::info()));
+    assert!(
+        check_table(&Gain::info()).is_empty(),
+        "{:?}",
+        check_table(&Gain::info())
+    );
     let md = FmiModelDescription::from_xml(&xml).expect("parse back");
     assert_eq!(md.fmi_version, "2.0");
     assert_eq!(md.model_variables.variables.len(), 6);
     let outs = md.model_structure.outputs.as_ref().unwrap();
     assert_eq!(outs.unknowns.len(), 1);
     assert_eq!(outs.unknowns[0].index, 3);
-    assert_eq!(outs.unknowns[0].dependency_indices().unwrap(), Some(vec![1]));
+    assert_eq!(
+        outs.unknowns[0].dependency_indices().unwrap(),
+        Some(vec![1])
+    );
     assert_eq!(md.to_xml().unwrap(), xml, "write(read(xml)) == xml");
     // Element order fixed by the standard.
     let pos = |s: &str| xml.find(s).unwrap_or_else(|| panic!("{s} missing"));
-    assert!(pos("<CoSimulation") < pos("<UnitDefinitions") && pos("<UnitDefinitions") < pos("<TypeDefinitions"));
-    assert!(pos("<TypeDefinitions") < pos("<LogCategories") && pos("<LogCategories") < pos("<DefaultExperiment"));
-    assert!(pos("<DefaultExperiment") < pos("<ModelVariables") && pos("<ModelVariables") < pos("<ModelStructure"));
+    assert!(
+        pos("<CoSimulation") < pos("<UnitDefinitions")
+            && pos("<UnitDefinitions") < pos("<TypeDefinitions")
+    );
+    assert!(
+        pos("<TypeDefinitions") < pos("<LogCategories")
+            && pos("<LogCategories") < pos("<DefaultExperiment")
+    );
+    assert!(
+        pos("<DefaultExperiment") < pos("<ModelVariables")
+            && pos("<ModelVariables") < pos("<ModelStructure")
+    );
     assert!(xml.contains("guid=\"{"));
 }
 
@@ -44,5 +60,10 @@ fn tolerant_reading_of_foreign_xml() {
         fmi2::schema::VariableKind::Real(r) => assert_eq!(r.start, Some(f64::INFINITY)),
         k => panic!("{k:?}"),
     }
-    assert_eq!(md.model_structure.outputs.unwrap().unknowns[0].dependency_indices().unwrap(), Some(vec![]));
+    assert_eq!(
+        md.model_structure.outputs.unwrap().unknowns[0]
+            .dependency_indices()
+            .unwrap(),
+        Some(vec![])
+    );
 }

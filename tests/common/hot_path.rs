@@ -1,5 +1,8 @@
 //! The controller's hot path through the exported C functions: set inputs, get outputs, doStep.
-use ::SyncController::{fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance, fmi2GetReal, fmi2Instantiate, fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment};
+use ::SyncController::{
+    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
+    fmi2GetReal, fmi2Instantiate, fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment,
+};
 use fmi2::testing::{LogSink, callbacks};
 use fmi2::types::*;
 use std::ffi::CString;
@@ -17,10 +20,16 @@ pub struct Hot {
 impl Hot {
     pub fn new(sink: &LogSink, law: i32) -> Self {
         let xml = fmi2::description::generate::<::SyncController::SyncController>();
-        let g = CString::new(fmi2::schema::FmiModelDescription::from_xml(&xml).unwrap().guid).unwrap();
+        let g = CString::new(
+            fmi2::schema::FmiModelDescription::from_xml(&xml)
+                .unwrap()
+                .guid,
+        )
+        .unwrap();
         let cb = callbacks(sink);
         // SAFETY: valid strings and callbacks that outlive the instance.
-        let c = unsafe { fmi2Instantiate(c"hot".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+        let c =
+            unsafe { fmi2Instantiate(c"hot".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
         assert!(!c.is_null());
         let vr = ::SyncController::model::vr::CONTROLLER;
         // SAFETY: one element.
@@ -35,7 +44,15 @@ impl Hot {
             x[3 + i] = 0.1;
             x[12 + i] = 0.099;
         }
-        Hot { c, t: 0.0, h: 1e-3, inputs: std::array::from_fn(|i| i as u32), outputs: std::array::from_fn(|i| 15 + i as u32), x, y: [0.0; 9] }
+        Hot {
+            c,
+            t: 0.0,
+            h: 1e-3,
+            inputs: std::array::from_fn(|i| i as u32),
+            outputs: std::array::from_fn(|i| 15 + i as u32),
+            x,
+            y: [0.0; 9],
+        }
     }
 
     /// One sampled-controller period: set the 15 inputs, read the 9 outputs, step.

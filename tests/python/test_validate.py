@@ -8,7 +8,7 @@ import pytest
 
 from conftest import fmu_path
 
-FMUS = ["SyncController"]
+FMUS = ["SyncController", "PrrPlant", "PrrTrajectory"]
 
 
 @pytest.mark.parametrize("name", FMUS)

@@ -1,0 +1,4 @@
+//! Prints the PrrPlant modelDescription.xml or documentation (used by `cargo xtask fmu`).
+fn main() -> std::process::ExitCode {
+    fmi2::description::description_main::<PrrPlant::PrrPlant>()
+}
