@@ -213,6 +213,30 @@ fn fmu() -> Result<Vec<PathBuf>> {
     FMUS.iter().map(pack).collect()
 }
 
+/// Pack target/ssp/PrrTriangle.ssp: systems/PrrTriangle.ssd as SystemStructure.ssd, the
+/// parameter sets systems/*.ssv and the three FMUs under resources/.
+fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
+    let sys = root().join("systems");
+    let out = root().join("target/ssp/PrrTriangle.ssp");
+    std::fs::create_dir_all(out.parent().unwrap())?;
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&out).with_context(|| format!("cannot create {}", out.display()))?);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    zip.start_file("SystemStructure.ssd", opts)?;
+    zip.write_all(&std::fs::read(sys.join("PrrTriangle.ssd")).context("systems/PrrTriangle.ssd")?)?;
+    let mut ssvs: Vec<PathBuf> = std::fs::read_dir(&sys)?.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "ssv")).collect();
+    ssvs.sort();
+    for p in ssvs.iter().chain(fmus) {
+        let name = p.file_name().unwrap().to_string_lossy();
+        zip.start_file(format!("resources/{name}"), opts)?;
+        zip.write_all(&std::fs::read(p)?)?;
+    }
+    zip.finish()?;
+    eprintln!("xtask: wrote {}", out.display());
+    Ok(out)
+}
+
 fn venv() -> Result<PathBuf> {
     let dir = root().join("target/venv");
     let py = dir.join("bin/python");
@@ -269,9 +293,17 @@ fn libclang_available() -> bool {
         .unwrap_or(false)
 }
 
-fn test() -> Result<()> {
-    run(cargo().args(["test", "--workspace", "--release"]))?;
+fn demo() -> Result<()> {
     let fmus = fmu()?;
+    let ssp = ssp(&fmus)?;
+    run(cargo().args(["run", "--release", "-p", "cosim", "--", "demo"]).arg(&ssp).args(["--out-dir", "results"]))
+}
+
+fn test() -> Result<()> {
+    // The master's tests load the packed FMUs and the SSP: build them first.
+    let fmus = fmu()?;
+    ssp(&fmus)?;
+    run(cargo().args(["test", "--workspace", "--release"]).env("FMU_DIR", root().join("target/fmu")))?;
     for f in FMUS {
         check_symbols(f)?;
     }
@@ -315,9 +347,11 @@ fn main() -> Result<()> {
         "fmu" => fmu().map(|_| ()),
         "md" => model_descriptions().map(|_| ()),
         "test" => test(),
+        "ssp" => fmu().and_then(|f| ssp(&f)).map(|_| ()),
+        "demo" => demo(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <fmu|test|md>\n  fmu   build and pack target/fmu/*.fmu\n  test  everything CI checks\n  md    regenerate modelDescription/*.xml"
+                "usage: cargo xtask <demo|test|fmu|ssp|md>\n  demo  build everything and run the paper's comparison (cosim demo)\n  test  everything CI checks\n  fmu   build and pack target/fmu/*.fmu\n  ssp   pack target/ssp/PrrTriangle.ssp (with the FMUs)\n  md    regenerate modelDescription/*.xml and the README tables"
             );
             std::process::exit(2);
         }
