@@ -1,1 +1,27 @@
-//! FMU import (work in progress).
+//! FMU import: load an FMI 2.0 Co-Simulation FMU and drive it through a safe [`Instance`].
+//!
+//! - [`Fmu::load`] unzips the archive into a temporary directory (removed when the last
+//!   [`Fmu`]/[`Instance`] using it is dropped), reads `modelDescription.xml` with the project's
+//!   [`fmi2::schema`] types, loads `binaries/linux64/<modelIdentifier>.so` with
+//!   `RTLD_LOCAL | RTLD_NOW` and resolves all 34 fmi2 Co-Simulation functions once.
+//! - [`Instance::instantiate`] creates an instance; every FMI call is a method returning
+//!   `Result<_, FmiCallError>`, whose error names the function, the status, the instance and
+//!   carries the FMU's own log messages of that call.
+//! - The logger callback is C (`logger.c`: a variadic function, which stable Rust cannot
+//!   define); it formats the message and hands it to [`logger`], which forwards it to `tracing`
+//!   and keeps the last [`LOG_CAPACITY`] messages of each instance.
+//!
+//! All `unsafe` code of the master lives in this module.
+
+mod error;
+mod fmu;
+mod functions;
+mod instance;
+mod logger;
+
+pub use error::{FmiCallError, ImportError};
+pub use fmi2::types::{fmi2Status as Status, fmi2StatusKind as StatusKind};
+pub use fmu::{Fmu, PLATFORM};
+pub use functions::SYMBOLS;
+pub use instance::{FmuState, Instance, StepOutcome};
+pub use logger::{LOG_CAPACITY, LogMessage};

@@ -1,0 +1,103 @@
+//! Build script of the master:
+//! 1. the FMU logger callback (`src/import/logger.c`, C because it is variadic) as a static lib;
+//! 2. the C test FMUs from `tests/c-fmu/`: `Passthrough.fmu` and `PassthroughBroken.fmu` (built
+//!    with `-DOMIT_DOSTEP`, so `fmi2DoStep` is missing) under `OUT_DIR`, exported to the tests
+//!    and benchmarks as `env!("PASSTHROUGH_FMU")` and `env!("PASSTHROUGH_BROKEN_FMU")`.
+//!
+//! `cc::Build` only makes static libraries, so the shared objects are built by invoking the
+//! compiler it finds (`get_compiler`) with `-shared -fPIC`.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn main() {
+    let manifest =
+        PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
+    let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR"));
+
+    // 1. The logger callback.
+    let logger = manifest.join("src/import/logger.c");
+    println!("cargo:rerun-if-changed={}", logger.display());
+    cc::Build::new()
+        .file(&logger)
+        .warnings(true)
+        .compile("cosim_import_logger");
+
+    // 2. The C test FMUs.
+    let c_fmu = manifest.join("../tests/c-fmu");
+    let source = c_fmu.join("passthrough.c");
+    let xml = c_fmu.join("modelDescription.xml");
+    println!("cargo:rerun-if-changed={}", source.display());
+    println!("cargo:rerun-if-changed={}", xml.display());
+
+    let good = build_fmu(&source, &xml, &out, "Passthrough", &[]);
+    let broken = build_fmu(&source, &xml, &out, "PassthroughBroken", &["-DOMIT_DOSTEP"]);
+    println!("cargo:rustc-env=PASSTHROUGH_FMU={}", good.display());
+    println!(
+        "cargo:rustc-env=PASSTHROUGH_BROKEN_FMU={}",
+        broken.display()
+    );
+}
+
+/// Compile `source` into a shared object and pack it with `xml` as `<out>/<fmu_name>.fmu`
+/// (the binary is always `binaries/linux64/Passthrough.so`: the modelIdentifier is Passthrough).
+fn build_fmu(source: &Path, xml: &Path, out: &Path, fmu_name: &str, defines: &[&str]) -> PathBuf {
+    let so = out.join(format!("{fmu_name}.so"));
+    let compiler = cc::Build::new().get_compiler();
+    let mut cmd: Command = compiler.to_command();
+    cmd.args([
+        "-shared",
+        "-fPIC",
+        "-O2",
+        "-std=c99",
+        "-fvisibility=hidden",
+        "-Wall",
+        "-Wextra",
+    ])
+    .args(defines)
+    .arg("-o")
+    .arg(&so)
+    .arg(source)
+    .arg("-lm");
+    let status = cmd.status().unwrap_or_else(|e| {
+        panic!(
+            "cannot run the C compiler {:?} for {}: {e}",
+            compiler.path(),
+            source.display()
+        )
+    });
+    if !status.success() {
+        panic!(
+            "compiling {} into {} failed ({status}): {cmd:?}",
+            source.display(),
+            so.display()
+        );
+    }
+
+    let fmu = out.join(format!("{fmu_name}.fmu"));
+    let file = std::fs::File::create(&fmu)
+        .unwrap_or_else(|e| panic!("cannot create {}: {e}", fmu.display()));
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    let xml_bytes =
+        std::fs::read(xml).unwrap_or_else(|e| panic!("cannot read {}: {e}", xml.display()));
+    let so_bytes =
+        std::fs::read(&so).unwrap_or_else(|e| panic!("cannot read {}: {e}", so.display()));
+    let mut put = |name: &str, bytes: &[u8], opts: zip::write::SimpleFileOptions| {
+        zip.start_file(name, opts)
+            .and_then(|_| zip.write_all(bytes).map_err(Into::into))
+            .unwrap_or_else(|e| panic!("cannot write {name} into {}: {e}", fmu.display()));
+    };
+    put("modelDescription.xml", &xml_bytes, opts);
+    put(
+        "binaries/linux64/Passthrough.so",
+        &so_bytes,
+        opts.unix_permissions(0o755),
+    );
+    zip.finish()
+        .unwrap_or_else(|e| panic!("cannot finish {}: {e}", fmu.display()));
+    fmu
+}

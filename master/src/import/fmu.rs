@@ -1,0 +1,273 @@
+//! [`Fmu`]: an unpacked FMU archive with its modelDescription and its loaded binary.
+
+use std::ffi::CString;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use fmi2::schema::{CoSimulation, FmiModelDescription, ScalarVariable};
+
+use super::ImportError;
+use super::functions::Binary;
+
+/// The binaries folder of this platform, as the FMI 2.0 standard names it.
+pub const PLATFORM: &str = "linux64";
+
+/// A loaded FMU: unpacked into a temporary directory (removed when the last handle and the last
+/// instance are dropped), its modelDescription, and its binary with every fmi2 Co-Simulation
+/// function resolved. Cheap to clone (an `Arc`); `Send + Sync`, so instances of one FMU can run
+/// in several threads.
+#[derive(Clone)]
+pub struct Fmu {
+    pub(crate) inner: Arc<FmuInner>,
+}
+
+pub(crate) struct FmuInner {
+    // Field order is drop order: unload the library before removing the directory.
+    pub(crate) binary: Arc<Binary>,
+    pub(crate) path: PathBuf,
+    pub(crate) description: FmiModelDescription,
+    pub(crate) model_identifier: String,
+    pub(crate) guid: CString,
+    pub(crate) resources_dir: PathBuf,
+    pub(crate) resources_uri: CString,
+    pub(crate) once_per_process: bool,
+    copies: AtomicU64,
+    dir: tempfile::TempDir,
+}
+
+impl std::fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Fmu")
+            .field("path", &self.inner.path)
+            .field("model_identifier", &self.inner.model_identifier)
+            .field("unpacked", &self.inner.dir.path())
+            .finish()
+    }
+}
+
+impl Fmu {
+    /// Unzip `path`, read its modelDescription.xml, load `binaries/linux64/<modelIdentifier>.so`
+    /// and resolve all fmi2 Co-Simulation functions.
+    pub fn load(path: &Path) -> Result<Fmu, ImportError> {
+        let file = std::fs::File::open(path).map_err(|source| ImportError::Open {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let mut archive = zip::ZipArchive::new(file).map_err(|source| ImportError::NotAZip {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        if archive.index_for_name("modelDescription.xml").is_none() {
+            return Err(ImportError::MissingModelDescription {
+                path: path.to_path_buf(),
+            });
+        }
+        let dir = tempfile::Builder::new()
+            .prefix("cosim-fmu-")
+            .tempdir()
+            .map_err(|source| ImportError::TempDir {
+                path: path.to_path_buf(),
+                source,
+            })?;
+        archive
+            .extract(dir.path())
+            .map_err(|source| ImportError::Unpack {
+                path: path.to_path_buf(),
+                dir: dir.path().to_path_buf(),
+                source,
+            })?;
+
+        let xml =
+            std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|source| {
+                ImportError::ReadModelDescription {
+                    path: path.to_path_buf(),
+                    source,
+                }
+            })?;
+        let description = FmiModelDescription::from_xml(&xml).map_err(|source| {
+            ImportError::ModelDescription {
+                path: path.to_path_buf(),
+                source,
+            }
+        })?;
+        if description.fmi_version.trim() != "2.0" {
+            return Err(ImportError::FmiVersion {
+                path: path.to_path_buf(),
+                version: description.fmi_version.clone(),
+            });
+        }
+        let Some(cs) = &description.co_simulation else {
+            return Err(ImportError::NotCoSimulation {
+                path: path.to_path_buf(),
+                model: description.model_name.clone(),
+            });
+        };
+        let model_identifier = cs.model_identifier.clone();
+        let once_per_process = cs.can_be_instantiated_only_once_per_process == Some(true);
+
+        let rel = format!("binaries/{PLATFORM}/{model_identifier}.so");
+        let so = dir.path().join(&rel);
+        if !so.is_file() {
+            let found: Vec<&str> = archive
+                .file_names()
+                .filter(|n| n.starts_with("binaries/") && !n.ends_with('/'))
+                .collect();
+            let found = if found.is_empty() {
+                "no binaries/ at all".to_string()
+            } else {
+                found.join(", ")
+            };
+            return Err(ImportError::MissingBinary {
+                path: path.to_path_buf(),
+                expected: rel,
+                platform: PLATFORM,
+                found,
+            });
+        }
+
+        let resources_dir = dir.path().join("resources");
+        if !resources_dir.is_dir() {
+            // An FMU without resources still gets a valid (empty) fmuResourceLocation.
+            std::fs::create_dir_all(&resources_dir).map_err(|source| ImportError::TempDir {
+                path: path.to_path_buf(),
+                source,
+            })?;
+        }
+        let resources_uri =
+            CString::new(file_uri(&resources_dir)).expect("a percent-encoded URI has no NUL");
+        let guid =
+            CString::new(description.guid.as_str()).map_err(|_| ImportError::ModelDescription {
+                path: path.to_path_buf(),
+                source: fmi2::schema::SchemaError::Parse(
+                    "the guid attribute contains a NUL byte".into(),
+                ),
+            })?;
+
+        let binary = Arc::new(Binary::load(&so, path, false)?);
+        Ok(Fmu {
+            inner: Arc::new(FmuInner {
+                binary,
+                path: path.to_path_buf(),
+                description,
+                model_identifier,
+                guid,
+                resources_dir,
+                resources_uri,
+                once_per_process,
+                copies: AtomicU64::new(0),
+                dir,
+            }),
+        })
+    }
+
+    /// The .fmu file this was loaded from.
+    pub fn path(&self) -> &Path {
+        &self.inner.path
+    }
+
+    /// The parsed modelDescription.xml.
+    pub fn model_description(&self) -> &FmiModelDescription {
+        &self.inner.description
+    }
+
+    /// The `<CoSimulation>` element (present: `load` checks it).
+    pub fn co_simulation(&self) -> &CoSimulation {
+        self.inner
+            .description
+            .co_simulation
+            .as_ref()
+            .expect("checked by Fmu::load")
+    }
+
+    pub fn model_identifier(&self) -> &str {
+        &self.inner.model_identifier
+    }
+
+    /// The directory the archive was unpacked into.
+    pub fn unpacked_dir(&self) -> &Path {
+        self.inner.dir.path()
+    }
+
+    /// The unpacked `resources/` directory.
+    pub fn resources_dir(&self) -> &Path {
+        &self.inner.resources_dir
+    }
+
+    /// `fmuResourceLocation` as passed to fmi2Instantiate (a percent-encoded `file://` URI).
+    pub fn resources_uri(&self) -> &str {
+        self.inner
+            .resources_uri
+            .to_str()
+            .expect("built from a String")
+    }
+
+    /// The shared object loaded for this FMU (instances of a once-per-process FMU use copies).
+    pub fn library_path(&self) -> &Path {
+        &self.inner.binary.path
+    }
+
+    /// The variable called `name`.
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.inner
+            .description
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+    }
+
+    /// The value reference of the variable called `name`.
+    pub fn value_reference(&self, name: &str) -> Option<u32> {
+        self.variable(name).map(|v| v.value_reference)
+    }
+
+    /// The binary an instance uses: the shared one, or a private copy where the FMU declares
+    /// canBeInstantiatedOnlyOncePerProcess (the same path dlopen'ed twice is one library with
+    /// one set of globals, so each instance needs a file of its own).
+    pub(crate) fn binary_for_instance(&self) -> Result<Arc<Binary>, ImportError> {
+        if !self.inner.once_per_process {
+            return Ok(self.inner.binary.clone());
+        }
+        let n = self.inner.copies.fetch_add(1, Ordering::Relaxed);
+        let from = &self.inner.binary.path;
+        let to_dir = self.inner.dir.path().join(format!("instances/{n}"));
+        let to = to_dir.join(format!("{}.so", self.inner.model_identifier));
+        std::fs::create_dir_all(&to_dir)
+            .and_then(|_| std::fs::copy(from, &to))
+            .map_err(|source| ImportError::CopyLibrary {
+                from: from.clone(),
+                to: to.clone(),
+                source,
+            })?;
+        Ok(Arc::new(Binary::load(&to, &self.inner.path, true)?))
+    }
+}
+
+/// `file://` URI of an absolute path, percent-encoding everything but unreserved characters and `/`.
+pub(crate) fn file_uri(path: &Path) -> String {
+    use std::os::unix::ffi::OsStrExt;
+    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut uri = String::from("file://");
+    for &b in abs.as_os_str().as_bytes() {
+        if b.is_ascii_alphanumeric() || matches!(b, b'-' | b'.' | b'_' | b'~' | b'/') {
+            uri.push(b as char);
+        } else {
+            uri.push_str(&format!("%{b:02X}"));
+        }
+    }
+    uri
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn uri_is_percent_encoded_and_round_trips() {
+        let p = Path::new("/tmp/a b/ü%/resources");
+        let uri = file_uri(p);
+        assert_eq!(uri, "file:///tmp/a%20b/%C3%BC%25/resources");
+        assert_eq!(fmi2::uri::file_uri_to_path(&uri).unwrap(), p);
+    }
+}

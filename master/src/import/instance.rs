@@ -1,0 +1,970 @@
+//! [`Instance`]: one instantiated FMU component with a safe, non-allocating call API.
+
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::fmt;
+use std::path::Path;
+use std::ptr::NonNull;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use fmi2::types::{
+    fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2False, fmi2Status,
+    fmi2StatusKind, fmi2String, fmi2True, fmi2Type,
+};
+
+use super::error::{FmiCallError, ImportError};
+use super::fmu::Fmu;
+use super::functions::Binary;
+use super::logger::{LogMessage, LogSink, cosim_import_logger, status_from_c};
+
+unsafe extern "C" {
+    // The C allocator for the FMU's allocateMemory/freeMemory callbacks (FMI 2.0 requires
+    // calloc semantics).
+    fn calloc(nobj: usize, size: usize) -> *mut c_void;
+    fn free(ptr: *mut c_void);
+}
+
+/// Booleans are converted to fmi2Boolean (a C int) in chunks of this size on the stack.
+const BOOL_CHUNK: usize = 64;
+
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
+
+/// Where the instance is in the FMI 2.0 Co-Simulation state machine, as far as the master
+/// knows (used by `Drop` to call fmi2Terminate only where it is allowed).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// The outcome of [`Instance::do_step`] that is not an error.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepOutcome {
+    /// fmi2OK (or fmi2Warning, logged).
+    Completed,
+    /// fmi2Discard: the FMU could not complete the step. `terminated` is the answer of
+    /// fmi2GetBooleanStatus(fmi2Terminated) (false if the FMU gave none: see the warning log);
+    /// `last_successful_time` that of fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    Discarded {
+        terminated: bool,
+        last_successful_time: Option<f64>,
+    },
+}
+
+impl StepOutcome {
+    pub fn is_completed(&self) -> bool {
+        matches!(self, StepOutcome::Completed)
+    }
+}
+
+/// A snapshot of an instance's state (fmi2FMUstate). It belongs to the instance that made it
+/// and can only be used with that instance; states not freed with [`Instance::free_state`] are
+/// freed when the instance is dropped.
+pub struct FmuState {
+    ptr: NonNull<c_void>,
+    owner: u64,
+}
+
+// SAFETY: an FmuState is an opaque handle that is only dereferenced by the FMU, through the
+// owning Instance (checked by `owner`), whose methods take `&mut self`; moving the handle to
+// another thread moves no access with it.
+unsafe impl Send for FmuState {}
+
+impl fmt::Debug for FmuState {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("FmuState")
+            .field("ptr", &self.ptr)
+            .field("instance_id", &self.owner)
+            .finish()
+    }
+}
+
+/// One FMU instance. Owns the component, the logger environment, the callbacks and a handle
+/// on the loaded library and unpacked FMU, so nothing it points to can go away before it.
+/// All FMI calls take `&mut self`: one call at a time, as the standard requires. `Send` (an
+/// instance may move to another thread), not `Sync`.
+pub struct Instance {
+    component: NonNull<c_void>,
+    // Drop order: after fmi2FreeInstance (in Drop::drop) the library is released, then the
+    // FMU directory, then the logger environment and callbacks the FMU may have pointed to.
+    binary: Arc<Binary>,
+    fmu: Fmu,
+    sink: Box<LogSink>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+    name: String,
+    id: u64,
+    phase: Phase,
+    states: Vec<fmi2FMUstate>,
+}
+
+// SAFETY: FMI 2.0 lets a master call one instance from any thread as long as calls are not
+// concurrent, which `&mut self` on every call guarantees; the FMU-facing parts (LogSink) are
+// `Sync`, and the raw pointers are owned by this value and not shared.
+unsafe impl Send for Instance {}
+
+impl fmt::Debug for Instance {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.name)
+            .field("model", &self.fmu.model_identifier())
+            .field("phase", &self.phase)
+            .finish()
+    }
+}
+
+fn len_mismatch(what: &str, vrs: usize, values: usize) -> String {
+    format!(
+        "not called: {vrs} value references but {values} {what}; the slices must have the same length"
+    )
+}
+
+impl Instance {
+    /// fmi2Instantiate as a Co-Simulation instance named `instance_name`, with the FMU's
+    /// resources directory as fmuResourceLocation. A NULL result is an error carrying what the
+    /// FMU logged (e.g. a GUID mismatch).
+    pub fn instantiate(
+        fmu: &Fmu,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Result<Instance, ImportError> {
+        if instance_name.is_empty() || instance_name.contains('\0') {
+            return Err(ImportError::InvalidInstanceName {
+                name: instance_name.to_string(),
+            });
+        }
+        let name_c = CString::new(instance_name).expect("checked: no NUL");
+        let binary = fmu.binary_for_instance()?;
+        let sink = LogSink::new(instance_name, fmu.model_identifier());
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(cosim_import_logger),
+            allocateMemory: Some(calloc),
+            freeMemory: Some(free),
+            stepFinished: None,
+            componentEnvironment: sink.as_env(),
+        });
+        // SAFETY: `instantiate` has the fmi2Instantiate signature; every string is a valid
+        // NUL-terminated C string alive for the call (the FMU copies what it keeps), and the
+        // callbacks struct and the environment it points to are boxed and kept alive by the
+        // Instance until after fmi2FreeInstance, as FMI requires.
+        let c = unsafe {
+            (binary.fns.instantiate)(
+                name_c.as_ptr(),
+                fmi2Type::fmi2CoSimulation as c_int,
+                fmu.inner.guid.as_ptr(),
+                fmu.inner.resources_uri.as_ptr(),
+                &*callbacks,
+                fmi2False,
+                if logging_on { fmi2True } else { fmi2False },
+            )
+        };
+        let Some(component) = NonNull::new(c) else {
+            return Err(ImportError::Instantiate {
+                model: fmu.model_identifier().to_string(),
+                instance: instance_name.to_string(),
+                messages: sink.all(),
+            });
+        };
+        Ok(Instance {
+            component,
+            binary,
+            fmu: fmu.clone(),
+            sink,
+            _callbacks: callbacks,
+            name: instance_name.to_string(),
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
+            phase: Phase::Instantiated,
+            states: Vec::new(),
+        })
+    }
+
+    /// The instance name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The FMU this is an instance of.
+    pub fn fmu(&self) -> &Fmu {
+        &self.fmu
+    }
+
+    /// The shared object this instance runs in (a private copy for once-per-process FMUs).
+    pub fn library_path(&self) -> &Path {
+        &self.binary.path
+    }
+
+    /// The last messages the FMU logged for this instance (at most [`super::LOG_CAPACITY`]).
+    pub fn log_messages(&self) -> Vec<LogMessage> {
+        self.sink.all()
+    }
+
+    #[inline]
+    fn c(&self) -> fmi2Component {
+        self.component.as_ptr()
+    }
+
+    /// The error of a call the master refused to make (bad arguments, unsupported feature).
+    #[cold]
+    #[inline(never)]
+    fn refused(&self, function: &'static str, detail: String) -> FmiCallError {
+        FmiCallError {
+            function,
+            status: fmi2Status::fmi2Error,
+            instance: self.name.clone(),
+            model: self.fmu.model_identifier().to_string(),
+            detail: Some(detail),
+            messages: Vec::new(),
+        }
+    }
+
+    /// The error of a call that returned `raw` (not OK/Warning, or Discard outside DoStep).
+    #[cold]
+    #[inline(never)]
+    fn failed(&mut self, function: &'static str, raw: c_int, mark: u64) -> FmiCallError {
+        let (status, detail) = match status_from_c(raw) {
+            Some(fmi2Status::fmi2Pending) => (
+                fmi2Status::fmi2Pending,
+                Some(
+                    "fmi2Pending: asynchronous steps are not supported by this master".to_string(),
+                ),
+            ),
+            Some(fmi2Status::fmi2Discard) => (
+                fmi2Status::fmi2Discard,
+                Some(format!(
+                    "{function} returned fmi2Discard, which only fmi2DoStep may return"
+                )),
+            ),
+            Some(s) => (s, None),
+            None => (
+                fmi2Status::fmi2Fatal,
+                Some(format!("{function} returned the invalid fmi2Status {raw}")),
+            ),
+        };
+        match status {
+            fmi2Status::fmi2Fatal => self.phase = Phase::Fatal,
+            fmi2Status::fmi2Error if self.phase != Phase::Fatal => self.phase = Phase::Error,
+            _ => {}
+        }
+        FmiCallError {
+            function,
+            status,
+            instance: self.name.clone(),
+            model: self.fmu.model_identifier().to_string(),
+            detail,
+            messages: self.sink.since_or_recent(mark),
+        }
+    }
+
+    /// OK and Warning (logged) are success; Discard is returned for do_step to handle.
+    #[inline]
+    fn finish(
+        &mut self,
+        function: &'static str,
+        raw: c_int,
+        mark: u64,
+    ) -> Result<fmi2Status, FmiCallError> {
+        match raw {
+            0 => Ok(fmi2Status::fmi2OK),
+            1 => {
+                tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "{function} returned fmi2Warning");
+                Ok(fmi2Status::fmi2Warning)
+            }
+            2 => Ok(fmi2Status::fmi2Discard),
+            _ => Err(self.failed(function, raw, mark)),
+        }
+    }
+
+    /// Like `finish`, but Discard is an error too.
+    #[inline]
+    fn check(&mut self, function: &'static str, raw: c_int, mark: u64) -> Result<(), FmiCallError> {
+        if raw == 2 {
+            return Err(self.failed(function, raw, mark));
+        }
+        self.finish(function, raw, mark).map(|_| ())
+    }
+
+    // ---- life cycle -------------------------------------------------------------------------
+
+    /// fmi2SetDebugLogging; an empty `categories` means all categories.
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2SetDebugLogging";
+        let owned: Vec<CString> = match categories.iter().map(|c| CString::new(*c)).collect() {
+            Ok(v) => v,
+            Err(_) => {
+                return Err(
+                    self.refused(F, "not called: a category name contains a NUL byte".into())
+                );
+            }
+        };
+        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `ptrs` holds `ptrs.len()` valid C strings alive for the call.
+        let s = unsafe {
+            (self.binary.fns.set_debug_logging)(
+                self.c(),
+                if logging_on { fmi2True } else { fmi2False },
+                ptrs.len(),
+                if ptrs.is_empty() {
+                    std::ptr::null()
+                } else {
+                    ptrs.as_ptr()
+                },
+            )
+        };
+        self.check(F, s, mark)
+    }
+
+    /// fmi2SetupExperiment without a tolerance.
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmiCallError> {
+        self.setup_experiment_with_tolerance(None, start, stop)
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment_with_tolerance(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmiCallError> {
+        let mark = self.sink.mark();
+        let flag = |o: Option<f64>| if o.is_some() { fmi2True } else { fmi2False };
+        // SAFETY: a live component; plain value arguments.
+        let s = unsafe {
+            (self.binary.fns.setup_experiment)(
+                self.c(),
+                flag(tolerance),
+                tolerance.unwrap_or(0.0),
+                start,
+                flag(stop),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s, mark)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.sink.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.enter_initialization_mode)(self.c()) };
+        self.check("fmi2EnterInitializationMode", s, mark)?;
+        self.phase = Phase::InitializationMode;
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.sink.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.exit_initialization_mode)(self.c()) };
+        self.check("fmi2ExitInitializationMode", s, mark)?;
+        self.phase = Phase::StepComplete;
+        Ok(())
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.sink.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.terminate)(self.c()) };
+        self.check("fmi2Terminate", s, mark)?;
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to *instantiated* with start values.
+    pub fn reset(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.sink.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.reset)(self.c()) };
+        self.check("fmi2Reset", s, mark)?;
+        self.phase = Phase::Instantiated;
+        Ok(())
+    }
+
+    // ---- variables (hot path: no allocation unless an error is returned) --------------------
+
+    /// fmi2SetReal.
+    #[inline]
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiCallError> {
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2SetReal",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; both slices have `vrs.len()` elements.
+        let s = unsafe {
+            (self.binary.fns.set_real)(self.c(), vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetReal", s, mark)
+    }
+
+    /// fmi2GetReal into `values`.
+    #[inline]
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiCallError> {
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2GetReal",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `values` is writable for `vrs.len()` elements.
+        let s = unsafe {
+            (self.binary.fns.get_real)(self.c(), vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        };
+        self.check("fmi2GetReal", s, mark)
+    }
+
+    /// fmi2SetInteger (also for Enumeration variables).
+    #[inline]
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiCallError> {
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2SetInteger",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; fmi2Integer is c_int = i32; both slices have `vrs.len()` elements.
+        let s = unsafe {
+            (self.binary.fns.set_integer)(self.c(), vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetInteger", s, mark)
+    }
+
+    /// fmi2GetInteger into `values`.
+    #[inline]
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiCallError> {
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2GetInteger",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `values` is writable for `vrs.len()` c_ints.
+        let s = unsafe {
+            (self.binary.fns.get_integer)(self.c(), vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        };
+        self.check("fmi2GetInteger", s, mark)
+    }
+
+    /// fmi2SetBoolean (converted to fmi2Boolean on the stack, in chunks).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError> {
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2SetBoolean",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mut buf = [fmi2False; BOOL_CHUNK];
+        for (vr, val) in vrs.chunks(BOOL_CHUNK).zip(values.chunks(BOOL_CHUNK)) {
+            for (b, &v) in buf.iter_mut().zip(val) {
+                *b = if v { fmi2True } else { fmi2False };
+            }
+            let mark = self.sink.mark();
+            // SAFETY: a live component; `vr` and the first `vr.len()` entries of `buf` are valid.
+            let s = unsafe {
+                (self.binary.fns.set_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_ptr())
+            };
+            self.check("fmi2SetBoolean", s, mark)?;
+        }
+        Ok(())
+    }
+
+    /// fmi2GetBoolean into `values`.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError> {
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2GetBoolean",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mut buf: [fmi2Boolean; BOOL_CHUNK] = [fmi2False; BOOL_CHUNK];
+        for (vr, out) in vrs.chunks(BOOL_CHUNK).zip(values.chunks_mut(BOOL_CHUNK)) {
+            let mark = self.sink.mark();
+            // SAFETY: a live component; `buf` is writable for `vr.len()` <= BOOL_CHUNK entries.
+            let s = unsafe {
+                (self.binary.fns.get_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_mut_ptr())
+            };
+            self.check("fmi2GetBoolean", s, mark)?;
+            for (o, &b) in out.iter_mut().zip(&buf) {
+                *o = b != fmi2False;
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2SetString (allocates: not for the hot path).
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2SetString";
+        if vrs.len() != values.len() {
+            return Err(self.refused(F, len_mismatch("values", vrs.len(), values.len())));
+        }
+        let owned: Vec<CString> = match values.iter().map(|v| CString::new(*v)).collect() {
+            Ok(v) => v,
+            Err(_) => return Err(self.refused(F, "not called: a value contains a NUL byte".into())),
+        };
+        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `ptrs` holds `vrs.len()` C strings alive for the call.
+        let s = unsafe {
+            (self.binary.fns.set_string)(self.c(), vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
+        };
+        self.check(F, s, mark)
+    }
+
+    /// fmi2GetString (copies the strings; a NULL string reads as empty).
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmiCallError> {
+        let mut ptrs: Vec<fmi2String> = vec![std::ptr::null(); vrs.len()];
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `ptrs` is writable for `vrs.len()` entries.
+        let s = unsafe {
+            (self.binary.fns.get_string)(self.c(), vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr())
+        };
+        self.check("fmi2GetString", s, mark)?;
+        Ok(ptrs
+            .iter()
+            .map(|&p| {
+                if p.is_null() {
+                    String::new()
+                } else {
+                    // SAFETY: the FMU returned a NUL-terminated string, valid until its next call.
+                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+                }
+            })
+            .collect())
+    }
+
+    // ---- stepping ---------------------------------------------------------------------------
+
+    /// fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = false).
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiCallError> {
+        self.do_step_with(t, h, false)
+    }
+
+    /// fmi2DoStep. fmi2Discard is an outcome (with the FMU's terminated flag and last
+    /// successful time), not an error.
+    #[inline]
+    pub fn do_step_with(
+        &mut self,
+        t: f64,
+        h: f64,
+        no_set_fmu_state_prior: bool,
+    ) -> Result<StepOutcome, FmiCallError> {
+        let mark = self.sink.mark();
+        let flag = if no_set_fmu_state_prior {
+            fmi2True
+        } else {
+            fmi2False
+        };
+        // SAFETY: a live component; plain value arguments.
+        let s = unsafe { (self.binary.fns.do_step)(self.c(), t, h, flag) };
+        match self.finish("fmi2DoStep", s, mark)? {
+            fmi2Status::fmi2Discard => Ok(self.discarded(t)),
+            _ => {
+                self.phase = Phase::StepComplete;
+                Ok(StepOutcome::Completed)
+            }
+        }
+    }
+
+    #[cold]
+    fn discarded(&mut self, t: f64) -> StepOutcome {
+        self.phase = Phase::StepFailed;
+        let mut terminated: fmi2Boolean = fmi2False;
+        // SAFETY: a live component; `terminated` is writable.
+        let s1 = unsafe {
+            (self.binary.fns.get_boolean_status)(
+                self.c(),
+                fmi2StatusKind::fmi2Terminated as c_int,
+                &mut terminated,
+            )
+        };
+        let mut last: f64 = f64::NAN;
+        // SAFETY: a live component; `last` is writable.
+        let s2 = unsafe {
+            (self.binary.fns.get_real_status)(
+                self.c(),
+                fmi2StatusKind::fmi2LastSuccessfulTime as c_int,
+                &mut last,
+            )
+        };
+        let ok = |s: c_int| s == 0 || s == 1;
+        if !ok(s1) || !ok(s2) {
+            tracing::warn!(
+                target: "cosim::import",
+                instance = self.name.as_str(),
+                "fmi2DoStep at t = {t} was discarded and the FMU did not answer fmi2GetBooleanStatus(fmi2Terminated) \
+                 (status {s1}) or fmi2GetRealStatus(fmi2LastSuccessfulTime) (status {s2})"
+            );
+        }
+        let outcome = StepOutcome::Discarded {
+            terminated: ok(s1) && terminated != fmi2False,
+            last_successful_time: ok(s2).then_some(last),
+        };
+        tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "fmi2DoStep at t = {t} discarded: {outcome:?}");
+        outcome
+    }
+
+    /// fmi2CancelStep.
+    pub fn cancel_step(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.sink.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.cancel_step)(self.c()) };
+        self.check("fmi2CancelStep", s, mark)
+    }
+
+    /// fmi2GetStatus(kind).
+    pub fn get_status(&mut self, kind: fmi2StatusKind) -> Result<fmi2Status, FmiCallError> {
+        let mark = self.sink.mark();
+        let mut v: c_int = 0;
+        // SAFETY: a live component; `v` is writable.
+        let s = unsafe { (self.binary.fns.get_status)(self.c(), kind as c_int, &mut v) };
+        self.check("fmi2GetStatus", s, mark)?;
+        status_from_c(v).ok_or_else(|| {
+            self.refused(
+                "fmi2GetStatus",
+                format!("the FMU answered the invalid fmi2Status {v}"),
+            )
+        })
+    }
+
+    /// fmi2GetRealStatus(kind), e.g. fmi2LastSuccessfulTime.
+    pub fn get_real_status(&mut self, kind: fmi2StatusKind) -> Result<f64, FmiCallError> {
+        let mark = self.sink.mark();
+        let mut v = 0.0;
+        // SAFETY: a live component; `v` is writable.
+        let s = unsafe { (self.binary.fns.get_real_status)(self.c(), kind as c_int, &mut v) };
+        self.check("fmi2GetRealStatus", s, mark).map(|_| v)
+    }
+
+    /// fmi2GetIntegerStatus(kind).
+    pub fn get_integer_status(&mut self, kind: fmi2StatusKind) -> Result<i32, FmiCallError> {
+        let mark = self.sink.mark();
+        let mut v = 0;
+        // SAFETY: a live component; `v` is writable.
+        let s = unsafe { (self.binary.fns.get_integer_status)(self.c(), kind as c_int, &mut v) };
+        self.check("fmi2GetIntegerStatus", s, mark).map(|_| v)
+    }
+
+    /// fmi2GetBooleanStatus(kind), e.g. fmi2Terminated.
+    pub fn get_boolean_status(&mut self, kind: fmi2StatusKind) -> Result<bool, FmiCallError> {
+        let mark = self.sink.mark();
+        let mut v = fmi2False;
+        // SAFETY: a live component; `v` is writable.
+        let s = unsafe { (self.binary.fns.get_boolean_status)(self.c(), kind as c_int, &mut v) };
+        self.check("fmi2GetBooleanStatus", s, mark)
+            .map(|_| v != fmi2False)
+    }
+
+    /// fmi2GetStringStatus(kind), e.g. fmi2PendingStatus.
+    pub fn get_string_status(&mut self, kind: fmi2StatusKind) -> Result<String, FmiCallError> {
+        let mark = self.sink.mark();
+        let mut v: fmi2String = std::ptr::null();
+        // SAFETY: a live component; `v` is writable.
+        let s = unsafe { (self.binary.fns.get_string_status)(self.c(), kind as c_int, &mut v) };
+        self.check("fmi2GetStringStatus", s, mark)?;
+        if v.is_null() {
+            return Ok(String::new());
+        }
+        // SAFETY: non-NULL, NUL-terminated string of the FMU, valid until its next call.
+        Ok(unsafe { CStr::from_ptr(v) }.to_string_lossy().into_owned())
+    }
+
+    // ---- derivatives ------------------------------------------------------------------------
+
+    /// fmi2GetDirectionalDerivative: `dv_unknown = J[unknown, known] * dv_known`.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if known.len() != dv_known.len() || unknown.len() != dv_unknown.len() {
+            return Err(self.refused(
+                F,
+                "not called: known/dv_known or unknown/dv_unknown differ in length".into(),
+            ));
+        }
+        if self.fmu.co_simulation().provides_directional_derivative != Some(true) {
+            return Err(self.refused(
+                F,
+                "not called: the FMU declares providesDirectionalDerivative=\"false\"".into(),
+            ));
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; each pointer is valid for the length passed with it.
+        let s = unsafe {
+            (self.binary.fns.get_directional_derivative)(
+                self.c(),
+                unknown.as_ptr(),
+                unknown.len(),
+                known.as_ptr(),
+                known.len(),
+                dv_known.as_ptr(),
+                dv_unknown.as_mut_ptr(),
+            )
+        };
+        self.check(F, s, mark)
+    }
+
+    /// fmi2SetRealInputDerivatives.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        if vrs.len() != orders.len() || vrs.len() != values.len() {
+            return Err(self.refused(
+                F,
+                "not called: vrs, orders and values differ in length".into(),
+            ));
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; all slices have `vrs.len()` elements.
+        let s = unsafe {
+            (self.binary.fns.set_real_input_derivatives)(
+                self.c(),
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        };
+        self.check(F, s, mark)
+    }
+
+    /// fmi2GetRealOutputDerivatives.
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        if vrs.len() != orders.len() || vrs.len() != values.len() {
+            return Err(self.refused(
+                F,
+                "not called: vrs, orders and values differ in length".into(),
+            ));
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; all slices have `vrs.len()` elements, `values` writable.
+        let s = unsafe {
+            (self.binary.fns.get_real_output_derivatives)(
+                self.c(),
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                values.as_mut_ptr(),
+            )
+        };
+        self.check(F, s, mark)
+    }
+
+    // ---- FMU state --------------------------------------------------------------------------
+
+    fn require(
+        &self,
+        function: &'static str,
+        flag: Option<bool>,
+        attribute: &str,
+    ) -> Result<(), FmiCallError> {
+        if flag == Some(true) {
+            Ok(())
+        } else {
+            Err(self.refused(
+                function,
+                format!(
+                    "not called: the FMU declares {attribute}=\"false\" (or does not declare it)"
+                ),
+            ))
+        }
+    }
+
+    fn check_owner(&self, function: &'static str, state: &FmuState) -> Result<(), FmiCallError> {
+        if state.owner == self.id {
+            Ok(())
+        } else {
+            Err(self.refused(
+                function,
+                "not called: this FmuState belongs to another instance".into(),
+            ))
+        }
+    }
+
+    /// fmi2GetFMUstate into a new state.
+    pub fn get_state(&mut self) -> Result<FmuState, FmiCallError> {
+        const F: &str = "fmi2GetFMUstate";
+        self.require(
+            F,
+            self.fmu.co_simulation().can_get_and_set_fmu_state,
+            "canGetAndSetFMUstate",
+        )?;
+        let mut p: fmi2FMUstate = std::ptr::null_mut();
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `p` is writable and NULL (asks for a new state).
+        let s = unsafe { (self.binary.fns.get_fmu_state)(self.c(), &mut p) };
+        self.check(F, s, mark)?;
+        let Some(ptr) = NonNull::new(p) else {
+            return Err(self.refused(F, "the FMU returned fmi2OK but a NULL FMU state".into()));
+        };
+        self.states.push(p);
+        Ok(FmuState {
+            ptr,
+            owner: self.id,
+        })
+    }
+
+    /// fmi2GetFMUstate reusing the buffer of `state`.
+    pub fn get_state_into(&mut self, state: &mut FmuState) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2GetFMUstate";
+        self.check_owner(F, state)?;
+        let old = state.ptr.as_ptr();
+        let mut p = old;
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `p` is a state of this instance, not freed (it is tracked).
+        let s = unsafe { (self.binary.fns.get_fmu_state)(self.c(), &mut p) };
+        self.check(F, s, mark)?;
+        if p != old {
+            let Some(ptr) = NonNull::new(p) else {
+                return Err(self.refused(F, "the FMU returned fmi2OK but a NULL FMU state".into()));
+            };
+            if let Some(slot) = self.states.iter_mut().find(|x| **x == old) {
+                *slot = p;
+            }
+            state.ptr = ptr;
+        }
+        Ok(())
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_state(&mut self, state: &FmuState) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2SetFMUstate";
+        self.check_owner(F, state)?;
+        let mark = self.sink.mark();
+        // SAFETY: a live component; the state was made by this instance and not freed.
+        let s = unsafe { (self.binary.fns.set_fmu_state)(self.c(), state.ptr.as_ptr()) };
+        self.check(F, s, mark)
+    }
+
+    /// fmi2FreeFMUstate.
+    pub fn free_state(&mut self, state: FmuState) -> Result<(), FmiCallError> {
+        const F: &str = "fmi2FreeFMUstate";
+        self.check_owner(F, &state)?;
+        let mut p = state.ptr.as_ptr();
+        if let Some(i) = self.states.iter().position(|x| *x == p) {
+            self.states.swap_remove(i);
+        }
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `p` is a state of this instance, now untracked, freed once.
+        let s = unsafe { (self.binary.fns.free_fmu_state)(self.c(), &mut p) };
+        self.check(F, s, mark)
+    }
+
+    /// fmi2SerializedFMUstateSize + fmi2SerializeFMUstate.
+    pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, FmiCallError> {
+        const F: &str = "fmi2SerializeFMUstate";
+        self.require(
+            F,
+            self.fmu.co_simulation().can_serialize_fmu_state,
+            "canSerializeFMUstate",
+        )?;
+        self.check_owner(F, state)?;
+        let mut size = 0usize;
+        let mark = self.sink.mark();
+        // SAFETY: a live component; a state of this instance; `size` is writable.
+        let s = unsafe {
+            (self.binary.fns.serialized_fmu_state_size)(self.c(), state.ptr.as_ptr(), &mut size)
+        };
+        self.check("fmi2SerializedFMUstateSize", s, mark)?;
+        let mut bytes = vec![0u8; size];
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `bytes` is writable for `size` bytes (fmi2Byte is a C char).
+        let s = unsafe {
+            (self.binary.fns.serialize_fmu_state)(
+                self.c(),
+                state.ptr.as_ptr(),
+                bytes.as_mut_ptr() as *mut c_char,
+                size,
+            )
+        };
+        self.check(F, s, mark)?;
+        Ok(bytes)
+    }
+
+    /// fmi2DeSerializeFMUstate into a new state of this instance.
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, FmiCallError> {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        self.require(
+            F,
+            self.fmu.co_simulation().can_serialize_fmu_state,
+            "canSerializeFMUstate",
+        )?;
+        let mut p: fmi2FMUstate = std::ptr::null_mut();
+        let mark = self.sink.mark();
+        // SAFETY: a live component; `bytes` is readable for its length; `p` writable and NULL.
+        let s = unsafe {
+            (self.binary.fns.deserialize_fmu_state)(
+                self.c(),
+                bytes.as_ptr() as *const c_char,
+                bytes.len(),
+                &mut p,
+            )
+        };
+        self.check(F, s, mark)?;
+        let Some(ptr) = NonNull::new(p) else {
+            return Err(self.refused(F, "the FMU returned fmi2OK but a NULL FMU state".into()));
+        };
+        self.states.push(p);
+        Ok(FmuState {
+            ptr,
+            owner: self.id,
+        })
+    }
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        let c = self.c();
+        let fns = self.binary.fns;
+        // After fmi2Fatal only fmi2FreeInstance is attempted.
+        if self.phase != Phase::Fatal {
+            for mut p in self.states.drain(..) {
+                // SAFETY: a live component; each tracked state was made by it and not freed.
+                let s = unsafe { (fns.free_fmu_state)(c, &mut p) };
+                if s != 0 {
+                    tracing::debug!(target: "cosim::import", instance = self.name.as_str(), "fmi2FreeFMUstate returned {s} on drop");
+                }
+            }
+            if matches!(self.phase, Phase::StepComplete | Phase::StepFailed) {
+                // SAFETY: a live component in a state where fmi2Terminate is allowed.
+                let s = unsafe { (fns.terminate)(c) };
+                if s != 0 {
+                    tracing::debug!(target: "cosim::import", instance = self.name.as_str(), "fmi2Terminate returned {s} on drop");
+                }
+            }
+        }
+        // SAFETY: the component was returned by fmi2Instantiate of this binary and is freed
+        // exactly once; the library, the callbacks and the environment are still alive (fields
+        // are dropped after this).
+        unsafe { (fns.free_instance)(c) };
+    }
+}
