@@ -160,9 +160,14 @@ impl Simulation {
         // Connections between components, as (src comp, src var, dst comp, dst var).
         let mut edges = Vec::new();
         for conn in &system.connections {
+            // A component output exposed as a system output: every component output is recorded
+            // anyway, so the connection changes nothing in the computation.
+            if conn.start_element.is_some() && conn.end_element.is_none() && system.connector(&conn.end_connector).is_some_and(|c| c.kind == ssp::ConnectorKind::Output) {
+                continue;
+            }
             let (Some(se), Some(de)) = (&conn.start_element, &conn.end_element) else {
                 return Err(SimError::Setup(format!(
-                    "connection {} -> {}: connections to the system's own connectors are not supported by cosim; connect components directly",
+                    "connection {} -> {}: connections from system inputs (or into system parameters) are not supported by cosim; connect components directly (system outputs are fine)",
                     conn.start_path(),
                     conn.end_path()
                 )));

@@ -1,1 +1,0 @@
-//! SSP 1.0 reading (work in progress).
