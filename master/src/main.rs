@@ -36,6 +36,10 @@ struct RunArgs {
     /// Switch the FMUs' debug logging on.
     #[arg(long)]
     fmu_logging: bool,
+    /// Apply none of the SSP's parameter bindings: the FMUs' start values (what fmpy's
+    /// simulate_ssp and fmucontainer do); --set still applies.
+    #[arg(long)]
+    ignore_bindings: bool,
 }
 
 #[derive(Subcommand)]
@@ -89,6 +93,7 @@ fn options(system: &Path, args: &RunArgs) -> Result<Options> {
         method: if args.jacobi { Method::Jacobi } else { Method::GaussSeidel },
         overrides,
         fmu_logging: args.fmu_logging,
+        apply_bindings: !args.ignore_bindings,
     })
 }
 

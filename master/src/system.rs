@@ -51,6 +51,9 @@ pub struct Options {
     pub overrides: Vec<(String, String, String)>,
     /// Switch logging on in every FMU (logEvents etc.).
     pub fmu_logging: bool,
+    /// Apply the SSP's parameter bindings (false: the FMUs' start values, as fmpy's
+    /// `simulate_ssp` and fmucontainer do; `overrides` still apply).
+    pub apply_bindings: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -226,7 +229,10 @@ impl Simulation {
             next.sort_unstable();
             ready = next;
         }
-        if done < n {
+        if opts.method == Method::Jacobi {
+            // Every connection reads values of the previous exchange: one stage, no loop.
+            stages_idx = vec![(0..n).collect()];
+        } else if done < n {
             let cyc: Vec<String> = (0..n)
                 .filter(|e| indeg[*e] > 0)
                 .map(|e| format!("{}.{} -> {}.{}", comps[edges[e].0].name, edges[e].1.name, comps[edges[e].2].name, edges[e].3.name))
@@ -332,6 +338,9 @@ impl Simulation {
 
     fn apply_parameters(&mut self, system: &System) -> Result<(), SimError> {
         for ci in 0..self.comps.len() {
+            if !self.opts.apply_bindings {
+                break;
+            }
             let name = self.comps[ci].name.clone();
             for (var, value) in system.effective_parameters(&name) {
                 self.set_value(ci, &var, &value, "SSP parameter binding")?;
@@ -443,10 +452,23 @@ impl Simulation {
             for k in 0..=steps {
                 // Time as t0 + k h: no accumulated drift over long runs.
                 let t = t0 + k as f64 * h;
-                if k > 0 {
-                    self.propagate(t)?;
+                match self.opts.method {
+                    // The values that are exchanged at t: after the propagation.
+                    Method::GaussSeidel => {
+                        if k > 0 {
+                            self.propagate(t)?;
+                        }
+                        self.record(t, &mut out)?;
+                    }
+                    // The values read at t, before the inputs of t are set (a feedthrough
+                    // output then shows what its consumer receives).
+                    Method::Jacobi => {
+                        self.record(t, &mut out)?;
+                        if k > 0 {
+                            self.propagate(t)?;
+                        }
+                    }
                 }
-                self.record(t, &mut out)?;
                 if k == steps {
                     break;
                 }

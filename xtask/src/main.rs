@@ -307,6 +307,7 @@ fn test() -> Result<()> {
     for f in FMUS {
         check_symbols(f)?;
     }
+    run(cargo().args(["build", "--release", "-p", "cosim"]))?;
     let venv = venv()?;
     let mut pytest = Command::new(venv.join("bin/python"));
     pytest

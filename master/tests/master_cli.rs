@@ -1,0 +1,126 @@
+//! The master as a user meets it: `cosim run` / `compare` on the packed PrrTriangle.ssp
+//! (built by `cargo xtask ssp`), the failure paths, determinism, and an algebraic loop built from
+//! the C Passthrough FMU.
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+fn ssp() -> PathBuf {
+    let p = root().join("target/ssp/PrrTriangle.ssp");
+    assert!(p.exists(), "{} not found: run `cargo xtask ssp` first", p.display());
+    p
+}
+
+fn cosim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_cosim")).args(args).output().expect("cosim runs")
+}
+
+fn text(o: &std::process::Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+}
+
+#[test]
+fn same_inputs_give_bit_identical_csvs_and_compare_accepts_them() {
+    let d = tempfile::tempdir().unwrap();
+    let (a, b) = (d.path().join("a.csv"), d.path().join("b.csv"));
+    for out in [&a, &b] {
+        let o = cosim(&["run", ssp().to_str().unwrap(), "--parameter-set", "pid", "--out", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", text(&o));
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    let o = cosim(&["compare", a.to_str().unwrap(), b.to_str().unwrap(), "--rtol", "0", "--atol", "0"]);
+    assert!(o.status.success(), "{}", text(&o));
+    let header = std::fs::read_to_string(&a).unwrap().lines().next().unwrap().to_string();
+    assert!(header.starts_with("\"time\",\"trajectory.q_ref_1\""), "{header}");
+}
+
+#[test]
+fn compare_fails_with_the_worst_point_on_a_deviation() {
+    let d = tempfile::tempdir().unwrap();
+    let (a, b) = (d.path().join("a.csv"), d.path().join("b.csv"));
+    let system = ssp();
+    let run = |out: &Path, extra: &[&str]| {
+        let mut args = vec!["run", system.to_str().unwrap(), "--out", out.to_str().unwrap(), "--stop", "0.3"];
+        args.extend_from_slice(extra);
+        let o = cosim(&args);
+        assert!(o.status.success(), "{}", text(&o));
+    };
+    run(&a, &[]);
+    run(&b, &["--set", "plant.dist_force=80"]);
+    let o = cosim(&["compare", a.to_str().unwrap(), b.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    let t = text(&o);
+    assert!(t.contains("worst point: column") && t.contains("DEVIATION"), "{t}");
+}
+
+#[test]
+fn an_fmu_failing_mid_run_stops_with_its_message_and_keeps_the_results() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("fail.csv");
+    // A 2 kN load on axis 2 from 0.1 s drives the platform out of its workspace.
+    let o = cosim(&[
+        "run",
+        ssp().to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "plant.dist_force=2000",
+        "--set",
+        "plant.dist_start=0.1",
+        "--set",
+        "plant.dist_duration=0",
+    ]);
+    assert!(!o.status.success());
+    let t = text(&o);
+    assert!(t.contains("stopped early") && t.contains("plant") && t.contains("leg"), "{t}");
+    let csv = std::fs::read_to_string(&out).expect("the results so far are written");
+    let rows = csv.lines().count() - 1;
+    assert!(rows > 100 && rows < 700, "{rows} rows: the run went past 0.1 s and stopped before the end");
+}
+
+#[test]
+fn bad_command_lines_are_clear_errors() {
+    let o = cosim(&["run", ssp().to_str().unwrap(), "--set", "plant.no_such=1", "--out", "/dev/null"]);
+    assert!(!o.status.success());
+    assert!(text(&o).contains("no_such"), "{}", text(&o));
+    let o = cosim(&["run", ssp().to_str().unwrap(), "--set", "nocomp.x=1", "--out", "/dev/null"]);
+    assert!(text(&o).contains("no component 'nocomp'"), "{}", text(&o));
+    let o = cosim(&["run", ssp().to_str().unwrap(), "--parameter-set", "nosuch", "--out", "/dev/null"]);
+    assert!(!o.status.success() && text(&o).contains("nosuch"), "{}", text(&o));
+    let o = cosim(&["run", "/nonexistent.ssp", "--out", "/dev/null"]);
+    assert!(!o.status.success() && text(&o).contains("nonexistent"), "{}", text(&o));
+    let o = cosim(&["run", ssp().to_str().unwrap(), "--step", "0", "--out", "/dev/null"]);
+    assert!(!o.status.success() && text(&o).contains("positive"), "{}", text(&o));
+}
+
+/// Two Passthrough FMUs (y = gain u, direct feedthrough) in a ring: an algebraic loop.
+#[test]
+fn an_algebraic_loop_is_an_error_that_names_it() {
+    use cosim::ssp::{Component, Connection, Connector, ConnectorKind, System, write_ssp};
+    let d = tempfile::tempdir().unwrap();
+    let mut sys = System::new("Loop");
+    for name in ["a", "b"] {
+        let mut c = Component::fmu(name, "resources/Passthrough.fmu");
+        for i in 1..=3 {
+            c.connectors.push(Connector::real(format!("u_{i}"), ConnectorKind::Input));
+            c.connectors.push(Connector::real(format!("y_{i}"), ConnectorKind::Output));
+        }
+        sys.components.push(c);
+    }
+    for i in 1..=3 {
+        sys.connections.push(Connection::new("a", format!("y_{i}"), "b", format!("u_{i}")));
+        sys.connections.push(Connection::new("b", format!("y_{i}"), "a", format!("u_{i}")));
+    }
+    let path = d.path().join("Loop.ssp");
+    write_ssp(&path, &sys, &[("resources/Passthrough.fmu", env!("PASSTHROUGH_FMU"))], &[]).unwrap();
+    let o = cosim(&["run", path.to_str().unwrap(), "--out", d.path().join("x.csv").to_str().unwrap()]);
+    assert!(!o.status.success());
+    let t = text(&o);
+    assert!(t.contains("algebraic loop") && t.contains("a.y_1 -> b.u_1") && t.contains("b.y_1 -> a.u_1"), "{t}");
+    // Jacobi has no loop to solve: every connection is delayed one step.
+    let o = cosim(&["run", path.to_str().unwrap(), "--jacobi", "--stop", "0.01", "--out", d.path().join("j.csv").to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o));
+}

@@ -1,0 +1,113 @@
+"""`cosim` against independent masters on PrrTriangle.ssp:
+1. a Gauss-Seidel loop over fmpy's FMU2Slave (fmpy_master.py, its own ordering by the declared
+   feedthrough) reproduces `cosim run`'s CSV (relative 1e-9), for every parameter set;
+2. fmpy's simulate_ssp (Jacobi, every connection delayed one step) agrees with
+   `cosim run --jacobi` at the same step;
+3. the container FMU that fmucontainer builds from the same SSP, run by fmpy, agrees with
+   `cosim run --jacobi`.
+fmpy's simulate_ssp and fmucontainer apply none of the SSP's parameter bindings, so those runs
+use `--ignore-bindings` (the FMUs' start values)."""
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+import fmpy_master
+
+SSP = ROOT / "target" / "ssp" / "PrrTriangle.ssp"
+COSIM = ROOT / "target" / "release" / "cosim"
+STOP, STEP = 0.7, 1e-3
+
+
+def cosim_run(out, *args):
+    if not COSIM.exists():
+        pytest.fail(f"{COSIM} not found: build it with `cargo build --release -p cosim`")
+    if not SSP.exists():
+        pytest.fail(f"{SSP} not found: run `cargo xtask ssp`")
+    r = subprocess.run([str(COSIM), "run", str(SSP), "--out", str(out), "--stop", str(STOP), "--step", str(STEP), *args],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+
+
+def col(a, name):
+    return a[name]
+
+
+@pytest.mark.parametrize("pset", ["synchronous", "pid", "adaptive"])
+def test_fmpy_gauss_seidel_loop_reproduces_cosim_run(tmp_path, pset):
+    ours = cosim_run(tmp_path / "cosim.csv", "--parameter-set", pset)
+    s = fmpy_master.System(str(SSP), pset)
+    try:
+        theirs = s.run(STOP, STEP)
+        names = s.names
+    finally:
+        s.close()
+    assert list(ours.dtype.names) == names, "same columns in the same order"
+    worst = 0.0
+    for j, n in enumerate(names):
+        a, b = ours[n], theirs[:, j]
+        rel = np.abs(a - b) / np.maximum(np.abs(b), 1e-300)
+        rel[(a == b)] = 0.0
+        worst = max(worst, rel.max())
+    print(f"{pset}: worst relative difference {worst:.3e} over {len(names)} columns x {len(theirs)} rows")
+    assert worst <= 1e-9
+
+
+def constant_coupling_parameter_set():
+    # fmpy's simulate_ssp sets every connected input to 0.0 before the first step, so the
+    # inverse-reference coupling s_i = 1/q_ref_i would (rightly) refuse q_ref = 0.
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+    ps = ParameterSet(name="crosscheck")
+    p = Parameter(name="controller.coupling")
+    p.type, p.value = "Enumeration", "2"
+    ps.parameters.append(p)
+    return ps
+
+
+def test_fmpy_simulate_ssp_agrees_with_cosim_jacobi(tmp_path):
+    from fmpy.ssp.simulation import simulate_ssp
+    ours = cosim_run(tmp_path / "jacobi.csv", "--jacobi", "--ignore-bindings", "--set", "controller.coupling=constant")
+    theirs = simulate_ssp(str(SSP), stop_time=STOP, step_size=STEP, parameter_set=constant_coupling_parameter_set())
+    # simulate_ssp's row k (time t_k) holds the values after the step, i.e. at t_{k+1}.
+    n = len(theirs)
+    assert n == len(ours) - 1
+    worst = {}
+    for name in ["plant.x", "plant.y", "plant.q_true_1", "plant.q_true_2", "plant.q_true_3", "plant.phi"]:
+        worst[name] = float(np.abs(theirs[name] - ours[name][1:n + 1]).max())
+    print("max |simulate_ssp - cosim --jacobi|:", worst)
+    # The only difference in the algorithms is the first step: simulate_ssp gives every input
+    # 0.0 there, cosim the outputs propagated at t0. That changes the first torque by 7e-3 N;
+    # through the switching term of eq. (11) and the 1.5 um encoder counts it grows to a few
+    # encoder counts (measured: x 5.7e-7 m, y 1.4e-6 m, joints <= 2.5e-6 m, phi 1.2e-5 rad).
+    for k in ["plant.x", "plant.y", "plant.q_true_1", "plant.q_true_2", "plant.q_true_3"]:
+        assert worst[k] < 5e-6, (k, worst[k])
+    assert worst["plant.phi"] < 5e-5
+
+
+def test_fmucontainer_fmu_agrees_with_cosim_jacobi(tmp_path):
+    from fmpy import simulate_fmu
+    work = tmp_path / "container"
+    work.mkdir()
+    shutil.copy(SSP, work / "PrrTriangle.ssp")
+    tool = os.path.join(os.path.dirname(sys.executable), "fmucontainer")
+    r = subprocess.run([tool, "-container", "PrrTriangle.ssp:0.001"], cwd=work, capture_output=True, text=True)
+    assert r.returncode == 0 and (work / "PrrTriangle.fmu").exists(), r.stdout + r.stderr
+    theirs = simulate_fmu(str(work / "PrrTriangle.fmu"), stop_time=STOP, output_interval=STEP)
+    ours = cosim_run(tmp_path / "jacobi_nb.csv", "--jacobi", "--ignore-bindings")
+    assert len(theirs) == len(ours)
+    worst = {}
+    for name in ["plant.x", "plant.y", "plant.phi", "plant.q_true_1", "plant.q_true_2", "plant.q_true_3", "controller.eps_1"]:
+        worst[name] = float(np.abs(theirs[name.replace(".", "_")] - ours[name]).max())
+    print("max |container - cosim --jacobi|:", worst)
+    # The container's master is Jacobi-like (its PARALLEL mode) and initializes the controller
+    # without the values its inputs get from the loop (its own warning): measured 1.2e-6 m (x),
+    # 4.6e-6 m (joints), 6.2e-5 rad, eps 1.9e-4 on a path of 60 mm.
+    for k in ["plant.x", "plant.y", "plant.q_true_1", "plant.q_true_2", "plant.q_true_3"]:
+        assert worst[k] < 1e-5, (k, worst[k])
+    assert worst["plant.phi"] < 2e-4
+    assert worst["controller.eps_1"] < 1e-3
