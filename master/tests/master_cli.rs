@@ -124,3 +124,21 @@ fn an_algebraic_loop_is_an_error_that_names_it() {
     let o = cosim(&["run", path.to_str().unwrap(), "--jacobi", "--stop", "0.01", "--out", d.path().join("j.csv").to_str().unwrap()]);
     assert!(o.status.success(), "{}", text(&o));
 }
+
+/// `cosim demo` prints exactly the table that README.md shows, and its CSVs equal the
+/// references in results/ (written by `cargo xtask demo`): a regression check of the whole chain.
+#[test]
+fn demo_matches_the_readme_and_the_reference_results() {
+    let d = tempfile::tempdir().unwrap();
+    let o = cosim(&["demo", ssp().to_str().unwrap(), "--out-dir", d.path().to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout).replace(d.path().to_str().unwrap(), "results");
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    assert!(readme.contains(&stdout), "README.md's demo section is stale: run `cargo xtask demo` and commit README.md and results/\n{stdout}");
+    for set in ["synchronous", "pid", "adaptive"] {
+        let fresh = d.path().join(format!("{set}.csv"));
+        let reference = root().join("results").join(format!("{set}.csv"));
+        let o = cosim(&["compare", reference.to_str().unwrap(), fresh.to_str().unwrap(), "--rtol", "1e-9", "--atol", "1e-12"]);
+        assert!(o.status.success(), "{set}: {}", text(&o));
+    }
+}

@@ -293,10 +293,36 @@ fn libclang_available() -> bool {
         .unwrap_or(false)
 }
 
+/// Replace the text between `<!-- BEGIN name -->` and `<!-- END name -->` in README.md.
+fn readme_section(name: &str, body: &str) -> Result<()> {
+    let path = root().join("README.md");
+    let readme = std::fs::read_to_string(&path)?;
+    let begin = format!("<!-- BEGIN {name} -->\n");
+    let end = format!("<!-- END {name} -->");
+    let (Some(a), Some(b)) = (readme.find(&begin), readme.find(&end)) else {
+        bail!("README.md lacks the markers of the {name} section");
+    };
+    let new = format!("{}{begin}{body}{}", &readme[..a], &readme[b..]);
+    if new != readme {
+        std::fs::write(&path, new)?;
+        eprintln!("xtask: updated the {name} section of README.md");
+    }
+    Ok(())
+}
+
 fn demo() -> Result<()> {
     let fmus = fmu()?;
     let ssp = ssp(&fmus)?;
-    run(cargo().args(["run", "--release", "-p", "cosim", "--", "demo"]).arg(&ssp).args(["--out-dir", "results"]))
+    run(cargo().args(["build", "--release", "-p", "cosim"]))?;
+    let cosim = root().join("target/release/cosim");
+    let out = Command::new(&cosim).current_dir(root()).arg("demo").arg(&ssp).args(["--out-dir", "results"]).output()?;
+    let text = String::from_utf8(out.stdout)?;
+    print!("{text}");
+    eprint!("{}", String::from_utf8_lossy(&out.stderr));
+    if !out.status.success() {
+        bail!("cosim demo failed");
+    }
+    readme_section("demo", &format!("```text\n$ cargo xtask demo\n{text}```\n"))
 }
 
 fn test() -> Result<()> {
