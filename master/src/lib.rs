@@ -10,4 +10,6 @@ pub mod metrics;
 pub mod plots;
 pub mod results;
 pub mod ssp;
+pub mod sweep;
 pub mod system;
+pub mod tune;

@@ -13,7 +13,11 @@ pub struct Components {
 
 impl Default for Components {
     fn default() -> Self {
-        Components { trajectory: "trajectory".into(), controller: "controller".into(), plant: "plant".into() }
+        Components {
+            trajectory: "trajectory".into(),
+            controller: "controller".into(),
+            plant: "plant".into(),
+        }
     }
 }
 
@@ -40,7 +44,9 @@ pub struct Metrics {
 }
 
 #[derive(Debug, thiserror::Error)]
-#[error("metrics need column '{0}' in the results; record it (the triangle system records it by default)")]
+#[error(
+    "metrics need column '{0}' in the results; record it (the triangle system records it by default)"
+)]
 pub struct MissingColumn(pub String);
 
 fn col(r: &Results, name: String) -> Result<Vec<f64>, MissingColumn> {
@@ -68,10 +74,16 @@ impl Metrics {
         let mut m = Metrics::default();
         (m.max_x, m.rms_x) = err(&col(r, format!("{p}.x"))?, &col(r, format!("{t}.x_ref"))?);
         (m.max_y, m.rms_y) = err(&col(r, format!("{p}.y"))?, &col(r, format!("{t}.y_ref"))?);
-        (m.max_phi, m.rms_phi) = err(&col(r, format!("{p}.phi"))?, &col(r, format!("{t}.phi_ref"))?);
+        (m.max_phi, m.rms_phi) = err(
+            &col(r, format!("{p}.phi"))?,
+            &col(r, format!("{t}.phi_ref"))?,
+        );
         for i in 0..3 {
             let n = i + 1;
-            (m.max_joint[i], m.rms_joint[i]) = err(&col(r, format!("{p}.q_true_{n}"))?, &col(r, format!("{t}.q_ref_{n}"))?);
+            (m.max_joint[i], m.rms_joint[i]) = err(
+                &col(r, format!("{p}.q_true_{n}"))?,
+                &col(r, format!("{t}.q_ref_{n}"))?,
+            );
             (m.max_eps[i], m.rms_eps[i]) = max_rms(col(r, format!("{k}.eps_{n}"))?.into_iter());
             (m.peak_tau[i], m.rms_tau[i]) = max_rms(col(r, format!("{k}.tau_{n}"))?.into_iter());
         }
@@ -108,7 +120,10 @@ impl Metrics {
         [
             ("X position error of platform (mm)", self.max_x * 1e3),
             ("Y position error of platform (mm)", self.max_y * 1e3),
-            ("Orientation error of platform (deg)", self.max_phi.to_degrees()),
+            (
+                "Orientation error of platform (deg)",
+                self.max_phi.to_degrees(),
+            ),
             ("1st prismatic joint error (mm)", self.max_joint[0] * 1e3),
             ("2nd prismatic joint error (mm)", self.max_joint[1] * 1e3),
             ("3rd prismatic joint error (mm)", self.max_joint[2] * 1e3),
@@ -137,8 +152,11 @@ pub const PAPER_TABLE2: [[f64; 3]; 9] = [
 /// controllers named "adaptive", "pid", "synchronous" (any order; missing ones are left out).
 pub fn table2(ours: &[(&str, &Metrics)]) -> String {
     let order = ["adaptive", "pid", "synchronous"];
-    let cols: Vec<(usize, &Metrics)> =
-        order.iter().enumerate().filter_map(|(j, name)| ours.iter().find(|(l, _)| l == name).map(|(_, m)| (j, *m))).collect();
+    let cols: Vec<(usize, &Metrics)> = order
+        .iter()
+        .enumerate()
+        .filter_map(|(j, name)| ours.iter().find(|(l, _)| l == name).map(|(_, m)| (j, *m)))
+        .collect();
     let mut s = String::new();
     s.push_str(&format!("{:<38}", "Maximum absolute errors"));
     for (j, _) in &cols {
@@ -148,10 +166,17 @@ pub fn table2(ours: &[(&str, &Metrics)]) -> String {
     s.push_str(&"-".repeat(38 + cols.len() * 22));
     s.push('\n');
     for row in 0..9 {
-        let label = cols.first().map(|(_, m)| m.table2_rows()[row].0).unwrap_or("");
+        let label = cols
+            .first()
+            .map(|(_, m)| m.table2_rows()[row].0)
+            .unwrap_or("");
         s.push_str(&format!("{label:<38}"));
         for (j, m) in &cols {
-            s.push_str(&format!(" | {:>11.4} {:>7.4}", m.table2_rows()[row].1, PAPER_TABLE2[row][*j]));
+            s.push_str(&format!(
+                " | {:>11.4} {:>7.4}",
+                m.table2_rows()[row].1,
+                PAPER_TABLE2[row][*j]
+            ));
         }
         s.push('\n');
     }
@@ -196,7 +221,10 @@ mod tests {
         assert_eq!(m.peak_tau[0], 30.0);
         assert!((m.rms_tau[0] - ((0.0 + 100.0 + 400.0 + 900.0) / 4.0f64).sqrt()).abs() < 1e-12);
         let t = table2(&[("synchronous", &m), ("pid", &m)]);
-        assert!(t.contains("pid") && t.contains("synchronous") && !t.contains("adaptive"), "{t}");
+        assert!(
+            t.contains("pid") && t.contains("synchronous") && !t.contains("adaptive"),
+            "{t}"
+        );
         assert!(t.contains("0.4120") && t.contains("0.1000"), "{t}");
     }
 

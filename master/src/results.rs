@@ -8,11 +8,21 @@ use std::path::Path;
 #[derive(Debug, thiserror::Error)]
 pub enum ResultsError {
     #[error("cannot write {path}: {source}")]
-    Write { path: String, source: std::io::Error },
+    Write {
+        path: String,
+        source: std::io::Error,
+    },
     #[error("cannot read {path}: {source}")]
-    Read { path: String, source: std::io::Error },
+    Read {
+        path: String,
+        source: std::io::Error,
+    },
     #[error("{path}:{line}: {what}")]
-    Format { path: String, line: usize, what: String },
+    Format {
+        path: String,
+        line: usize,
+        what: String,
+    },
 }
 
 /// A table of results: `names[0]` is `time`; one row per recorded communication point.
@@ -26,7 +36,10 @@ pub struct Results {
 impl Results {
     pub fn new(names: Vec<String>, capacity_rows: usize) -> Self {
         let n = names.len();
-        Results { names, data: Vec::with_capacity(n * capacity_rows) }
+        Results {
+            names,
+            data: Vec::with_capacity(n * capacity_rows),
+        }
     }
 
     pub fn width(&self) -> usize {
@@ -34,7 +47,11 @@ impl Results {
     }
 
     pub fn rows(&self) -> usize {
-        if self.names.is_empty() { 0 } else { self.data.len() / self.names.len() }
+        if self.names.is_empty() {
+            0
+        } else {
+            self.data.len() / self.names.len()
+        }
     }
 
     /// Append a row (no allocation while within the reserved capacity).
@@ -55,13 +72,20 @@ impl Results {
     /// A column by name, copied out.
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let j = self.column_index(name)?;
-        Some((0..self.rows()).map(|k| self.data[k * self.width() + j]).collect())
+        Some(
+            (0..self.rows())
+                .map(|k| self.data[k * self.width() + j])
+                .collect(),
+        )
     }
 
     /// Write as CSV: header `"time","a","b"` (as fmpy's write_csv), values in the shortest
     /// representation that reads back to the same f64 (so a CSV is a bit-exact record).
     pub fn write_csv(&self, path: &Path) -> Result<(), ResultsError> {
-        let err = |source| ResultsError::Write { path: path.display().to_string(), source };
+        let err = |source| ResultsError::Write {
+            path: path.display().to_string(),
+            source,
+        };
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).map_err(err)?;
         }
@@ -85,23 +109,52 @@ impl Results {
     /// Read a CSV written by `write_csv` or by fmpy (quoted or bare names).
     pub fn read_csv(path: &Path) -> Result<Self, ResultsError> {
         let p = path.display().to_string();
-        let f = std::fs::File::open(path).map_err(|source| ResultsError::Read { path: p.clone(), source })?;
+        let f = std::fs::File::open(path).map_err(|source| ResultsError::Read {
+            path: p.clone(),
+            source,
+        })?;
         let mut lines = std::io::BufReader::new(f).lines();
         let header = match lines.next() {
-            Some(l) => l.map_err(|source| ResultsError::Read { path: p.clone(), source })?,
-            None => return Err(ResultsError::Format { path: p, line: 1, what: "empty file, expected a header".into() }),
+            Some(l) => l.map_err(|source| ResultsError::Read {
+                path: p.clone(),
+                source,
+            })?,
+            None => {
+                return Err(ResultsError::Format {
+                    path: p,
+                    line: 1,
+                    what: "empty file, expected a header".into(),
+                });
+            }
         };
-        let names: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
+        let names: Vec<String> = header
+            .split(',')
+            .map(|s| s.trim().trim_matches('"').to_string())
+            .collect();
         let mut r = Results::new(names, 0);
         for (i, line) in lines.enumerate() {
-            let line = line.map_err(|source| ResultsError::Read { path: p.clone(), source })?;
+            let line = line.map_err(|source| ResultsError::Read {
+                path: p.clone(),
+                source,
+            })?;
             if line.trim().is_empty() {
                 continue;
             }
-            let vals: Result<Vec<f64>, _> = line.split(',').map(|s| crate::results::parse_f64(s.trim())).collect();
-            let vals = vals.map_err(|what| ResultsError::Format { path: p.clone(), line: i + 2, what })?;
+            let vals: Result<Vec<f64>, _> = line
+                .split(',')
+                .map(|s| crate::results::parse_f64(s.trim()))
+                .collect();
+            let vals = vals.map_err(|what| ResultsError::Format {
+                path: p.clone(),
+                line: i + 2,
+                what,
+            })?;
             if vals.len() != r.width() {
-                return Err(ResultsError::Format { path: p, line: i + 2, what: format!("{} values, header has {}", vals.len(), r.width()) });
+                return Err(ResultsError::Format {
+                    path: p,
+                    line: i + 2,
+                    what: format!("{} values, header has {}", vals.len(), r.width()),
+                });
             }
             r.push_row(&vals);
         }
@@ -113,7 +166,9 @@ fn parse_f64(s: &str) -> Result<f64, String> {
     match s {
         "True" | "true" => Ok(1.0),
         "False" | "false" => Ok(0.0),
-        _ => s.parse::<f64>().map_err(|e| format!("'{s}' is not a number: {e}")),
+        _ => s
+            .parse::<f64>()
+            .map_err(|e| format!("'{s}' is not a number: {e}")),
     }
 }
 
@@ -145,7 +200,11 @@ pub struct Comparison {
 pub fn compare(expected: &Results, actual: &Results, rtol: f64, atol: f64) -> Comparison {
     let mut structural = Vec::new();
     if expected.rows() != actual.rows() {
-        structural.push(format!("row count differs: expected {}, actual {}", expected.rows(), actual.rows()));
+        structural.push(format!(
+            "row count differs: expected {}, actual {}",
+            expected.rows(),
+            actual.rows()
+        ));
     }
     let mut worst: Option<Deviation> = None;
     let mut failing = 0;
@@ -172,9 +231,21 @@ pub fn compare(expected: &Results, actual: &Results, rtol: f64, atol: f64) -> Co
                 failing += 1;
             }
             if worst.as_ref().is_none_or(|w| ratio > w.ratio) {
-                worst = Some(Deviation { column: name.clone(), row: k, time: expected.row(k)[0], expected: e, actual: a, ratio });
+                worst = Some(Deviation {
+                    column: name.clone(),
+                    row: k,
+                    time: expected.row(k)[0],
+                    expected: e,
+                    actual: a,
+                    ratio,
+                });
             }
         }
     }
-    Comparison { ok: structural.is_empty() && failing == 0, structural, worst, failing_points: failing }
+    Comparison {
+        ok: structural.is_empty() && failing == 0,
+        structural,
+        worst,
+        failing_points: failing,
+    }
 }

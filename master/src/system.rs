@@ -18,12 +18,23 @@ pub enum SimError {
     #[error(transparent)]
     Ssp(#[from] SspError),
     #[error("component '{component}': {source}")]
-    Import { component: String, source: ImportError },
+    Import {
+        component: String,
+        source: ImportError,
+    },
     #[error("at t = {time}: {source}")]
     Fmi { time: f64, source: FmiCallError },
-    #[error("at t = {time}: component '{component}' discarded the step (last successful time {last:?}); see its log messages above")]
-    Discarded { time: f64, component: String, last: Option<f64> },
-    #[error("algebraic loop (a cycle of direct feedthrough): {0}; break it with a component that has no direct feedthrough, or run with --jacobi")]
+    #[error(
+        "at t = {time}: component '{component}' discarded the step (last successful time {last:?}); see its log messages above"
+    )]
+    Discarded {
+        time: f64,
+        component: String,
+        last: Option<f64>,
+    },
+    #[error(
+        "algebraic loop (a cycle of direct feedthrough): {0}; break it with a component that has no direct feedthrough, or run with --jacobi"
+    )]
     AlgebraicLoop(String),
     #[error("{0}")]
     Setup(String),
@@ -122,33 +133,62 @@ fn split_path(p: &str) -> Option<(&str, &str)> {
 impl Simulation {
     /// Load the FMUs of `system` (files resolved in `archive`), validate the system against
     /// their model descriptions, instantiate, and order the connections.
-    pub fn new(archive: &SspArchive, system: &System, opts: Options) -> Result<Simulation, SimError> {
+    pub fn new(
+        archive: &SspArchive,
+        system: &System,
+        opts: Options,
+    ) -> Result<Simulation, SimError> {
+        Simulation::from_fmus(system, &load_fmus(archive, system)?, opts)
+    }
+
+    /// As [`Simulation::new`] with the FMUs already loaded (by component source): many
+    /// simulations, also in parallel threads, share one unpacked copy of each FMU.
+    pub fn from_fmus(
+        system: &System,
+        fmus: &HashMap<String, Fmu>,
+        opts: Options,
+    ) -> Result<Simulation, SimError> {
         if !(opts.step > 0.0 && opts.step.is_finite()) {
-            return Err(SimError::Setup(format!("communication step {} must be a positive number", opts.step)));
+            return Err(SimError::Setup(format!(
+                "communication step {} must be a positive number",
+                opts.step
+            )));
         }
         if !(opts.stop > opts.start) {
-            return Err(SimError::Setup(format!("stop time {} must be after start time {}", opts.stop, opts.start)));
+            return Err(SimError::Setup(format!(
+                "stop time {} must be after start time {}",
+                opts.stop, opts.start
+            )));
         }
-        let mut fmus: HashMap<String, Arc<Fmu>> = HashMap::new();
         let mut descriptions = HashMap::new();
         let mut comps = Vec::new();
         for c in &system.components {
-            let fmu = match fmus.get(&c.source) {
-                Some(f) => f.clone(),
-                None => {
-                    let path = archive.file_path(&c.source)?;
-                    let f = Arc::new(Fmu::load(&path).map_err(|source| SimError::Import { component: c.name.clone(), source })?);
-                    fmus.insert(c.source.clone(), f.clone());
-                    f
-                }
-            };
+            let fmu = fmus.get(&c.source).ok_or_else(|| {
+                SimError::Setup(format!(
+                    "component '{}': FMU '{}' was not loaded",
+                    c.name, c.source
+                ))
+            })?;
             descriptions.insert(c.name.clone(), fmu.model_description().clone());
-            let inst = Instance::instantiate(&fmu, &c.name, opts.fmu_logging).map_err(|source| SimError::Import { component: c.name.clone(), source })?;
-            comps.push(Comp { name: c.name.clone(), inst, md: Arc::new(fmu.model_description().clone()) });
+            let inst = Instance::instantiate(fmu, &c.name, opts.fmu_logging).map_err(|source| {
+                SimError::Import {
+                    component: c.name.clone(),
+                    source,
+                }
+            })?;
+            comps.push(Comp {
+                name: c.name.clone(),
+                inst,
+                md: Arc::new(fmu.model_description().clone()),
+            });
         }
         ssp::validate(system, &descriptions)?;
 
-        let index: HashMap<&str, usize> = comps.iter().enumerate().map(|(i, c)| (c.name.as_str(), i)).collect();
+        let index: HashMap<&str, usize> = comps
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.name.as_str(), i))
+            .collect();
         let var = |comp: usize, name: &str| -> Result<ScalarVariable, SimError> {
             comps[comp]
                 .md
@@ -157,7 +197,12 @@ impl Simulation {
                 .iter()
                 .find(|v| v.name == name)
                 .cloned()
-                .ok_or_else(|| SimError::Setup(format!("component '{}' has no variable '{name}'", comps[comp].name)))
+                .ok_or_else(|| {
+                    SimError::Setup(format!(
+                        "component '{}' has no variable '{name}'",
+                        comps[comp].name
+                    ))
+                })
         };
 
         // Connections between components, as (src comp, src var, dst comp, dst var).
@@ -165,7 +210,12 @@ impl Simulation {
         for conn in &system.connections {
             // A component output exposed as a system output: every component output is recorded
             // anyway, so the connection changes nothing in the computation.
-            if conn.start_element.is_some() && conn.end_element.is_none() && system.connector(&conn.end_connector).is_some_and(|c| c.kind == ssp::ConnectorKind::Output) {
+            if conn.start_element.is_some()
+                && conn.end_element.is_none()
+                && system
+                    .connector(&conn.end_connector)
+                    .is_some_and(|c| c.kind == ssp::ConnectorKind::Output)
+            {
                 continue;
             }
             let (Some(se), Some(de)) = (&conn.start_element, &conn.end_element) else {
@@ -176,11 +226,20 @@ impl Simulation {
                 )));
             };
             if conn.linear_transformation.is_some() {
-                return Err(SimError::Setup(format!("connection {} -> {}: linear transformations are not supported by cosim", conn.start_path(), conn.end_path())));
+                return Err(SimError::Setup(format!(
+                    "connection {} -> {}: linear transformations are not supported by cosim",
+                    conn.start_path(),
+                    conn.end_path()
+                )));
             }
             let (s, d) = (index[se.as_str()], index[de.as_str()]);
             let (sv, dv) = (var(s, &conn.start_connector)?, var(d, &conn.end_connector)?);
-            let k = kind_of(&sv).ok_or_else(|| SimError::Setup(format!("{}: String connections are not supported", conn.start_path())))?;
+            let k = kind_of(&sv).ok_or_else(|| {
+                SimError::Setup(format!(
+                    "{}: String connections are not supported",
+                    conn.start_path()
+                ))
+            })?;
             edges.push((s, sv, d, dv, k));
         }
 
@@ -188,11 +247,31 @@ impl Simulation {
         // attribute = all inputs).
         let feeds = |c: usize, out: &ScalarVariable| -> Vec<u32> {
             let md = &comps[c].md;
-            let idx = md.model_variables.variables.iter().position(|v| v.name == out.name).map(|p| p as u32 + 1);
-            let unknown = md.model_structure.outputs.as_ref().and_then(|o| o.unknowns.iter().find(|u| Some(u.index) == idx));
-            let inputs: Vec<u32> = md.model_variables.variables.iter().filter(|v| v.causality() == "input").map(|v| v.value_reference).collect();
+            let idx = md
+                .model_variables
+                .variables
+                .iter()
+                .position(|v| v.name == out.name)
+                .map(|p| p as u32 + 1);
+            let unknown = md
+                .model_structure
+                .outputs
+                .as_ref()
+                .and_then(|o| o.unknowns.iter().find(|u| Some(u.index) == idx));
+            let inputs: Vec<u32> = md
+                .model_variables
+                .variables
+                .iter()
+                .filter(|v| v.causality() == "input")
+                .map(|v| v.value_reference)
+                .collect();
             match unknown.map(|u| u.dependency_indices()) {
-                Some(Ok(Some(deps))) => deps.iter().filter_map(|i| md.variable_by_index(*i)).filter(|v| v.causality() == "input").map(|v| v.value_reference).collect(),
+                Some(Ok(Some(deps))) => deps
+                    .iter()
+                    .filter_map(|i| md.variable_by_index(*i))
+                    .filter(|v| v.causality() == "input")
+                    .map(|v| v.value_reference)
+                    .collect(),
                 _ => inputs,
             }
         };
@@ -235,7 +314,15 @@ impl Simulation {
         } else if done < n {
             let cyc: Vec<String> = (0..n)
                 .filter(|e| indeg[*e] > 0)
-                .map(|e| format!("{}.{} -> {}.{}", comps[edges[e].0].name, edges[e].1.name, comps[edges[e].2].name, edges[e].3.name))
+                .map(|e| {
+                    format!(
+                        "{}.{} -> {}.{}",
+                        comps[edges[e].0].name,
+                        edges[e].1.name,
+                        comps[edges[e].2].name,
+                        edges[e].3.name
+                    )
+                })
                 .collect();
             return Err(SimError::AlgebraicLoop(cyc.join(", ")));
         }
@@ -245,12 +332,21 @@ impl Simulation {
                 let mut batches: Vec<Transfer> = Vec::new();
                 for e in st {
                     let (s, sv, d, dv, k) = &edges[e];
-                    match batches.iter_mut().find(|b| b.src == *s && b.dst == *d && b.kind == *k) {
+                    match batches
+                        .iter_mut()
+                        .find(|b| b.src == *s && b.dst == *d && b.kind == *k)
+                    {
                         Some(b) => {
                             b.src_vrs.push(sv.value_reference);
                             b.dst_vrs.push(dv.value_reference);
                         }
-                        None => batches.push(Transfer { src: *s, dst: *d, kind: *k, src_vrs: vec![sv.value_reference], dst_vrs: vec![dv.value_reference] }),
+                        None => batches.push(Transfer {
+                            src: *s,
+                            dst: *d,
+                            kind: *k,
+                            src_vrs: vec![sv.value_reference],
+                            dst_vrs: vec![dv.value_reference],
+                        }),
                     }
                 }
                 batches
@@ -272,7 +368,16 @@ impl Simulation {
         }
         let total: usize = stages.iter().flatten().map(|t| t.src_vrs.len()).sum();
         let width = names.len().max(total) + 1;
-        let mut sim = Simulation { comps, stages, probes, names, opts, scratch_r: vec![0.0; width], scratch_i: vec![0; width], scratch_b: vec![false; width] };
+        let mut sim = Simulation {
+            comps,
+            stages,
+            probes,
+            names,
+            opts,
+            scratch_r: vec![0.0; width],
+            scratch_i: vec![0; width],
+            scratch_b: vec![false; width],
+        };
         sim.apply_parameters(system)?;
         Ok(sim)
     }
@@ -286,13 +391,34 @@ impl Simulation {
         self.comps.iter().position(|c| c.name == name)
     }
 
-    fn set_value(&mut self, ci: usize, name: &str, value: &ParameterValue, origin: &str) -> Result<(), SimError> {
+    fn set_value(
+        &mut self,
+        ci: usize,
+        name: &str,
+        value: &ParameterValue,
+        origin: &str,
+    ) -> Result<(), SimError> {
         let c = &mut self.comps[ci];
-        let Some(v) = c.md.model_variables.variables.iter().find(|v| v.name == name).cloned() else {
-            return Err(SimError::Setup(format!("{origin}: component '{}' has no variable '{name}'", c.name)));
+        let Some(v) =
+            c.md.model_variables
+                .variables
+                .iter()
+                .find(|v| v.name == name)
+                .cloned()
+        else {
+            return Err(SimError::Setup(format!(
+                "{origin}: component '{}' has no variable '{name}'",
+                c.name
+            )));
         };
         let vr = [v.value_reference];
-        let bad = |want: &str| SimError::Setup(format!("{origin}: {}.{name} is {want}, got {} value '{value}'", c.name, value.type_name()));
+        let bad = |want: &str| {
+            SimError::Setup(format!(
+                "{origin}: {}.{name} is {want}, got {} value '{value}'",
+                c.name,
+                value.type_name()
+            ))
+        };
         let r = if v.real.is_some() {
             let x = match value {
                 ParameterValue::Real(x) => *x,
@@ -301,24 +427,36 @@ impl Simulation {
             };
             c.inst.set_real(&vr, &[x])
         } else if v.enumeration.is_some() {
-            let x = ssp::resolve_enumeration(&c.md, &v, value).ok_or_else(|| bad("an Enumeration (item name or value)"))?;
+            let x = ssp::resolve_enumeration(&c.md, &v, value)
+                .ok_or_else(|| bad("an Enumeration (item name or value)"))?;
             c.inst.set_integer(&vr, &[x])
         } else if v.integer.is_some() {
-            let ParameterValue::Integer(i) = value else { return Err(bad("Integer")) };
+            let ParameterValue::Integer(i) = value else {
+                return Err(bad("Integer"));
+            };
             let x = i32::try_from(*i).map_err(|_| bad("a 32-bit Integer"))?;
             c.inst.set_integer(&vr, &[x])
         } else if v.boolean.is_some() {
-            let ParameterValue::Boolean(b) = value else { return Err(bad("Boolean")) };
+            let ParameterValue::Boolean(b) = value else {
+                return Err(bad("Boolean"));
+            };
             c.inst.set_boolean(&vr, &[*b])
         } else {
             return Err(bad("a String (not supported)"));
         };
-        r.map_err(|source| SimError::Fmi { time: self.opts.start, source })
+        r.map_err(|source| SimError::Fmi {
+            time: self.opts.start,
+            source,
+        })
     }
 
     /// Parse `--set` text by the variable's type.
     fn parse_override(md: &FmiModelDescription, var: &str, text: &str) -> Option<ParameterValue> {
-        let v = md.model_variables.variables.iter().find(|v| v.name == var)?;
+        let v = md
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == var)?;
         Some(if v.real.is_some() {
             ParameterValue::Real(text.parse().ok()?)
         } else if v.enumeration.is_some() {
@@ -348,7 +486,14 @@ impl Simulation {
         }
         for (comp, var, text) in self.opts.overrides.clone() {
             let ci = self.comp_index(&comp).ok_or_else(|| {
-                SimError::Setup(format!("--set {comp}.{var}={text}: no component '{comp}' (components: {})", self.comps.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")))
+                SimError::Setup(format!(
+                    "--set {comp}.{var}={text}: no component '{comp}' (components: {})",
+                    self.comps
+                        .iter()
+                        .map(|c| c.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
             })?;
             let value = Self::parse_override(&self.comps[ci].md, &var, &text)
                 .ok_or_else(|| SimError::Setup(format!("--set {comp}.{var}={text}: no such variable, or '{text}' is not a value of its type")))?;
@@ -360,7 +505,14 @@ impl Simulation {
     /// Evaluate the connections at the current time.
     fn propagate(&mut self, time: f64) -> Result<(), SimError> {
         let jacobi = self.opts.method == Method::Jacobi;
-        let Simulation { comps, stages, scratch_r, scratch_i, scratch_b, .. } = self;
+        let Simulation {
+            comps,
+            stages,
+            scratch_r,
+            scratch_i,
+            scratch_b,
+            ..
+        } = self;
         let fmi = |source| SimError::Fmi { time, source };
         if jacobi {
             // Read everything first, then write: gather per stage into the scratch buffers.
@@ -369,9 +521,18 @@ impl Simulation {
                 for t in st {
                     let n = t.src_vrs.len();
                     match t.kind {
-                        Kind::Real => comps[t.src].inst.get_real(&t.src_vrs, &mut scratch_r[k..k + n]).map_err(fmi)?,
-                        Kind::Integer => comps[t.src].inst.get_integer(&t.src_vrs, &mut scratch_i[k..k + n]).map_err(fmi)?,
-                        Kind::Boolean => comps[t.src].inst.get_boolean(&t.src_vrs, &mut scratch_b[k..k + n]).map_err(fmi)?,
+                        Kind::Real => comps[t.src]
+                            .inst
+                            .get_real(&t.src_vrs, &mut scratch_r[k..k + n])
+                            .map_err(fmi)?,
+                        Kind::Integer => comps[t.src]
+                            .inst
+                            .get_integer(&t.src_vrs, &mut scratch_i[k..k + n])
+                            .map_err(fmi)?,
+                        Kind::Boolean => comps[t.src]
+                            .inst
+                            .get_boolean(&t.src_vrs, &mut scratch_b[k..k + n])
+                            .map_err(fmi)?,
                     }
                     k += n;
                 }
@@ -381,9 +542,18 @@ impl Simulation {
                 for t in st {
                     let n = t.dst_vrs.len();
                     match t.kind {
-                        Kind::Real => comps[t.dst].inst.set_real(&t.dst_vrs, &scratch_r[k..k + n]).map_err(fmi)?,
-                        Kind::Integer => comps[t.dst].inst.set_integer(&t.dst_vrs, &scratch_i[k..k + n]).map_err(fmi)?,
-                        Kind::Boolean => comps[t.dst].inst.set_boolean(&t.dst_vrs, &scratch_b[k..k + n]).map_err(fmi)?,
+                        Kind::Real => comps[t.dst]
+                            .inst
+                            .set_real(&t.dst_vrs, &scratch_r[k..k + n])
+                            .map_err(fmi)?,
+                        Kind::Integer => comps[t.dst]
+                            .inst
+                            .set_integer(&t.dst_vrs, &scratch_i[k..k + n])
+                            .map_err(fmi)?,
+                        Kind::Boolean => comps[t.dst]
+                            .inst
+                            .set_boolean(&t.dst_vrs, &scratch_b[k..k + n])
+                            .map_err(fmi)?,
                     }
                     k += n;
                 }
@@ -394,16 +564,34 @@ impl Simulation {
                     let n = t.src_vrs.len();
                     match t.kind {
                         Kind::Real => {
-                            comps[t.src].inst.get_real(&t.src_vrs, &mut scratch_r[..n]).map_err(fmi)?;
-                            comps[t.dst].inst.set_real(&t.dst_vrs, &scratch_r[..n]).map_err(fmi)?;
+                            comps[t.src]
+                                .inst
+                                .get_real(&t.src_vrs, &mut scratch_r[..n])
+                                .map_err(fmi)?;
+                            comps[t.dst]
+                                .inst
+                                .set_real(&t.dst_vrs, &scratch_r[..n])
+                                .map_err(fmi)?;
                         }
                         Kind::Integer => {
-                            comps[t.src].inst.get_integer(&t.src_vrs, &mut scratch_i[..n]).map_err(fmi)?;
-                            comps[t.dst].inst.set_integer(&t.dst_vrs, &scratch_i[..n]).map_err(fmi)?;
+                            comps[t.src]
+                                .inst
+                                .get_integer(&t.src_vrs, &mut scratch_i[..n])
+                                .map_err(fmi)?;
+                            comps[t.dst]
+                                .inst
+                                .set_integer(&t.dst_vrs, &scratch_i[..n])
+                                .map_err(fmi)?;
                         }
                         Kind::Boolean => {
-                            comps[t.src].inst.get_boolean(&t.src_vrs, &mut scratch_b[..n]).map_err(fmi)?;
-                            comps[t.dst].inst.set_boolean(&t.dst_vrs, &scratch_b[..n]).map_err(fmi)?;
+                            comps[t.src]
+                                .inst
+                                .get_boolean(&t.src_vrs, &mut scratch_b[..n])
+                                .map_err(fmi)?;
+                            comps[t.dst]
+                                .inst
+                                .set_boolean(&t.dst_vrs, &scratch_b[..n])
+                                .map_err(fmi)?;
                         }
                     }
                 }
@@ -413,12 +601,20 @@ impl Simulation {
     }
 
     fn record(&mut self, time: f64, out: &mut Results) -> Result<(), SimError> {
-        let Simulation { comps, probes, scratch_r, .. } = self;
+        let Simulation {
+            comps,
+            probes,
+            scratch_r,
+            ..
+        } = self;
         scratch_r[0] = time;
         let mut k = 1;
         for p in probes.iter() {
             let n = p.vrs.len();
-            comps[p.comp].inst.get_real(&p.vrs, &mut scratch_r[k..k + n]).map_err(|source| SimError::Fmi { time, source })?;
+            comps[p.comp]
+                .inst
+                .get_real(&p.vrs, &mut scratch_r[k..k + n])
+                .map_err(|source| SimError::Fmi { time, source })?;
             k += n;
         }
         out.push_row(&scratch_r[..k]);
@@ -428,15 +624,21 @@ impl Simulation {
     fn initialize(&mut self) -> Result<(), SimError> {
         let (t0, t1) = (self.opts.start, self.opts.stop);
         for c in &mut self.comps {
-            c.inst.setup_experiment(t0, Some(t1 + self.opts.step)).map_err(|source| SimError::Fmi { time: t0, source })?;
+            c.inst
+                .setup_experiment(t0, Some(t1 + self.opts.step))
+                .map_err(|source| SimError::Fmi { time: t0, source })?;
         }
         for c in &mut self.comps {
-            c.inst.enter_initialization_mode().map_err(|source| SimError::Fmi { time: t0, source })?;
+            c.inst
+                .enter_initialization_mode()
+                .map_err(|source| SimError::Fmi { time: t0, source })?;
         }
         // Outputs propagated in initialization mode, in feedthrough order.
         self.propagate(t0)?;
         for c in &mut self.comps {
-            c.inst.exit_initialization_mode().map_err(|source| SimError::Fmi { time: t0, source })?;
+            c.inst
+                .exit_initialization_mode()
+                .map_err(|source| SimError::Fmi { time: t0, source })?;
         }
         Ok(())
     }
@@ -444,7 +646,9 @@ impl Simulation {
     /// Run from start to stop. Returns the results recorded so far and, if the run stopped
     /// early (an FMU error or discard), the error: nothing computed is lost.
     pub fn run(&mut self, mut progress: impl FnMut(f64)) -> (Results, Option<SimError>) {
-        let steps = ((self.opts.stop - self.opts.start) / self.opts.step - 1e-9).ceil().max(0.0) as usize;
+        let steps = ((self.opts.stop - self.opts.start) / self.opts.step - 1e-9)
+            .ceil()
+            .max(0.0) as usize;
         let mut out = Results::new(self.names.clone(), steps + 1);
         let r = (|| -> Result<(), SimError> {
             self.initialize()?;
@@ -475,10 +679,21 @@ impl Simulation {
                 let t_next = t0 + (k + 1) as f64 * h;
                 let hk = t_next - t;
                 for c in &mut self.comps {
-                    match c.inst.do_step(t, hk).map_err(|source| SimError::Fmi { time: t, source })? {
+                    match c
+                        .inst
+                        .do_step(t, hk)
+                        .map_err(|source| SimError::Fmi { time: t, source })?
+                    {
                         StepOutcome::Completed => {}
-                        StepOutcome::Discarded { last_successful_time, .. } => {
-                            return Err(SimError::Discarded { time: t, component: c.name.clone(), last: last_successful_time });
+                        StepOutcome::Discarded {
+                            last_successful_time,
+                            ..
+                        } => {
+                            return Err(SimError::Discarded {
+                                time: t,
+                                component: c.name.clone(),
+                                last: last_successful_time,
+                            });
                         }
                     }
                 }
@@ -487,7 +702,10 @@ impl Simulation {
                 }
             }
             for c in &mut self.comps {
-                c.inst.terminate().map_err(|source| SimError::Fmi { time: self.opts.stop, source })?;
+                c.inst.terminate().map_err(|source| SimError::Fmi {
+                    time: self.opts.stop,
+                    source,
+                })?;
             }
             Ok(())
         })();
@@ -495,8 +713,55 @@ impl Simulation {
     }
 }
 
+/// Load (unpack) every FMU the system uses, once per source file.
+pub fn load_fmus(archive: &SspArchive, system: &System) -> Result<HashMap<String, Fmu>, SimError> {
+    let mut fmus: HashMap<String, Fmu> = HashMap::new();
+    for c in &system.components {
+        if !fmus.contains_key(&c.source) {
+            let path = archive.file_path(&c.source)?;
+            let f = Fmu::load(&path).map_err(|source| SimError::Import {
+                component: c.name.clone(),
+                source,
+            })?;
+            fmus.insert(c.source.clone(), f);
+        }
+    }
+    Ok(fmus)
+}
+
+/// An SSP opened once, its FMUs loaded once: the source of many simulations (tuning, sweeps),
+/// shareable between threads.
+pub struct Prepared {
+    pub archive: SspArchive,
+    pub fmus: HashMap<String, Fmu>,
+}
+
+impl Prepared {
+    pub fn open(path: &Path) -> Result<Prepared, SimError> {
+        let archive = SspArchive::open(path)?;
+        let fmus = load_fmus(&archive, archive.system())?;
+        Ok(Prepared { archive, fmus })
+    }
+
+    /// The system with the parameter set `set` bound (None: the SSD's default bindings).
+    pub fn system(&self, set: Option<&str>) -> Result<System, SimError> {
+        Ok(match set {
+            Some(s) => self.archive.system().with_parameter_set(&self.archive, s)?,
+            None => self.archive.system().clone(),
+        })
+    }
+
+    pub fn simulation(&self, system: &System, opts: Options) -> Result<Simulation, SimError> {
+        Simulation::from_fmus(system, &self.fmus, opts)
+    }
+}
+
 /// Open an SSP file (or bare .ssd), select a parameter set, build the simulation.
-pub fn load(path: &Path, parameter_set: Option<&str>, opts: Options) -> Result<Simulation, SimError> {
+pub fn load(
+    path: &Path,
+    parameter_set: Option<&str>,
+    opts: Options,
+) -> Result<Simulation, SimError> {
     let archive = SspArchive::open(path)?;
     let system = match parameter_set {
         Some(set) => archive.system().with_parameter_set(&archive, set)?,
@@ -507,7 +772,10 @@ pub fn load(path: &Path, parameter_set: Option<&str>, opts: Options) -> Result<S
 
 /// `component.variable=value` → parts.
 pub fn parse_set(text: &str) -> Result<(String, String, String), String> {
-    let (lhs, value) = text.split_once('=').ok_or_else(|| format!("--set '{text}': expected component.variable=value"))?;
-    let (c, v) = split_path(lhs.trim()).ok_or_else(|| format!("--set '{text}': expected component.variable=value"))?;
+    let (lhs, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("--set '{text}': expected component.variable=value"))?;
+    let (c, v) = split_path(lhs.trim())
+        .ok_or_else(|| format!("--set '{text}': expected component.variable=value"))?;
     Ok((c.to_string(), v.to_string(), value.trim().to_string()))
 }

@@ -20,7 +20,11 @@ impl InProcess {
         let info = Controller::info();
         let mut store = Store::from_start_values(&info.variables);
         for (name, value) in &controller.parameters {
-            let v = info.variables.iter().find(|v| v.name == *name).unwrap_or_else(|| panic!("no controller variable {name}"));
+            let v = info
+                .variables
+                .iter()
+                .find(|v| v.name == *name)
+                .unwrap_or_else(|| panic!("no controller variable {name}"));
             match (v.ty, value) {
                 (VarType::Enumeration(t), ParameterValue::Enumeration(item)) => {
                     let e = info.enum_types.iter().find(|e| e.name == t).unwrap();
@@ -41,17 +45,31 @@ impl InProcess {
         }
         let mut names = vec!["time".to_string()];
         let j = |b: &'static str| (1..=3).map(move |i| format!("{b}_{i}"));
-        for n in j("q_ref").chain(j("v_ref")).chain(j("a_ref")).chain(["x_ref", "y_ref", "phi_ref"].map(String::from)) {
+        for n in j("q_ref")
+            .chain(j("v_ref"))
+            .chain(j("a_ref"))
+            .chain(["x_ref", "y_ref", "phi_ref"].map(String::from))
+        {
             names.push(format!("trajectory.{n}"));
         }
         for n in j("tau").chain(j("eps")).chain(j("e")) {
             names.push(format!("controller.{n}"));
         }
-        for n in j("q").chain(j("v")).chain(j("q_true")).chain(["x", "y", "phi"].map(String::from)) {
+        for n in j("q")
+            .chain(j("v"))
+            .chain(j("q_true"))
+            .chain(["x", "y", "phi"].map(String::from))
+        {
             names.push(format!("plant.{n}"));
         }
         let ctrl = Controller::new(&store);
-        InProcess { traj: prr::Trajectory::new(prr::TrajectoryParams::default()).unwrap(), plant: prr::Plant::new(pp).unwrap(), ctrl, store, names }
+        InProcess {
+            traj: prr::Trajectory::new(prr::TrajectoryParams::default()).unwrap(),
+            plant: prr::Plant::new(pp).unwrap(),
+            ctrl,
+            store,
+            names,
+        }
     }
 
     /// Run with the master's semantics; `record` = false measures the models alone.
@@ -72,12 +90,27 @@ impl InProcess {
             if record {
                 row[0] = t;
                 let mut c = 1;
-                for v in s.q_ref.iter().chain(s.v_ref.iter()).chain(s.a_ref.iter()).chain(s.x_ref.iter()).chain(y.tau.iter()).chain(y.eps.iter()).chain(y.e.iter()) {
+                for v in s
+                    .q_ref
+                    .iter()
+                    .chain(s.v_ref.iter())
+                    .chain(s.a_ref.iter())
+                    .chain(s.x_ref.iter())
+                    .chain(y.tau.iter())
+                    .chain(y.eps.iter())
+                    .chain(y.e.iter())
+                {
                     row[c] = *v;
                     c += 1;
                 }
                 let p = &self.plant;
-                for v in p.q_measured().iter().chain(p.v_measured().iter()).chain(p.q_true().iter()).chain(p.pose().iter()) {
+                for v in p
+                    .q_measured()
+                    .iter()
+                    .chain(p.v_measured().iter())
+                    .chain(p.q_true().iter())
+                    .chain(p.pose().iter())
+                {
                     row[c] = *v;
                     c += 1;
                 }

@@ -7,15 +7,29 @@ use std::path::Path;
 
 #[test]
 fn cosim_equals_in_process_models_bit_for_bit() {
-    let ssp = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("target/ssp/PrrTriangle.ssp");
+    let ssp = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .join("target/ssp/PrrTriangle.ssp");
     assert!(ssp.exists(), "run `cargo xtask ssp` first");
     let archive = SspArchive::open(&ssp).unwrap();
     for set in ["synchronous", "pid", "adaptive"] {
-        let opts = Options { start: 0.0, stop: 0.7, step: 1e-3, method: Method::GaussSeidel, overrides: vec![], fmu_logging: false, apply_bindings: true };
+        let opts = Options {
+            start: 0.0,
+            stop: 0.7,
+            step: 1e-3,
+            method: Method::GaussSeidel,
+            overrides: vec![],
+            fmu_logging: false,
+            apply_bindings: true,
+        };
         let mut sim = load(&ssp, Some(set), opts).unwrap();
         let (fmi, err) = sim.run(|_| {});
         assert!(err.is_none(), "{err:?}");
-        let mut direct = common_inprocess::InProcess::new(&archive.parameter_set(set).unwrap(), &archive.parameter_set("plant").unwrap());
+        let mut direct = common_inprocess::InProcess::new(
+            &archive.parameter_set(set).unwrap(),
+            &archive.parameter_set("plant").unwrap(),
+        );
         let r = direct.run(0.7, 1e-3, true);
         assert_eq!(fmi.names, r.names, "{set}");
         assert_eq!(fmi.rows(), r.rows());

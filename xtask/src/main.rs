@@ -219,13 +219,19 @@ fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
     let sys = root().join("systems");
     let out = root().join("target/ssp/PrrTriangle.ssp");
     std::fs::create_dir_all(out.parent().unwrap())?;
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&out).with_context(|| format!("cannot create {}", out.display()))?);
+    let mut zip = zip::ZipWriter::new(
+        std::fs::File::create(&out).with_context(|| format!("cannot create {}", out.display()))?,
+    );
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
     zip.start_file("SystemStructure.ssd", opts)?;
     zip.write_all(&std::fs::read(sys.join("PrrTriangle.ssd")).context("systems/PrrTriangle.ssd")?)?;
-    let mut ssvs: Vec<PathBuf> = std::fs::read_dir(&sys)?.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "ssv")).collect();
+    let mut ssvs: Vec<PathBuf> = std::fs::read_dir(&sys)?
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "ssv"))
+        .collect();
     ssvs.sort();
     for p in ssvs.iter().chain(fmus) {
         let name = p.file_name().unwrap().to_string_lossy();
@@ -315,21 +321,50 @@ fn demo() -> Result<()> {
     let ssp = ssp(&fmus)?;
     run(cargo().args(["build", "--release", "-p", "cosim"]))?;
     let cosim = root().join("target/release/cosim");
-    let out = Command::new(&cosim).current_dir(root()).arg("demo").arg(&ssp).args(["--out-dir", "results"]).output()?;
+    let out = Command::new(&cosim)
+        .current_dir(root())
+        .arg("demo")
+        .arg(&ssp)
+        .args(["--out-dir", "results"])
+        .output()?;
     let text = String::from_utf8(out.stdout)?;
     print!("{text}");
     eprint!("{}", String::from_utf8_lossy(&out.stderr));
     if !out.status.success() {
         bail!("cosim demo failed");
     }
-    readme_section("demo", &format!("```text\n$ cargo xtask demo\n{text}```\n"))
+    readme_section("demo", &format!("```text\n$ cargo xtask demo\n{text}```\n"))?;
+    let out = Command::new(&cosim)
+        .current_dir(root())
+        .args([
+            "report",
+            "target/ssp/PrrTriangle.ssp",
+            "--plants",
+            "50",
+            "--seed",
+            "1",
+            "--out-dir",
+            "results",
+        ])
+        .output()?;
+    let report = String::from_utf8(out.stdout)?;
+    print!("{report}");
+    if !out.status.success() {
+        bail!(
+            "cosim report failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    readme_section("report", &report)
 }
 
 fn test() -> Result<()> {
     // The master's tests load the packed FMUs and the SSP: build them first.
     let fmus = fmu()?;
     ssp(&fmus)?;
-    run(cargo().args(["test", "--workspace", "--release"]).env("FMU_DIR", root().join("target/fmu")))?;
+    run(cargo()
+        .args(["test", "--workspace", "--release"])
+        .env("FMU_DIR", root().join("target/fmu")))?;
     for f in FMUS {
         check_symbols(f)?;
     }

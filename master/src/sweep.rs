@@ -1,0 +1,431 @@
+//! `cosim sweep`: many co-simulations of one system in parallel (rayon), one row of metrics per
+//! run. Grids over parameters (cartesian products of `comp.var=v1,v2,..`) and Monte Carlo over
+//! randomized plants (seeded): friction +-30 %, reflected actuator inertia +-10 % per axis, the
+//! disturbed axis and the start of the load pulse drawn at random.
+
+use std::io::Write;
+use std::path::Path;
+
+use rayon::prelude::*;
+
+use crate::metrics::{Components, Metrics};
+use crate::system::{Method, Options, Prepared, SimError};
+
+/// SplitMix64: a small, seedable generator; sample k draws from `seed` and `k` alone, so the
+/// plants do not depend on the thread schedule.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    pub fn new(seed: u64, stream: u64) -> Self {
+        let mut g = SplitMix64(seed ^ stream.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+        g.next_u64();
+        g
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [a, b).
+    pub fn uniform(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A point of the sweep: parameter overrides (`comp`, `var`, value text).
+pub type Point = Vec<(String, String, String)>;
+
+/// The cartesian product of grids `comp.var=v1,v2,...`.
+pub fn grid(specs: &[String]) -> Result<Vec<Point>, String> {
+    let mut points: Vec<Point> = vec![vec![]];
+    for spec in specs {
+        let (lhs, values) = spec
+            .split_once('=')
+            .ok_or_else(|| format!("--grid '{spec}': expected comp.var=v1,v2,..."))?;
+        let (c, v) = lhs
+            .split_once('.')
+            .ok_or_else(|| format!("--grid '{spec}': expected comp.var=v1,v2,..."))?;
+        let vals: Vec<&str> = values
+            .split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .collect();
+        if vals.is_empty() {
+            return Err(format!("--grid '{spec}': no values"));
+        }
+        points = points
+            .into_iter()
+            .flat_map(|p| {
+                vals.iter().map(move |x| {
+                    let mut q = p.clone();
+                    q.push((c.to_string(), v.to_string(), x.to_string()));
+                    q
+                })
+            })
+            .collect();
+    }
+    Ok(points)
+}
+
+/// Start values (or bound values) of the plant parameters that the randomization scales.
+#[derive(Clone, Debug)]
+pub struct PlantBase {
+    pub fc: [f64; 3],
+    pub b: [f64; 3],
+    pub m_act: [f64; 3],
+}
+
+impl PlantBase {
+    /// The values of component `plant` in the prepared system (FMU start values overridden by
+    /// the SSP's bindings).
+    pub fn from_system(p: &Prepared, plant: &str) -> Result<PlantBase, SimError> {
+        let system = p.system(None)?;
+        let comp = system
+            .component(plant)
+            .ok_or_else(|| SimError::Setup(format!("no component '{plant}' in the system")))?;
+        let md = p.fmus[&comp.source].model_description();
+        let bound = system.effective_parameters(plant);
+        let value = |name: String| -> Result<f64, SimError> {
+            if let Some((_, crate::ssp::ParameterValue::Real(x))) =
+                bound.iter().find(|(n, _)| *n == name)
+            {
+                return Ok(*x);
+            }
+            md.model_variables
+                .variables
+                .iter()
+                .find(|v| v.name == name)
+                .and_then(|v| v.real.as_ref()?.start)
+                .ok_or_else(|| {
+                    SimError::Setup(format!(
+                        "plant '{plant}' has no Real parameter '{name}' to randomize"
+                    ))
+                })
+        };
+        let three = |stem: &str| -> Result<[f64; 3], SimError> {
+            Ok([
+                value(format!("{stem}_1"))?,
+                value(format!("{stem}_2"))?,
+                value(format!("{stem}_3"))?,
+            ])
+        };
+        Ok(PlantBase {
+            fc: three("Fc")?,
+            b: three("b")?,
+            m_act: three("m_act")?,
+        })
+    }
+}
+
+/// Randomized plant `k` of a seeded Monte Carlo: Fc_i, b_i x U(0.7, 1.3), m_act_i x U(0.9, 1.1),
+/// dist_axis uniform in {1, 2, 3}, dist_start U(0.05, 0.55) s (force and duration as bound).
+pub fn random_plant(base: &PlantBase, plant: &str, seed: u64, k: u64) -> Point {
+    let mut g = SplitMix64::new(seed, k);
+    let mut o = Vec::new();
+    let mut put = |var: String, v: f64| o.push((plant.to_string(), var, format!("{v:?}")));
+    for i in 0..3 {
+        put(format!("Fc_{}", i + 1), base.fc[i] * g.uniform(0.7, 1.3));
+        put(format!("b_{}", i + 1), base.b[i] * g.uniform(0.7, 1.3));
+        put(
+            format!("m_act_{}", i + 1),
+            base.m_act[i] * g.uniform(0.9, 1.1),
+        );
+    }
+    let start = g.uniform(0.05, 0.55);
+    let axis = 1 + (g.next_u64() % 3);
+    put("dist_start".into(), start);
+    o.push((plant.to_string(), "dist_axis".into(), axis.to_string()));
+    o
+}
+
+/// One co-simulation of a sweep.
+#[derive(Clone, Debug)]
+pub struct Task {
+    /// Randomized plant number (None: the system's plant).
+    pub sample: Option<usize>,
+    pub set: String,
+    pub point: Point,
+}
+
+/// Its outcome.
+#[derive(Clone, Debug)]
+pub struct Row {
+    pub task: Task,
+    pub metrics: Option<Metrics>,
+    /// "ok" or the error that stopped the run.
+    pub status: String,
+}
+
+/// Run all tasks in parallel on the current rayon pool.
+pub fn run(
+    p: &Prepared,
+    tasks: Vec<Task>,
+    stop: f64,
+    step: f64,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<Row> {
+    tasks
+        .into_par_iter()
+        .map(|task| {
+            let r = (|| -> Result<Metrics, String> {
+                let system = p.system(Some(&task.set)).map_err(|e| e.to_string())?;
+                let opts = Options {
+                    start: 0.0,
+                    stop,
+                    step,
+                    method: Method::GaussSeidel,
+                    overrides: task.point.clone(),
+                    fmu_logging: false,
+                    apply_bindings: true,
+                };
+                let mut sim = p.simulation(&system, opts).map_err(|e| e.to_string())?;
+                let (res, err) = sim.run(|_| {});
+                if let Some(e) = err {
+                    return Err(e.to_string());
+                }
+                Metrics::from_results(&res, &Components::default()).map_err(|e| e.to_string())
+            })();
+            progress();
+            match r {
+                Ok(m) => Row {
+                    task,
+                    metrics: Some(m),
+                    status: "ok".into(),
+                },
+                Err(e) => Row {
+                    task,
+                    metrics: None,
+                    status: e,
+                },
+            }
+        })
+        .collect()
+}
+
+const METRIC_NAMES: [&str; 21] = [
+    "max_x_mm",
+    "max_y_mm",
+    "max_phi_deg",
+    "max_q1_mm",
+    "max_q2_mm",
+    "max_q3_mm",
+    "max_eps_1",
+    "max_eps_2",
+    "max_eps_3",
+    "rms_x_mm",
+    "rms_y_mm",
+    "rms_phi_deg",
+    "rms_q1_mm",
+    "rms_q2_mm",
+    "rms_q3_mm",
+    "peak_tau_1",
+    "peak_tau_2",
+    "peak_tau_3",
+    "rms_tau_1",
+    "rms_tau_2",
+    "rms_tau_3",
+];
+
+fn metric_values(m: &Metrics) -> [f64; 21] {
+    let mm = 1e3;
+    [
+        m.max_x * mm,
+        m.max_y * mm,
+        m.max_phi.to_degrees(),
+        m.max_joint[0] * mm,
+        m.max_joint[1] * mm,
+        m.max_joint[2] * mm,
+        m.max_eps[0],
+        m.max_eps[1],
+        m.max_eps[2],
+        m.rms_x * mm,
+        m.rms_y * mm,
+        m.rms_phi.to_degrees(),
+        m.rms_joint[0] * mm,
+        m.rms_joint[1] * mm,
+        m.rms_joint[2] * mm,
+        m.peak_tau[0],
+        m.peak_tau[1],
+        m.peak_tau[2],
+        m.rms_tau[0],
+        m.rms_tau[1],
+        m.rms_tau[2],
+    ]
+}
+
+/// One CSV row per run: sample, parameter set, the point's values, the metrics, status.
+pub fn write_csv(rows: &[Row], path: &Path) -> std::io::Result<()> {
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d)?;
+    }
+    let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let point_names: Vec<String> = rows
+        .first()
+        .map(|r| {
+            r.task
+                .point
+                .iter()
+                .map(|(c, v, _)| format!("{c}.{v}"))
+                .collect()
+        })
+        .unwrap_or_default();
+    let mut header = vec!["sample".to_string(), "set".into()];
+    header.extend(point_names);
+    header.extend(METRIC_NAMES.iter().map(|s| s.to_string()));
+    header.push("status".into());
+    writeln!(w, "{}", header.join(","))?;
+    for r in rows {
+        let mut f = vec![
+            r.task.sample.map(|s| s.to_string()).unwrap_or_default(),
+            r.task.set.clone(),
+        ];
+        f.extend(r.task.point.iter().map(|(_, _, x)| x.clone()));
+        match &r.metrics {
+            Some(m) => f.extend(metric_values(m).iter().map(|v| format!("{v:?}"))),
+            None => f.extend(std::iter::repeat_n(String::new(), METRIC_NAMES.len())),
+        }
+        f.push(format!("\"{}\"", r.status.replace('"', "'")));
+        writeln!(w, "{}", f.join(","))?;
+    }
+    w.flush()
+}
+
+/// For one Table 2 row: in how many plants the synchronous controller beats the better of PID
+/// and adaptive control, and the distribution of the ratio synchronous / better other.
+#[derive(Clone, Debug)]
+pub struct Share {
+    pub label: &'static str,
+    pub wins: usize,
+    pub plants: usize,
+    pub median_ratio: f64,
+    pub q25: f64,
+    pub q75: f64,
+}
+
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let pos = q * (sorted.len() - 1) as f64;
+    let (i, frac) = (pos.floor() as usize, pos.fract());
+    if i + 1 < sorted.len() {
+        sorted[i] * (1.0 - frac) + sorted[i + 1] * frac
+    } else {
+        sorted[i]
+    }
+}
+
+/// The robustness shares over the randomized plants of `rows` (plants where a run failed are
+/// left out and counted in the second return value).
+pub fn robustness(rows: &[Row]) -> (Vec<Share>, usize) {
+    use std::collections::BTreeMap;
+    let mut by: BTreeMap<usize, BTreeMap<String, Metrics>> = BTreeMap::new();
+    let mut failed = std::collections::BTreeSet::new();
+    for r in rows {
+        let Some(s) = r.task.sample else { continue };
+        match &r.metrics {
+            Some(m) => {
+                by.entry(s)
+                    .or_default()
+                    .insert(r.task.set.clone(), m.clone());
+            }
+            None => {
+                failed.insert(s);
+            }
+        }
+    }
+    let complete: Vec<&BTreeMap<String, Metrics>> = by
+        .iter()
+        .filter(|(s, m)| {
+            !failed.contains(*s)
+                && ["synchronous", "pid", "adaptive"]
+                    .iter()
+                    .all(|k| m.contains_key(*k))
+        })
+        .map(|(_, m)| m)
+        .collect();
+    let labels = Metrics::default().table2_rows().map(|r| r.0);
+    let shares = (0..9)
+        .map(|row| {
+            let mut ratios: Vec<f64> = complete
+                .iter()
+                .map(|m| {
+                    let v = |k: &str| m[k].table2_rows()[row].1;
+                    v("synchronous") / v("pid").min(v("adaptive"))
+                })
+                .collect();
+            let wins = ratios.iter().filter(|r| **r < 1.0).count();
+            ratios.sort_by(f64::total_cmp);
+            Share {
+                label: labels[row],
+                wins,
+                plants: ratios.len(),
+                median_ratio: quantile(&ratios, 0.5),
+                q25: quantile(&ratios, 0.25),
+                q75: quantile(&ratios, 0.75),
+            }
+        })
+        .collect();
+    (shares, failed.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_is_a_cartesian_product() {
+        let g = grid(&["c.a=1,2".into(), "p.b=x,y,z".into()]).unwrap();
+        assert_eq!(g.len(), 6);
+        assert_eq!(
+            g[5],
+            vec![
+                ("c".into(), "a".into(), "2".into()),
+                ("p".into(), "b".into(), "z".into())
+            ]
+        );
+        assert!(grid(&["nodot=1".into()]).is_err());
+    }
+
+    #[test]
+    fn random_plants_are_seeded_and_within_bounds() {
+        let base = PlantBase {
+            fc: [10.0, 20.0, 30.0],
+            b: [1.0, 2.0, 3.0],
+            m_act: [2.0, 2.0, 2.0],
+        };
+        let a = random_plant(&base, "plant", 7, 3);
+        assert_eq!(a, random_plant(&base, "plant", 7, 3));
+        assert_ne!(a, random_plant(&base, "plant", 8, 3));
+        let mut axes = [0; 3];
+        for k in 0..300 {
+            let p = random_plant(&base, "plant", 1, k);
+            let get = |n: &str| {
+                p.iter()
+                    .find(|(_, v, _)| v == n)
+                    .unwrap()
+                    .2
+                    .parse::<f64>()
+                    .unwrap()
+            };
+            assert!(
+                (7.0..13.0).contains(&get("Fc_1"))
+                    && (0.9 * 2.0..1.1 * 2.0).contains(&get("m_act_3"))
+            );
+            assert!((0.05..0.55).contains(&get("dist_start")));
+            axes[get("dist_axis") as usize - 1] += 1;
+        }
+        assert!(axes.iter().all(|n| *n > 70), "{axes:?}");
+    }
+
+    #[test]
+    fn quantiles() {
+        let v = [1.0, 2.0, 3.0, 4.0];
+        assert_eq!(quantile(&v, 0.5), 2.5);
+        assert_eq!(quantile(&v, 0.0), 1.0);
+        assert_eq!(quantile(&v, 1.0), 4.0);
+    }
+}

@@ -1,0 +1,379 @@
+//! `cosim tune`: the same tuning procedure for every controller. One objective, one optimizer
+//! (Nelder-Mead in the logarithms of the gains), the same number of co-simulations; candidate
+//! points are co-simulated in parallel (rayon, one set of FMU instances per task).
+//!
+//! Objective: J = max(max |e_X|, max |e_Y|) in mm over the triangle, plus 1 mm for every
+//! percent by which the peak force of any axis exceeds 95 % of the actuator limit
+//! (`tau_max`), and 1000 for a run that fails. For the synchronous law the paper's strategy is
+//! followed (section 3): first beta = K_eps = 0 (two thirds of the budget), then the coupling is
+//! opened and all gains move together (the rest).
+
+use crate::metrics::{Components, Metrics};
+use crate::system::{Method, Options, Prepared, SimError};
+use rayon::prelude::*;
+
+/// A tuned gain: a controller parameter, or a family `name_1..name_3` set to one value.
+#[derive(Clone, Debug)]
+pub struct Gain {
+    pub name: &'static str,
+    /// True when the value goes to `name_1`, `name_2`, `name_3`.
+    pub per_joint: bool,
+    pub start: f64,
+}
+
+/// The gains tuned for each controller and their starting values (the hand-picked sets).
+pub fn gains(controller: &str) -> Option<Vec<Gain>> {
+    let g = |name, per_joint, start| Gain {
+        name,
+        per_joint,
+        start,
+    };
+    Some(match controller {
+        "pid" => vec![
+            g("Kp", true, 1.8e5),
+            g("Ki", true, 3.4e6),
+            g("Kd", true, 1300.0),
+        ],
+        "adaptive" => vec![
+            g("Lambda_a", false, 140.0),
+            g("Ka", true, 1300.0),
+            g("Gamma_m", false, 20.0),
+            g("Gamma_b", false, 200.0),
+            g("Gamma_c", false, 2000.0),
+        ],
+        "synchronous" => vec![
+            g("Lambda", false, 140.0),
+            g("KH", true, 4.0),
+            g("KC", true, 20.0),
+            g("Kr", true, 1300.0),
+            g("DeltaH", false, 0.5),
+            g("DeltaC", false, 5.0),
+        ],
+        _ => return None,
+    })
+}
+
+/// The coupling gains opened in the second stage of the synchronous tuning.
+pub fn coupling_gains() -> Vec<Gain> {
+    vec![
+        Gain {
+            name: "beta",
+            per_joint: false,
+            start: 1.0,
+        },
+        Gain {
+            name: "Keps",
+            per_joint: false,
+            start: 1.0,
+        },
+    ]
+}
+
+/// `controller.name[_i]=value` overrides for a point.
+pub fn overrides(component: &str, gains: &[Gain], x: &[f64]) -> Vec<(String, String, String)> {
+    let mut o = Vec::new();
+    for (g, v) in gains.iter().zip(x) {
+        if g.per_joint {
+            for i in 1..=3 {
+                o.push((
+                    component.to_string(),
+                    format!("{}_{i}", g.name),
+                    format!("{v:?}"),
+                ));
+            }
+        } else {
+            o.push((component.to_string(), g.name.to_string(), format!("{v:?}")));
+        }
+    }
+    o
+}
+
+/// How one co-simulation is scored.
+#[derive(Clone, Debug)]
+pub struct Objective {
+    pub tau_limit: f64,
+    pub stop: f64,
+    pub step: f64,
+}
+
+impl Objective {
+    pub fn score(&self, m: &Metrics) -> f64 {
+        let peak = m.peak_tau.iter().cloned().fold(0.0, f64::max);
+        let over = ((peak / self.tau_limit - 0.95) * 100.0).max(0.0);
+        m.max_x.max(m.max_y) * 1e3 + over
+    }
+}
+
+/// Penalty of a run that does not finish.
+pub const FAILED: f64 = 1000.0;
+
+/// Co-simulate the triangle with parameter set `set` and these overrides; J and the metrics.
+pub fn evaluate(
+    p: &Prepared,
+    set: &str,
+    extra: &[(String, String, String)],
+    obj: &Objective,
+) -> Result<(f64, Option<Metrics>), SimError> {
+    let system = p.system(Some(set))?;
+    let opts = Options {
+        start: 0.0,
+        stop: obj.stop,
+        step: obj.step,
+        method: Method::GaussSeidel,
+        overrides: extra.to_vec(),
+        fmu_logging: false,
+        apply_bindings: true,
+    };
+    let mut sim = p.simulation(&system, opts)?;
+    let (r, err) = sim.run(|_| {});
+    if err.is_some() {
+        return Ok((FAILED, None));
+    }
+    let m = Metrics::from_results(&r, &Components::default())
+        .map_err(|e| SimError::Setup(e.to_string()))?;
+    Ok((obj.score(&m), Some(m)))
+}
+
+/// Nelder-Mead on `f` over `x0` (in the logarithm of every coordinate), with batches of
+/// candidate points evaluated in parallel, until `budget` evaluations are spent. Returns
+/// (best point, best value, evaluations used).
+pub fn nelder_mead(
+    x0: &[f64],
+    budget: usize,
+    f: &(dyn Fn(&[f64]) -> f64 + Sync),
+    progress: &(dyn Fn(usize, f64) + Sync),
+) -> (Vec<f64>, f64, usize) {
+    let n = x0.len();
+    let to_x = |y: &[f64]| y.iter().map(|v| v.exp()).collect::<Vec<f64>>();
+    let mut evals = 0usize;
+    let mut best: (Vec<f64>, f64) = (x0.iter().map(|v| v.ln()).collect(), f64::INFINITY);
+    // Evaluate a batch in parallel; `None` when the budget cut it short (the search ends then,
+    // having spent exactly `budget` evaluations).
+    let batch = |ys: Vec<Vec<f64>>,
+                 evals: &mut usize,
+                 best: &mut (Vec<f64>, f64)|
+     -> Option<Vec<(Vec<f64>, f64)>> {
+        let room = budget.saturating_sub(*evals);
+        let full = ys.len() <= room;
+        let ys: Vec<Vec<f64>> = ys.into_iter().take(room).collect();
+        *evals += ys.len();
+        let r: Vec<(Vec<f64>, f64)> = ys
+            .into_par_iter()
+            .map(|y| {
+                let v = f(&to_x(&y));
+                (y, if v.is_finite() { v } else { FAILED })
+            })
+            .collect();
+        for p in &r {
+            if p.1 < best.1 {
+                *best = p.clone();
+            }
+        }
+        full.then_some(r)
+    };
+    // Initial simplex: x0 and x0 with each gain scaled by e^0.5 (x1.65).
+    let y0: Vec<f64> = x0.iter().map(|v| v.ln()).collect();
+    let mut init = vec![y0.clone()];
+    for i in 0..n {
+        let mut y = y0.clone();
+        y[i] += 0.5;
+        init.push(y);
+    }
+    let Some(mut s) = batch(init, &mut evals, &mut best) else {
+        return (to_x(&best.0), best.1, evals);
+    };
+    let (alpha, gamma, rho, sigma) = (1.0, 2.0, 0.5, 0.5);
+    while evals < budget {
+        s.sort_by(|a, b| a.1.total_cmp(&b.1));
+        progress(evals, s[0].1);
+        let worst = s[n].clone();
+        let centroid: Vec<f64> = (0..n)
+            .map(|j| s[..n].iter().map(|p| p.0[j]).sum::<f64>() / n as f64)
+            .collect();
+        let along = |t: f64| {
+            centroid
+                .iter()
+                .zip(&worst.0)
+                .map(|(c, w)| c + t * (c - w))
+                .collect::<Vec<f64>>()
+        };
+        // Reflection and expansion together (two cores): one extra evaluation per iteration.
+        let Some(re) = batch(vec![along(alpha), along(gamma)], &mut evals, &mut best) else {
+            break;
+        };
+        let (r, e) = (&re[0], &re[1]);
+        if r.1 < s[0].1 {
+            s[n] = if e.1 < r.1 { e.clone() } else { r.clone() };
+        } else if r.1 < s[n - 1].1 {
+            s[n] = r.clone();
+        } else {
+            let c = if r.1 < worst.1 {
+                along(rho * alpha)
+            } else {
+                along(-rho)
+            };
+            let Some(mut c) = batch(vec![c], &mut evals, &mut best) else {
+                break;
+            };
+            let c = c.remove(0);
+            if c.1 < worst.1.min(r.1) {
+                s[n] = c;
+            } else {
+                // Shrink towards the best point.
+                let b = s[0].0.clone();
+                let ys: Vec<Vec<f64>> = s[1..]
+                    .iter()
+                    .map(|p| {
+                        b.iter()
+                            .zip(&p.0)
+                            .map(|(b, y)| b + sigma * (y - b))
+                            .collect()
+                    })
+                    .collect();
+                let Some(shrunk) = batch(ys, &mut evals, &mut best) else {
+                    break;
+                };
+                for (k, p) in shrunk.into_iter().enumerate() {
+                    s[k + 1] = p;
+                }
+            }
+        }
+    }
+    (to_x(&best.0), best.1, evals)
+}
+
+/// The result of tuning one controller.
+#[derive(Clone, Debug)]
+pub struct Tuned {
+    pub gains: Vec<Gain>,
+    pub values: Vec<f64>,
+    pub objective: f64,
+    pub evaluations: usize,
+    /// For the synchronous law: the objective after the first stage (beta = K_eps = 0).
+    pub uncoupled_objective: Option<f64>,
+}
+
+/// Tune `controller` (the parameter set of that name) with `budget` co-simulations.
+pub fn tune(
+    p: &Prepared,
+    controller: &str,
+    budget: usize,
+    obj: &Objective,
+    progress: &(dyn Fn(usize, f64) + Sync),
+) -> Result<Tuned, SimError> {
+    let comp = "controller";
+    let base = gains(controller).ok_or_else(|| {
+        SimError::Setup(format!(
+            "cannot tune '{controller}': the tunable controllers are synchronous, pid, adaptive"
+        ))
+    })?;
+    // Fail early, with the message, if the set does not even run.
+    evaluate(
+        p,
+        controller,
+        &overrides(
+            comp,
+            &base,
+            &base.iter().map(|g| g.start).collect::<Vec<_>>(),
+        ),
+        obj,
+    )?;
+    let run = |gs: &[Gain], fixed: &[(String, String, String)], x0: &[f64], budget: usize| {
+        let f = |x: &[f64]| {
+            let mut o = fixed.to_vec();
+            o.extend(overrides(comp, gs, x));
+            evaluate(p, controller, &o, obj)
+                .map(|r| r.0)
+                .unwrap_or(FAILED)
+        };
+        nelder_mead(x0, budget, &f, progress)
+    };
+    if controller == "synchronous" {
+        let off = vec![
+            (comp.to_string(), "beta".to_string(), "0.0".to_string()),
+            (comp.to_string(), "Keps".to_string(), "0.0".to_string()),
+        ];
+        let b1 = budget * 2 / 3;
+        let x0: Vec<f64> = base.iter().map(|g| g.start).collect();
+        let (x1, j1, e1) = run(&base, &off, &x0, b1);
+        let mut all = base.clone();
+        all.extend(coupling_gains());
+        let mut x0 = x1.clone();
+        x0.extend(coupling_gains().iter().map(|g| g.start));
+        let (x2, j2, e2) = run(&all, &[], &x0, budget.saturating_sub(e1));
+        // Opening the coupling is kept only if it helps (the paper's strategy starts from the
+        // uncoupled law); otherwise the uncoupled gains with beta = K_eps = 0 are the result.
+        let (values, objective) = if j2 < j1 {
+            (x2, j2)
+        } else {
+            let mut v = x1;
+            v.extend([0.0, 0.0]);
+            (v, j1)
+        };
+        Ok(Tuned {
+            gains: all,
+            values,
+            objective,
+            evaluations: e1 + e2,
+            uncoupled_objective: Some(j1),
+        })
+    } else {
+        let x0: Vec<f64> = base.iter().map(|g| g.start).collect();
+        let (values, objective, evaluations) = run(&base, &[], &x0, budget);
+        Ok(Tuned {
+            gains: base,
+            values,
+            objective,
+            evaluations,
+            uncoupled_objective: None,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nelder_mead_finds_the_minimum_of_a_skewed_quadratic_in_log_space() {
+        // f = sum (ln x_i - ln c_i)^2 * w_i with a coupling term: minimum at c.
+        let c = [3.0, 0.02, 500.0];
+        let f = |x: &[f64]| {
+            let d: Vec<f64> = x.iter().zip(&c).map(|(x, c)| (x / c).ln()).collect();
+            d[0] * d[0] + 4.0 * d[1] * d[1] + 0.5 * d[2] * d[2] + d[0] * d[1]
+        };
+        let (x, v, evals) = nelder_mead(&[1.0, 1.0, 1.0], 400, &f, &|_, _| {});
+        assert_eq!(evals, 400, "exactly the budget");
+        assert!(v < 1e-8, "{v}");
+        for (x, c) in x.iter().zip(&c) {
+            assert!((x / c - 1.0).abs() < 1e-3, "{x} vs {c}");
+        }
+    }
+
+    #[test]
+    fn overrides_expand_families() {
+        let g = gains("pid").unwrap();
+        let o = overrides("controller", &g, &[1.0, 2.0, 3.0]);
+        assert_eq!(o.len(), 9);
+        assert_eq!(o[0], ("controller".into(), "Kp_1".into(), "1.0".into()));
+        assert_eq!(o[8], ("controller".into(), "Kd_3".into(), "3.0".into()));
+    }
+
+    #[test]
+    fn objective_penalizes_forces_near_the_limit() {
+        let obj = Objective {
+            tau_limit: 1000.0,
+            stop: 0.7,
+            step: 1e-3,
+        };
+        let mut m = Metrics {
+            max_x: 3e-4,
+            max_y: 2e-4,
+            ..Default::default()
+        };
+        m.peak_tau = [900.0, 100.0, 0.0];
+        assert!((obj.score(&m) - 0.3).abs() < 1e-12);
+        m.peak_tau[1] = 970.0;
+        assert!((obj.score(&m) - 2.3).abs() < 1e-9, "{}", obj.score(&m));
+    }
+}
