@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SyncController" guid="{0d3ab645-39c6-3e97-5058-9f9b6e713032}" description="Synchronized (cross-coupled) control of a 3-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SyncController" guid="{098f3c26-b947-a0d0-645c-53b16b255177}" description="Synchronized (cross-coupled) control of a 3-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SyncController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -71,13 +71,13 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="q_ref_1" valueReference="0" description="desired position of joint 1, q^d_1" causality="input" variability="continuous">
+    <ScalarVariable name="q_ref_1" valueReference="0" description="desired position q^d of joint 1" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="q_ref_2" valueReference="1" description="desired position of joint 2, q^d_2" causality="input" variability="continuous">
+    <ScalarVariable name="q_ref_2" valueReference="1" description="desired position q^d of joint 2" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="q_ref_3" valueReference="2" description="desired position of joint 3, q^d_3" causality="input" variability="continuous">
+    <ScalarVariable name="q_ref_3" valueReference="2" description="desired position q^d of joint 3" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="v_ref_1" valueReference="3" description="desired velocity of joint 1" causality="input" variability="continuous">
@@ -149,13 +149,13 @@
     <ScalarVariable name="coupling" valueReference="25" description="coupling coefficients: inverse_reference s_i = 1/q_ref_i (eq. 23) or constant s_i" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="CouplingType" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="s_1" valueReference="26" description="constant coupling coefficient s_1 (coupling = constant), nonzero" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="s_1" valueReference="26" description="constant coupling coefficient s_i (coupling = constant), nonzero" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/m" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="s_2" valueReference="27" description="constant coupling coefficient s_2 (coupling = constant), nonzero" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="s_2" valueReference="27" description="constant coupling coefficient s_i (coupling = constant), nonzero" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/m" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="s_3" valueReference="28" description="constant coupling coefficient s_3 (coupling = constant), nonzero" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="s_3" valueReference="28" description="constant coupling coefficient s_i (coupling = constant), nonzero" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/m" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="q_ref_min" valueReference="29" description="inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN" causality="parameter" variability="tunable" initial="exact">
@@ -167,31 +167,31 @@
     <ScalarVariable name="Lambda" valueReference="31" description="command vector gain, eq. (9)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="KH_1" valueReference="32" description="feedforward gain K^H_1, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="KH_1" valueReference="32" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" min="0.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="KH_2" valueReference="33" description="feedforward gain K^H_2, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="KH_2" valueReference="33" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" min="0.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="KH_3" valueReference="34" description="feedforward gain K^H_3, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="KH_3" valueReference="34" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" min="0.0" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="KC_1" valueReference="35" description="feedforward gain K^C_1, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="KC_1" valueReference="35" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="KC_2" valueReference="36" description="feedforward gain K^C_2, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="KC_2" valueReference="36" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="KC_3" valueReference="37" description="feedforward gain K^C_3, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="KC_3" valueReference="37" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kr_1" valueReference="38" description="feedback gain K_r1, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kr_1" valueReference="38" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kr_2" valueReference="39" description="feedback gain K_r2, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kr_2" valueReference="39" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kr_3" valueReference="40" description="feedback gain K_r3, eq. (11)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kr_3" valueReference="40" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="Keps" valueReference="41" description="synchronization feedback gain K_eps, eq. (11)" causality="parameter" variability="tunable" initial="exact">
@@ -209,43 +209,43 @@
     <ScalarVariable name="tau_max" valueReference="45" description="output saturation |tau_i| &lt;= tau_max for every law (0 = none)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kp_1" valueReference="46" description="PID proportional gain, joint 1" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kp_1" valueReference="46" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" min="0.0" start="25000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kp_2" valueReference="47" description="PID proportional gain, joint 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kp_2" valueReference="47" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" min="0.0" start="25000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kp_3" valueReference="48" description="PID proportional gain, joint 3" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kp_3" valueReference="48" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" min="0.0" start="25000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ki_1" valueReference="49" description="PID integral gain, joint 1 (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Ki_1" valueReference="49" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/(m.s)" min="0.0" start="250000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ki_2" valueReference="50" description="PID integral gain, joint 2 (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Ki_2" valueReference="50" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/(m.s)" min="0.0" start="250000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ki_3" valueReference="51" description="PID integral gain, joint 3 (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Ki_3" valueReference="51" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/(m.s)" min="0.0" start="250000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kd_1" valueReference="52" description="PID derivative gain, joint 1" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kd_1" valueReference="52" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kd_2" valueReference="53" description="PID derivative gain, joint 2" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kd_2" valueReference="53" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Kd_3" valueReference="54" description="PID derivative gain, joint 3" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Kd_3" valueReference="54" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_a" valueReference="55" description="adaptive: sliding surface gain, s = dq' + Lambda_a dq" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ka_1" valueReference="56" description="adaptive: feedback gain K_a, joint 1, eq. (24)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Ka_1" valueReference="56" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ka_2" valueReference="57" description="adaptive: feedback gain K_a, joint 2, eq. (24)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Ka_2" valueReference="57" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ka_3" valueReference="58" description="adaptive: feedback gain K_a, joint 3, eq. (24)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Ka_3" valueReference="58" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="Gamma_m" valueReference="59" description="adaptive: adaptation gain of the mass estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact">

@@ -192,75 +192,89 @@ impl SyncController {
     }
 }
 
+/// Inputs: (family, first value reference, start, unit, display unit, what).
+#[rustfmt::skip]
+const INPUTS: &[(&str, u32, f64, &str, &str, &str)] = &[
+    ("q_ref", vr::Q_REF, defaults::Q_START, "m",    "mm",   "desired position q^d"),
+    ("v_ref", vr::V_REF, 0.0,               "m/s",  "mm/s", "desired velocity"),
+    ("a_ref", vr::A_REF, 0.0,               "m/s2", "",     "desired acceleration"),
+    ("q",     vr::Q,     defaults::Q_START, "m",    "mm",   "measured position"),
+    ("v",     vr::V,     0.0,               "m/s",  "mm/s", "measured velocity"),
+];
+
+/// Tunable gains: (name, value reference, one per joint, start, unit, display unit, meaning).
+#[rustfmt::skip]
+const GAINS: &[(&str, u32, bool, f64, &str, &str, &str)] = {
+    use defaults as d;
+    &[
+        ("s",         vr::S,         true,  d::S,         "1/m",      "",     "constant coupling coefficient s_i (coupling = constant), nonzero"),
+        ("q_ref_min", vr::Q_REF_MIN, false, d::Q_REF_MIN, "m",        "mm",   "inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN"),
+        ("beta",      vr::BETA,      false, d::BETA,      "1/s",      "",     "weight of the synchronization integral, eq. (7)"),
+        ("Lambda",    vr::LAMBDA,    false, d::LAMBDA,    "1/s",      "",     "command vector gain, eq. (9)"),
+        ("KH",        vr::KH,        true,  d::KH,        "kg",       "",     "feedforward gain K^H_i, eq. (11)"),
+        ("KC",        vr::KC,        true,  d::KC,        "N.s/m",    "",     "feedforward gain K^C_i, eq. (11)"),
+        ("Kr",        vr::KR,        true,  d::KR,        "N.s/m",    "",     "feedback gain K_ri, eq. (11)"),
+        ("Keps",      vr::KEPS,      false, d::KEPS,      "N.m",      "",     "synchronization feedback gain K_eps, eq. (11)"),
+        ("DeltaH",    vr::DELTA_H,   false, d::DELTA_H,   "kg",       "",     "robust gain Delta^H, eq. (12)"),
+        ("DeltaC",    vr::DELTA_C,   false, d::DELTA_C,   "N.s/m",    "",     "robust gain Delta^C, eq. (12)"),
+        ("sat_width", vr::SAT_WIDTH, false, d::SAT_WIDTH, "m/s",      "mm/s", "0: sign() in eq. (11); > 0: tanh(x / sat_width) against chattering"),
+        ("tau_max",   vr::TAU_MAX,   false, 0.0,          "N",        "",     "output saturation |tau_i| <= tau_max for every law (0 = none)"),
+        ("Kp",        vr::KP,        true,  d::KP,        "N/m",      "",     "PID proportional gain"),
+        ("Ki",        vr::KI,        true,  d::KI,        "N/(m.s)",  "",     "PID integral gain (conditional-integration anti-windup)"),
+        ("Kd",        vr::KD,        true,  d::KD,        "N.s/m",    "",     "PID derivative gain"),
+        ("Lambda_a",  vr::LAMBDA_A,  false, d::LAMBDA_A,  "1/s",      "",     "adaptive: sliding surface gain, s = dq' + Lambda_a dq"),
+        ("Ka",        vr::KA,        true,  d::KA,        "N.s/m",    "",     "adaptive: feedback gain K_a, eq. (24)"),
+        ("Gamma_m",   vr::GAMMA_M,   false, d::GAMMA_M,   "kg.s2/m2", "",     "adaptive: adaptation gain of the mass estimate, eq. (25)"),
+        ("Gamma_b",   vr::GAMMA_B,   false, d::GAMMA_B,   "kg/m2",    "",     "adaptive: adaptation gain of the viscous-friction estimate, eq. (25)"),
+        ("Gamma_c",   vr::GAMMA_C,   false, d::GAMMA_C,   "N/m",      "",     "adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)"),
+        ("v_smooth",  vr::V_SMOOTH,  false, d::V_SMOOTH,  "m/s",      "mm/s", "adaptive: velocity scale of the Coulomb regressor tanh(q_r'/v_smooth)"),
+    ]
+};
+
+/// The inputs `tau_i` depends on directly: q_ref, v_ref, q, v of joint i and its ring
+/// neighbours (eq. 6-11), and a_ref of joint i only (through u' and s'').
+fn tau_dependencies(i: usize) -> Vec<u32> {
+    let mut deps: Vec<u32> = ring(i)
+        .iter()
+        .flat_map(|&j| [vr::Q_REF, vr::V_REF, vr::Q, vr::V].map(|b| b + j as u32))
+        .collect();
+    deps.push(vr::A_REF + i as u32);
+    deps
+}
+
 impl Model for SyncController {
     const MODEL_IDENTIFIER: &'static str = "SyncController";
 
     fn info() -> ModelInfo {
-        use defaults as d;
         let mut v = Vec::new();
-        let all_inputs = |i: usize| {
-            let mut deps = Vec::new();
-            for j in ring(i) {
-                for base in [vr::Q_REF, vr::V_REF, vr::Q, vr::V] {
-                    deps.push(base + j as u32);
+        for &(name, vr0, start, unit, display, what) in INPUTS {
+            v.extend(family(name, vr0, |n, r, i| {
+                let var = Variable::real(n, r)
+                    .input(start)
+                    .unit(unit)
+                    .describe(format!("{what} of joint {i}"));
+                if display.is_empty() {
+                    var
+                } else {
+                    var.display_unit(display)
                 }
-            }
-            deps.push(vr::A_REF + i as u32);
-            deps
-        };
-        v.extend(family("q_ref", vr::Q_REF, |n, r, i| {
-            Variable::real(n, r)
-                .input(d::Q_START)
-                .unit("m")
-                .display_unit("mm")
-                .describe(format!("desired position of joint {i}, q^d_{i}"))
-        }));
-        v.extend(family("v_ref", vr::V_REF, |n, r, i| {
-            Variable::real(n, r)
-                .input(0.0)
-                .unit("m/s")
-                .display_unit("mm/s")
-                .describe(format!("desired velocity of joint {i}"))
-        }));
-        v.extend(family("a_ref", vr::A_REF, |n, r, i| {
-            Variable::real(n, r)
-                .input(0.0)
-                .unit("m/s2")
-                .describe(format!("desired acceleration of joint {i}"))
-        }));
-        v.extend(family("q", vr::Q, |n, r, i| {
-            Variable::real(n, r)
-                .input(d::Q_START)
-                .unit("m")
-                .display_unit("mm")
-                .describe(format!("measured position of joint {i}"))
-        }));
-        v.extend(family("v", vr::V, |n, r, i| {
-            Variable::real(n, r)
-                .input(0.0)
-                .unit("m/s")
-                .display_unit("mm/s")
-                .describe(format!("measured velocity of joint {i}"))
-        }));
+            }));
+        }
+        // Direct feedthrough, declared exactly (ModelStructure/Outputs/@dependencies).
         v.extend(family("tau", vr::TAU, |n, r, i| {
             Variable::real(n, r)
                 .output()
                 .unit("N")
-                .depends_on(all_inputs(i - 1))
+                .depends_on(tau_dependencies(i - 1))
                 .describe(format!(
                     "actuator force of joint {i}, eq. (11) (or PID / adaptive)"
                 ))
         }));
         v.extend(family("eps", vr::EPS, |n, r, i| {
-            let (a, b) = (i - 1, i % N);
+            let (a, b) = ((i - 1) as u32, (i % N) as u32);
             Variable::real(n, r)
                 .output()
-                .depends_on([
-                    vr::Q_REF + a as u32,
-                    vr::Q + a as u32,
-                    vr::Q_REF + b as u32,
-                    vr::Q + b as u32,
-                ])
+                .depends_on([vr::Q_REF + a, vr::Q + a, vr::Q_REF + b, vr::Q + b])
                 .describe(format!(
                     "synchronization error eps_{i} = s_{i} dq_{i} - s_{} dq_{}, eq. (6)",
                     b + 1,
@@ -268,159 +282,34 @@ impl Model for SyncController {
                 ))
         }));
         v.extend(family("e", vr::E, |n, r, i| {
+            let a = (i - 1) as u32;
             Variable::real(n, r)
                 .output()
-                .depends_on([vr::Q_REF + (i - 1) as u32, vr::Q + (i - 1) as u32])
+                .depends_on([vr::Q_REF + a, vr::Q + a])
                 .describe(format!("coupled position error e_{i}, eq. (7)"))
         }));
         v.push(Variable::enumeration("controller", vr::CONTROLLER, "ControllerType").fixed(1.0).describe("control law: synchronous (the paper, eq. 6-12), pid, adaptive (Slotine-Li, eq. 24-25)"));
         v.push(Variable::enumeration("coupling", vr::COUPLING, "CouplingType").fixed(1.0).describe("coupling coefficients: inverse_reference s_i = 1/q_ref_i (eq. 23) or constant s_i"));
-        v.extend(family("s", vr::S, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::S)
-                .unit("1/m")
-                .describe(format!(
-                    "constant coupling coefficient s_{i} (coupling = constant), nonzero"
-                ))
-        }));
-        v.push(Variable::real("q_ref_min", vr::Q_REF_MIN).tunable(d::Q_REF_MIN).unit("m").display_unit("mm").min(0.0).describe("inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN"));
-        v.push(
-            Variable::real("beta", vr::BETA)
-                .tunable(d::BETA)
-                .unit("1/s")
-                .min(0.0)
-                .describe("weight of the synchronization integral, eq. (7)"),
-        );
-        v.push(
-            Variable::real("Lambda", vr::LAMBDA)
-                .tunable(d::LAMBDA)
-                .unit("1/s")
-                .min(0.0)
-                .describe("command vector gain, eq. (9)"),
-        );
-        v.extend(family("KH", vr::KH, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::KH)
-                .unit("kg")
-                .min(0.0)
-                .describe(format!("feedforward gain K^H_{i}, eq. (11)"))
-        }));
-        v.extend(family("KC", vr::KC, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::KC)
-                .unit("N.s/m")
-                .min(0.0)
-                .describe(format!("feedforward gain K^C_{i}, eq. (11)"))
-        }));
-        v.extend(family("Kr", vr::KR, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::KR)
-                .unit("N.s/m")
-                .min(0.0)
-                .describe(format!("feedback gain K_r{i}, eq. (11)"))
-        }));
-        v.push(
-            Variable::real("Keps", vr::KEPS)
-                .tunable(d::KEPS)
-                .unit("N.m")
-                .min(0.0)
-                .describe("synchronization feedback gain K_eps, eq. (11)"),
-        );
-        v.push(
-            Variable::real("DeltaH", vr::DELTA_H)
-                .tunable(d::DELTA_H)
-                .unit("kg")
-                .min(0.0)
-                .describe("robust gain Delta^H, eq. (12)"),
-        );
-        v.push(
-            Variable::real("DeltaC", vr::DELTA_C)
-                .tunable(d::DELTA_C)
-                .unit("N.s/m")
-                .min(0.0)
-                .describe("robust gain Delta^C, eq. (12)"),
-        );
-        v.push(
-            Variable::real("sat_width", vr::SAT_WIDTH)
-                .tunable(d::SAT_WIDTH)
-                .unit("m/s")
-                .display_unit("mm/s")
-                .min(0.0)
-                .describe("0: sign() in eq. (11); > 0: tanh(x / sat_width) against chattering"),
-        );
-        v.push(
-            Variable::real("tau_max", vr::TAU_MAX)
-                .tunable(0.0)
-                .unit("N")
-                .min(0.0)
-                .describe("output saturation |tau_i| <= tau_max for every law (0 = none)"),
-        );
-        v.extend(family("Kp", vr::KP, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::KP)
-                .unit("N/m")
-                .min(0.0)
-                .describe(format!("PID proportional gain, joint {i}"))
-        }));
-        v.extend(family("Ki", vr::KI, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::KI)
-                .unit("N/(m.s)")
-                .min(0.0)
-                .describe(format!(
-                    "PID integral gain, joint {i} (conditional-integration anti-windup)"
-                ))
-        }));
-        v.extend(family("Kd", vr::KD, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::KD)
-                .unit("N.s/m")
-                .min(0.0)
-                .describe(format!("PID derivative gain, joint {i}"))
-        }));
-        v.push(
-            Variable::real("Lambda_a", vr::LAMBDA_A)
-                .tunable(d::LAMBDA_A)
-                .unit("1/s")
-                .min(0.0)
-                .describe("adaptive: sliding surface gain, s = dq' + Lambda_a dq"),
-        );
-        v.extend(family("Ka", vr::KA, |n, r, i| {
-            Variable::real(n, r)
-                .tunable(d::KA)
-                .unit("N.s/m")
-                .min(0.0)
-                .describe(format!("adaptive: feedback gain K_a, joint {i}, eq. (24)"))
-        }));
-        v.push(
-            Variable::real("Gamma_m", vr::GAMMA_M)
-                .tunable(d::GAMMA_M)
-                .unit("kg.s2/m2")
-                .min(0.0)
-                .describe("adaptive: adaptation gain of the mass estimate, eq. (25)"),
-        );
-        v.push(
-            Variable::real("Gamma_b", vr::GAMMA_B)
-                .tunable(d::GAMMA_B)
-                .unit("kg/m2")
-                .min(0.0)
-                .describe("adaptive: adaptation gain of the viscous-friction estimate, eq. (25)"),
-        );
-        v.push(
-            Variable::real("Gamma_c", vr::GAMMA_C)
-                .tunable(d::GAMMA_C)
-                .unit("N/m")
-                .min(0.0)
-                .describe("adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)"),
-        );
-        v.push(
-            Variable::real("v_smooth", vr::V_SMOOTH)
-                .tunable(d::V_SMOOTH)
-                .unit("m/s")
-                .display_unit("mm/s")
-                .min(0.0)
-                .describe("adaptive: velocity scale of the Coulomb regressor tanh(q_r'/v_smooth)"),
-        );
+        for &(name, vr0, per_joint, start, unit, display, what) in GAINS {
+            let make = |n: String, r: u32| {
+                let var = Variable::real(n, r)
+                    .tunable(start)
+                    .unit(unit)
+                    .describe(what);
+                // Constant coupling coefficients may be negative; every gain is >= 0.
+                let var = if name == "s" { var } else { var.min(0.0) };
+                if display.is_empty() {
+                    var
+                } else {
+                    var.display_unit(display)
+                }
+            };
+            if per_joint {
+                v.extend(family(name, vr0, |n, r, _| make(n, r)));
+            } else {
+                v.push(make(name.to_string(), vr0));
+            }
+        }
 
         ModelInfo {
             model_name: "SyncController",

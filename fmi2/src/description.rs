@@ -473,7 +473,10 @@ pub fn markdown_table<M: Model>() -> String {
             (_, Some(x)) => crate::schema::xs_double::format(x),
             _ => String::new(),
         };
-        let desc = if n > 1 && !v.description.is_empty() {
+        let same = info.variables[k..k + n]
+            .iter()
+            .all(|w| w.description == v.description);
+        let desc = if n > 1 && !same {
             format!("{} (shown for i = 1)", v.description)
         } else {
             v.description.clone()
