@@ -89,15 +89,20 @@ def test_fmpy_simulate_ssp_agrees_with_cosim_jacobi(tmp_path):
     assert worst["plant.phi"] < 5e-5
 
 
-def test_fmucontainer_fmu_agrees_with_cosim_jacobi(tmp_path):
-    from fmpy import simulate_fmu
-    work = tmp_path / "container"
-    work.mkdir()
+@pytest.fixture(scope="module")
+def container(tmp_path_factory):
+    """The container FMU that fmucontainer builds from PrrTriangle.ssp."""
+    work = tmp_path_factory.mktemp("container")
     shutil.copy(SSP, work / "PrrTriangle.ssp")
     tool = os.path.join(os.path.dirname(sys.executable), "fmucontainer")
     r = subprocess.run([tool, "-container", "PrrTriangle.ssp:0.001"], cwd=work, capture_output=True, text=True)
     assert r.returncode == 0 and (work / "PrrTriangle.fmu").exists(), r.stdout + r.stderr
-    theirs = simulate_fmu(str(work / "PrrTriangle.fmu"), stop_time=STOP, output_interval=STEP)
+    return work / "PrrTriangle.fmu"
+
+
+def test_fmucontainer_fmu_agrees_with_cosim_jacobi(tmp_path, container):
+    from fmpy import simulate_fmu
+    theirs = simulate_fmu(str(container), stop_time=STOP, output_interval=STEP)
     ours = cosim_run(tmp_path / "jacobi_nb.csv", "--jacobi", "--ignore-bindings")
     assert len(theirs) == len(ours)
     worst = {}
@@ -111,3 +116,30 @@ def test_fmucontainer_fmu_agrees_with_cosim_jacobi(tmp_path):
         assert worst[k] < 1e-5, (k, worst[k])
     assert worst["plant.phi"] < 2e-4
     assert worst["controller.eps_1"] < 1e-3
+
+
+def test_cosim_imports_the_foreign_container_fmu(tmp_path, container):
+    """cosim loads an FMU another tool built (fmucontainer's, with its own C runtime inside)
+    and steps it like fmpy does: a one-component system, compared with fmpy's simulate_fmu."""
+    from fmpy import read_model_description, simulate_fmu
+    md = read_model_description(str(container))
+    outs = [v.name for v in md.modelVariables if v.causality == "output"]
+    (tmp_path / "resources").mkdir()
+    shutil.copy(container, tmp_path / "resources" / "PrrTriangle.fmu")
+    conns = "\n".join(f'<ssd:Connector name="{n}" kind="output"><ssc:Real/></ssd:Connector>' for n in outs)
+    (tmp_path / "SystemStructure.ssd").write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" name="Container" version="1.0">
+  <ssd:System name="Container"><ssd:Elements>
+    <ssd:Component name="container" type="application/x-fmu-sharedlibrary" source="resources/PrrTriangle.fmu"><ssd:Connectors>{conns}</ssd:Connectors></ssd:Component>
+  </ssd:Elements></ssd:System>
+</ssd:SystemStructureDescription>
+""")
+    out = tmp_path / "container.csv"
+    r = subprocess.run([str(COSIM), "run", str(tmp_path / "SystemStructure.ssd"), "--stop", str(STOP), "--step", str(STEP), "--out", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    ours = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+    theirs = simulate_fmu(str(container), stop_time=STOP, output_interval=STEP)
+    assert len(ours) == len(theirs)
+    for n in outs:
+        np.testing.assert_array_equal(ours[f"container.{n}"], theirs[n], err_msg=n)
