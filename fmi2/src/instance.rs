@@ -234,9 +234,11 @@ impl<M: Model> Instance<M> {
             values,
             model,
             time,
+            state,
             ..
         } = &mut self.cur;
-        let mut ctx = Context::new(values, *time, &self.logger);
+        let initializing = matches!(state, State::Instantiated | State::InitializationMode);
+        let mut ctx = Context::new(values, *time, initializing, &self.logger);
         f(model, &mut ctx)
     }
 
@@ -499,11 +501,6 @@ impl<M: Model> Instance<M> {
                 self.logger.status(fmi2Error, &format!("fmi2DoStep: step from {t} by {h} goes past the stop time {stop} given in fmi2SetupExperiment"));
                 return fmi2Error;
             }
-        }
-        // The outputs at t must be consistent with the inputs before the step.
-        let st = self.update("fmi2DoStep");
-        if st > fmi2Warning {
-            return st;
         }
         match self.ctx_run(|m, c| m.do_step(c, h)) {
             Ok(()) => {

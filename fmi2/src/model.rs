@@ -102,14 +102,23 @@ impl ModelError {
 pub struct Context<'a> {
     pub values: &'a mut Store,
     pub time: f64,
+    /// True until fmi2ExitInitializationMode completes: parameters may still change, so
+    /// models that build their cores from parameters rebuild them in `calculate`.
+    pub initializing: bool,
     logger: &'a Logger,
 }
 
 impl<'a> Context<'a> {
-    pub(crate) fn new(values: &'a mut Store, time: f64, logger: &'a Logger) -> Self {
+    pub(crate) fn new(
+        values: &'a mut Store,
+        time: f64,
+        initializing: bool,
+        logger: &'a Logger,
+    ) -> Self {
         Context {
             values,
             time,
+            initializing,
             logger,
         }
     }

@@ -5,7 +5,7 @@
 
 use fmi2::{Context, Model, ModelError, ModelInfo, Store, Variability, Variable, real_parameter};
 use nalgebra::Vector3;
-use prr::{Plant, PlantParam, PlantParams, PlantState, STATE_LEN};
+use prr::{Plant, PlantParam, PlantParams, PlantState};
 
 /// Value references.
 pub mod vr {
@@ -31,7 +31,6 @@ fn param_vr(p: PlantParam) -> u32 {
 #[derive(Clone, Debug, Default)]
 pub struct PrrPlant {
     plant: Option<Plant>,
-    initialized: bool,
 }
 
 fn params_from(v: &Store) -> Result<PlantParams, ModelError> {
@@ -174,13 +173,12 @@ impl Model for PrrPlant {
 
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
         self.plant = Some(build(ctx.values, ctx.time)?);
-        self.initialized = true;
         Ok(())
     }
 
     fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
-        if !self.initialized {
-            // Initialization mode: parameters may still change; outputs follow them.
+        if ctx.initializing {
+            // Parameters may still change; the outputs follow them.
             self.plant = Some(build(ctx.values, ctx.time)?);
         }
         let Some(p) = &self.plant else {
@@ -213,29 +211,22 @@ impl Model for PrrPlant {
     }
 
     fn save(&self, out: &mut Vec<f64>) {
-        out.push(self.initialized as u8 as f64);
         if let Some(p) = &self.plant {
             out.extend_from_slice(&p.state().to_array());
         }
     }
 
     fn restore(&mut self, values: &Store, d: &[f64]) -> Option<()> {
-        match d {
-            [flag] => {
-                self.initialized = *flag != 0.0;
-                Some(())
-            }
-            [flag, rest @ ..] if rest.len() == STATE_LEN => {
-                if self.plant.is_none() {
-                    self.plant = Some(build(values, 0.0).ok()?);
-                }
-                let plant = self.plant.as_mut()?;
-                plant.set_state(PlantState::from_slice(rest)?).ok()?;
-                self.initialized = *flag != 0.0;
-                Some(())
-            }
-            _ => None,
+        if d.is_empty() {
+            self.plant = None;
+            return Some(());
         }
+        let state = PlantState::from_slice(d)?;
+        if self.plant.is_none() {
+            // A fresh instance (fmi2DeSerializeFMUstate): the plant from the restored parameters.
+            self.plant = Some(build(values, state.t).ok()?);
+        }
+        self.plant.as_mut()?.set_state(state).ok()
     }
 }
 

@@ -22,7 +22,6 @@ pub mod vr {
 #[derive(Clone, Debug, Default)]
 pub struct PrrTrajectory {
     traj: Option<Trajectory>,
-    initialized: bool,
 }
 
 fn build(v: &Store) -> Result<Trajectory, ModelError> {
@@ -110,12 +109,12 @@ impl Model for PrrTrajectory {
 
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
         self.traj = Some(build(ctx.values)?);
-        self.initialized = true;
         Ok(())
     }
 
     fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
-        if !self.initialized || self.traj.is_none() {
+        // Parameters may still change while initializing; a restored instance builds it anew.
+        if ctx.initializing || self.traj.is_none() {
             self.traj = Some(build(ctx.values)?);
         }
         let Some(traj) = &self.traj else {
@@ -138,14 +137,12 @@ impl Model for PrrTrajectory {
         Ok(())
     }
 
-    fn save(&self, out: &mut Vec<f64>) {
-        out.push(self.initialized as u8 as f64);
-    }
+    fn save(&self, _out: &mut Vec<f64>) {}
 
     fn restore(&mut self, _values: &Store, d: &[f64]) -> Option<()> {
-        let [flag] = d else { return None };
-        self.initialized = *flag != 0.0;
-        Some(())
+        // Outputs are a function of time and parameters: rebuilt at the next calculate.
+        self.traj = None;
+        d.is_empty().then_some(())
     }
 }
 
