@@ -84,6 +84,25 @@ impl fmt::Debug for FmuState {
     }
 }
 
+/// A Real or Integer get/set: length check, the call, the status check with the FMU's
+/// messages. Hot path: no allocation unless an error is returned.
+macro_rules! accessor {
+    ($(#[$doc:meta])* $name:ident, $field:ident, $fname:literal, $vals:ty, $ptr:ident) => {
+        $(#[$doc])*
+        #[inline]
+        pub fn $name(&mut self, vrs: &[u32], values: $vals) -> Result<(), FmiCallError> {
+            if vrs.len() != values.len() {
+                return Err(self.refused($fname, len_mismatch("values", vrs.len(), values.len())));
+            }
+            let mark = self.sink.mark();
+            // SAFETY: a live component; `values` has `vrs.len()` elements of the FMI type
+            // (fmi2Real = f64, fmi2Integer = c_int = i32), readable or writable as the function needs.
+            let s = unsafe { (self.binary.fns.$field)(self.c(), vrs.as_ptr(), vrs.len(), values.$ptr()) };
+            self.check($fname, s, mark)
+        }
+    };
+}
+
 /// One FMU instance. Owns the component, the logger environment, the callbacks and a handle
 /// on the loaded library and unpacked FMU, so nothing it points to can go away before it.
 /// All FMI calls take `&mut self`: one call at a time, as the standard requires. `Send` (an
@@ -392,73 +411,22 @@ impl Instance {
 
     // ---- variables (hot path: no allocation unless an error is returned) --------------------
 
-    /// fmi2SetReal.
-    #[inline]
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiCallError> {
-        if vrs.len() != values.len() {
-            return Err(self.refused(
-                "fmi2SetReal",
-                len_mismatch("values", vrs.len(), values.len()),
-            ));
-        }
-        let mark = self.sink.mark();
-        // SAFETY: a live component; both slices have `vrs.len()` elements.
-        let s = unsafe {
-            (self.binary.fns.set_real)(self.c(), vrs.as_ptr(), vrs.len(), values.as_ptr())
-        };
-        self.check("fmi2SetReal", s, mark)
-    }
-
-    /// fmi2GetReal into `values`.
-    #[inline]
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiCallError> {
-        if vrs.len() != values.len() {
-            return Err(self.refused(
-                "fmi2GetReal",
-                len_mismatch("values", vrs.len(), values.len()),
-            ));
-        }
-        let mark = self.sink.mark();
-        // SAFETY: a live component; `values` is writable for `vrs.len()` elements.
-        let s = unsafe {
-            (self.binary.fns.get_real)(self.c(), vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
-        };
-        self.check("fmi2GetReal", s, mark)
-    }
-
-    /// fmi2SetInteger (also for Enumeration variables).
-    #[inline]
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiCallError> {
-        if vrs.len() != values.len() {
-            return Err(self.refused(
-                "fmi2SetInteger",
-                len_mismatch("values", vrs.len(), values.len()),
-            ));
-        }
-        let mark = self.sink.mark();
-        // SAFETY: a live component; fmi2Integer is c_int = i32; both slices have `vrs.len()` elements.
-        let s = unsafe {
-            (self.binary.fns.set_integer)(self.c(), vrs.as_ptr(), vrs.len(), values.as_ptr())
-        };
-        self.check("fmi2SetInteger", s, mark)
-    }
-
-    /// fmi2GetInteger into `values`.
-    #[inline]
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiCallError> {
-        if vrs.len() != values.len() {
-            return Err(self.refused(
-                "fmi2GetInteger",
-                len_mismatch("values", vrs.len(), values.len()),
-            ));
-        }
-        let mark = self.sink.mark();
-        // SAFETY: a live component; `values` is writable for `vrs.len()` c_ints.
-        let s = unsafe {
-            (self.binary.fns.get_integer)(self.c(), vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
-        };
-        self.check("fmi2GetInteger", s, mark)
-    }
+    accessor!(
+        /// fmi2SetReal.
+        set_real, set_real, "fmi2SetReal", &[f64], as_ptr
+    );
+    accessor!(
+        /// fmi2GetReal into `values`.
+        get_real, get_real, "fmi2GetReal", &mut [f64], as_mut_ptr
+    );
+    accessor!(
+        /// fmi2SetInteger (also for Enumeration variables; fmi2Integer is c_int = i32).
+        set_integer, set_integer, "fmi2SetInteger", &[i32], as_ptr
+    );
+    accessor!(
+        /// fmi2GetInteger into `values` (also for Enumeration variables).
+        get_integer, get_integer, "fmi2GetInteger", &mut [i32], as_mut_ptr
+    );
 
     /// fmi2SetBoolean (converted to fmi2Boolean on the stack, in chunks).
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError> {
