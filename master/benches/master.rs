@@ -11,8 +11,10 @@ use std::time::Instant;
 
 #[path = "../tests/common_inprocess.rs"]
 mod common_inprocess;
+#[path = "../tests/common_passthrough.rs"]
+mod common_passthrough;
 
-use cosim::ssp::{Component, Connection, Connector, ConnectorKind, SspArchive, System, write_ssp};
+use cosim::ssp::SspArchive;
 use cosim::system::{Method, Options, load};
 
 fn root() -> PathBuf {
@@ -90,45 +92,15 @@ fn fmpy_best(ssp: &Path, set: Option<&str>, stop: f64, step: f64, reps: usize) -
         .ok()
 }
 
+/// A chain a -> b -> c (c -> a would be an algebraic loop: every Passthrough output is direct
+/// feedthrough); a's inputs stay at their start values.
 fn passthrough_chain(dir: &Path) -> PathBuf {
-    let mut sys = System::new("PassthroughChain");
-    for name in ["a", "b", "c"] {
-        let mut c = Component::fmu(name, "resources/Passthrough.fmu");
-        for i in 1..=3 {
-            if name != "a" {
-                c.connectors
-                    .push(Connector::real(format!("u_{i}"), ConnectorKind::Input));
-            }
-            c.connectors
-                .push(Connector::real(format!("y_{i}"), ConnectorKind::Output));
-        }
-        sys.components.push(c);
-    }
-    // A chain a -> b -> c (c -> a would be an algebraic loop: every Passthrough output is
-    // direct feedthrough); a's inputs stay at their start values.
-    for i in 1..=3 {
-        sys.connections.push(Connection::new(
-            "a",
-            format!("y_{i}"),
-            "b",
-            format!("u_{i}"),
-        ));
-        sys.connections.push(Connection::new(
-            "b",
-            format!("y_{i}"),
-            "c",
-            format!("u_{i}"),
-        ));
-    }
-    let path = dir.join("PassthroughChain.ssp");
-    write_ssp(
-        &path,
-        &sys,
-        &[("resources/Passthrough.fmu", env!("PASSTHROUGH_FMU"))],
-        &[],
+    common_passthrough::passthrough_system(
+        dir,
+        "PassthroughChain",
+        &["a", "b", "c"],
+        &[("a", "b"), ("b", "c")],
     )
-    .expect("ssp written");
-    path
 }
 
 /// (c) Sweep throughput: randomized plants x three controllers, on all cores vs one thread.

@@ -4,6 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod common_passthrough;
+
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
@@ -192,41 +194,13 @@ fn bad_command_lines_are_clear_errors() {
 /// Two Passthrough FMUs (y = gain u, direct feedthrough) in a ring: an algebraic loop.
 #[test]
 fn an_algebraic_loop_is_an_error_that_names_it() {
-    use cosim::ssp::{Component, Connection, Connector, ConnectorKind, System, write_ssp};
     let d = tempfile::tempdir().unwrap();
-    let mut sys = System::new("Loop");
-    for name in ["a", "b"] {
-        let mut c = Component::fmu(name, "resources/Passthrough.fmu");
-        for i in 1..=3 {
-            c.connectors
-                .push(Connector::real(format!("u_{i}"), ConnectorKind::Input));
-            c.connectors
-                .push(Connector::real(format!("y_{i}"), ConnectorKind::Output));
-        }
-        sys.components.push(c);
-    }
-    for i in 1..=3 {
-        sys.connections.push(Connection::new(
-            "a",
-            format!("y_{i}"),
-            "b",
-            format!("u_{i}"),
-        ));
-        sys.connections.push(Connection::new(
-            "b",
-            format!("y_{i}"),
-            "a",
-            format!("u_{i}"),
-        ));
-    }
-    let path = d.path().join("Loop.ssp");
-    write_ssp(
-        &path,
-        &sys,
-        &[("resources/Passthrough.fmu", env!("PASSTHROUGH_FMU"))],
-        &[],
-    )
-    .unwrap();
+    let path = common_passthrough::passthrough_system(
+        d.path(),
+        "Loop",
+        &["a", "b"],
+        &[("a", "b"), ("b", "a")],
+    );
     let o = cosim(&[
         "run",
         path.to_str().unwrap(),
