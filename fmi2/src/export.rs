@@ -8,10 +8,11 @@ use std::ffi::{CStr, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::instance::{Instance, Snapshot, mask};
-use crate::log::Logger;
 use crate::model::Model;
 use crate::types::fmi2Status::{self, *};
 use crate::types::*;
+use fmu_core::Status;
+use fmu_core::variables::Accessor;
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
     p.downcast_ref::<&str>()
@@ -22,11 +23,11 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 
 /// Run `f` on the instance behind `c` if `func` is allowed in its state; contain panics.
 #[inline]
-fn with_instance<M: Model>(
+fn with_instance<M: Model, R: Into<fmi2Status>>(
     c: fmi2Component,
     func: &'static str,
     allowed: u32,
-    f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+    f: impl FnOnce(&mut Instance<M>) -> R,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Error;
@@ -36,10 +37,10 @@ fn with_instance<M: Model>(
     // function of an instance at a time, so the exclusive borrow is unique.
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     if let Err(s) = inst.allowed(func, allowed) {
-        return s;
+        return s.into();
     }
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(s) => s,
+        Ok(s) => s.into(),
         Err(p) => {
             let msg = format!(
                 "{func}: internal error (panic: {}); the instance is unusable, free it",
@@ -47,7 +48,7 @@ fn with_instance<M: Model>(
             );
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 inst.set_fatal();
-                inst.logger().status(fmi2Fatal, &msg);
+                inst.logger().status(Status::Fatal, &msg);
             }));
             fmi2Fatal
         }
@@ -129,7 +130,7 @@ pub unsafe fn instantiate<M: Model>(
         let cb = unsafe { *functions };
         // SAFETY: FMI strings are NUL-terminated or NULL.
         let name = unsafe { str_arg(instance_name) }.unwrap_or("");
-        let logger = Logger::new(
+        let logger = crate::log::logger(
             cb.logger,
             cb.componentEnvironment,
             if name.is_empty() {
@@ -143,17 +144,20 @@ pub unsafe fn instantiate<M: Model>(
             return std::ptr::null_mut();
         }
         if name.is_empty() {
-            logger.status(fmi2Error, "fmi2Instantiate: the instance name is NULL or empty; give each instance a non-empty name");
+            logger.status(Status::Error, "fmi2Instantiate: the instance name is NULL or empty; give each instance a non-empty name");
             return std::ptr::null_mut();
         }
         // SAFETY: as above.
         let Some(guid) = (unsafe { str_arg(guid) }) else {
-            logger.status(fmi2Error, "fmi2Instantiate: fmuGUID is NULL or not UTF-8");
+            logger.status(
+                Status::Error,
+                "fmi2Instantiate: fmuGUID is NULL or not UTF-8",
+            );
             return std::ptr::null_mut();
         };
         // SAFETY: as above.
         let res = unsafe { str_arg(resource_location) };
-        match Instance::<M>::new(
+        match crate::instance::instantiate::<M>(
             logger,
             guid,
             fmu_type == fmi2Type::fmi2CoSimulation as c_int,
@@ -161,7 +165,7 @@ pub unsafe fn instantiate<M: Model>(
         ) {
             Ok(inst) => Box::into_raw(Box::new(inst)) as fmi2Component,
             Err((logger, msg)) => {
-                logger.status(fmi2Error, &msg);
+                logger.status(Status::Error, &msg);
                 std::ptr::null_mut()
             }
         }
@@ -191,7 +195,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     cats: *const fmi2String,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |inst| {
+    with_instance::<M, _>(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |inst| {
         // SAFETY: `cats` has n entries by the FMI contract.
         let Some(cats) = (unsafe { slice(cats, n) }) else {
             return null_arg(inst, "fmi2SetDebugLogging", "categories");
@@ -210,7 +214,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                 None => return null_arg(inst, "fmi2SetDebugLogging", "categories[i]"),
             }
         }
-        inst.set_debug_logging(on != 0, &names[..cats.len()])
+        inst.set_debug_logging(on != 0, &names[..cats.len()]).into()
     })
 }
 
@@ -224,14 +228,14 @@ pub fn setup_experiment<M: Model>(
     stop_defined: fmi2Boolean,
     stop: f64,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| {
+    with_instance::<M, _>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| {
         i.setup_experiment(start, (stop_defined != 0).then_some(stop))
     })
 }
 
 /// `fmi2EnterInitializationMode`.
 pub fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(
+    with_instance::<M, _>(
         c,
         "fmi2EnterInitializationMode",
         mask::ENTER_INITIALIZATION_MODE,
@@ -241,7 +245,7 @@ pub fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
 
 /// `fmi2ExitInitializationMode`: runs the model's `initialize`, then computes the outputs.
 pub fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(
+    with_instance::<M, _>(
         c,
         "fmi2ExitInitializationMode",
         mask::EXIT_INITIALIZATION_MODE,
@@ -251,16 +255,16 @@ pub fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
 
 /// `fmi2Terminate`.
 pub fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2Terminate", mask::TERMINATE, |i| i.terminate())
+    with_instance::<M, _>(c, "fmi2Terminate", mask::TERMINATE, |i| i.terminate())
 }
 
 /// `fmi2Reset`: back to the instantiated state with the start values.
 pub fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2Reset", mask::RESET, |i| i.reset())
+    with_instance::<M, _>(c, "fmi2Reset", mask::RESET, |i| i.reset())
 }
 
 macro_rules! getter {
-    ($name:ident, $fname:literal, $t:ty, $method:ident) => {
+    ($name:ident, $fname:literal, $t:ty, $method:ident $(, $acc:expr)?) => {
         /// # Safety
         /// FMI contract: `vr` and `value` have `n` elements.
         pub unsafe fn $name<M: Model>(
@@ -269,7 +273,7 @@ macro_rules! getter {
             n: usize,
             value: *mut $t,
         ) -> fmi2Status {
-            with_instance::<M>(c, $fname, mask::GET, |inst| {
+            with_instance::<M, _>(c, $fname, mask::GET, |inst| {
                 // SAFETY: `vr` has n elements, by the FMI contract.
                 let vr = unsafe { slice(vr, n) };
                 // SAFETY: `value` has n writable elements, by the FMI contract.
@@ -277,17 +281,29 @@ macro_rules! getter {
                 let (Some(vr), Some(out)) = (vr, out) else {
                     return null_arg(inst, $fname, "vr or value");
                 };
-                inst.$method(vr, out)
+                inst.$method($fname, $($acc,)? vr, out).into()
             })
         }
     };
 }
 getter!(get_real, "fmi2GetReal", fmi2Real, get_real);
-getter!(get_integer, "fmi2GetInteger", fmi2Integer, get_integer);
-getter!(get_boolean, "fmi2GetBoolean", fmi2Boolean, get_boolean);
+getter!(
+    get_integer,
+    "fmi2GetInteger",
+    fmi2Integer,
+    get_ints,
+    Accessor::Integer
+);
+getter!(
+    get_boolean,
+    "fmi2GetBoolean",
+    fmi2Boolean,
+    get_ints,
+    Accessor::Boolean
+);
 
 macro_rules! setter {
-    ($name:ident, $fname:literal, $t:ty, $mask:expr, $method:ident) => {
+    ($name:ident, $fname:literal, $t:ty, $mask:expr, $method:ident $(, $acc:expr)?) => {
         /// # Safety
         /// FMI contract: `vr` and `value` have `n` elements.
         pub unsafe fn $name<M: Model>(
@@ -296,7 +312,7 @@ macro_rules! setter {
             n: usize,
             value: *const $t,
         ) -> fmi2Status {
-            with_instance::<M>(c, $fname, $mask, |inst| {
+            with_instance::<M, _>(c, $fname, $mask, |inst| {
                 // SAFETY: `vr` has n elements, by the FMI contract.
                 let vr = unsafe { slice(vr, n) };
                 // SAFETY: `value` has n elements, by the FMI contract.
@@ -304,7 +320,7 @@ macro_rules! setter {
                 let (Some(vr), Some(v)) = (vr, v) else {
                     return null_arg(inst, $fname, "vr or value");
                 };
-                inst.$method(vr, v)
+                inst.$method($fname, $($acc,)? vr, v).into()
             })
         }
     };
@@ -315,14 +331,16 @@ setter!(
     "fmi2SetInteger",
     fmi2Integer,
     mask::SET_INTEGER,
-    set_integer
+    set_ints,
+    Accessor::Integer
 );
 setter!(
     set_boolean,
     "fmi2SetBoolean",
     fmi2Boolean,
     mask::SET_BOOLEAN,
-    set_boolean
+    set_ints,
+    Accessor::Boolean
 );
 
 /// fmi2GetString / fmi2SetString: this layer's models have no String variables.
@@ -332,7 +350,7 @@ pub fn string_access<M: Model>(
     allowed: u32,
     n: usize,
 ) -> fmi2Status {
-    with_instance::<M>(c, func, allowed, |inst| {
+    with_instance::<M, _>(c, func, allowed, |inst| {
         if n == 0 {
             fmi2OK
         } else {
@@ -348,7 +366,7 @@ pub fn string_access<M: Model>(
 /// # Safety
 /// FMI contract: `state` is writable; `*state` is NULL or a state of this model.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2GetFMUstate", mask::FMU_STATE, |inst| {
+    with_instance::<M, _>(c, "fmi2GetFMUstate", mask::FMU_STATE, |inst| {
         if state.is_null() {
             return null_arg(inst, "fmi2GetFMUstate", "FMUstate");
         }
@@ -359,7 +377,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
         } else {
             // SAFETY: a non-null state was made by this model's fmi2GetFMUstate/DeSerialize.
             let s = unsafe { &mut *(*slot as *mut Snapshot<M>) };
-            s.clone_from(&inst.cur);
+            inst.get_fmu_state_into(s);
         }
         fmi2OK
     })
@@ -368,7 +386,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 /// # Safety
 /// FMI contract: `state` is a state of this model.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetFMUstate", mask::FMU_STATE, |inst| {
+    with_instance::<M, _>(c, "fmi2SetFMUstate", mask::FMU_STATE, |inst| {
         if state.is_null() {
             return null_arg(inst, "fmi2SetFMUstate", "FMUstate");
         }
@@ -382,7 +400,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// # Safety
 /// FMI contract: `state` points to NULL or a state of this model.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2FreeFMUstate", mask::FMU_STATE, |_inst| {
+    with_instance::<M, _>(c, "fmi2FreeFMUstate", mask::FMU_STATE, |_inst| {
         if state.is_null() {
             return fmi2OK;
         }
@@ -404,7 +422,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |inst| {
+    with_instance::<M, _>(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |inst| {
         if state.is_null() || size.is_null() {
             return null_arg(inst, "fmi2SerializedFMUstateSize", "FMUstate or size");
         }
@@ -422,7 +440,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |inst| {
+    with_instance::<M, _>(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |inst| {
         if state.is_null() || bytes.is_null() {
             return null_arg(inst, "fmi2SerializeFMUstate", "FMUstate or serializedState");
         }
@@ -446,7 +464,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |inst| {
+    with_instance::<M, _>(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |inst| {
         if state.is_null() {
             return null_arg(inst, "fmi2DeSerializeFMUstate", "FMUstate");
         }
@@ -477,7 +495,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 /// A function this FMU does not implement (capability flag false): logs that and returns
 /// `fmi2Error`.
 pub fn not_supported<M: Model>(c: fmi2Component, func: &'static str, allowed: u32) -> fmi2Status {
-    with_instance::<M>(c, func, allowed, |inst| {
+    with_instance::<M, _>(c, func, allowed, |inst| {
         inst.log_error(&format!(
             "{func} is not supported by {} (see the capability flags in modelDescription.xml)",
             M::MODEL_IDENTIFIER
@@ -489,7 +507,7 @@ pub fn not_supported<M: Model>(c: fmi2Component, func: &'static str, allowed: u3
 /// fmi2CancelStep: every fmi2DoStep of this layer returns only when the step is complete
 /// (`canRunAsynchronuously = false`), so there is never a step to cancel.
 pub fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2CancelStep", mask::CANCEL_STEP, |inst| {
+    with_instance::<M, _>(c, "fmi2CancelStep", mask::CANCEL_STEP, |inst| {
         inst.log_error(&format!(
             "fmi2CancelStep: not supported: {} completes every step synchronously (fmi2DoStep never returns fmi2Pending), so there is no step to cancel",
             M::MODEL_IDENTIFIER
@@ -505,7 +523,7 @@ pub fn do_step<M: Model>(
     h: f64,
     _no_set_prior: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2DoStep", mask::DO_STEP, |i| i.do_step(t, h))
+    with_instance::<M, _>(c, "fmi2DoStep", mask::DO_STEP, |i| i.do_step(t, h))
 }
 
 /// # Safety
@@ -516,7 +534,7 @@ pub unsafe fn get_status<M: Model>(
     kind: c_int,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    with_instance::<M>(c, func, mask::GET_STATUS, |inst| {
+    with_instance::<M, _>(c, func, mask::GET_STATUS, |inst| {
         if value.is_null() {
             return null_arg(inst, func, "value");
         }
@@ -546,7 +564,7 @@ pub unsafe fn get_real_status<M: Model>(
     kind: c_int,
     value: *mut f64,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2GetRealStatus", mask::GET_STATUS, |inst| {
+    with_instance::<M, _>(c, "fmi2GetRealStatus", mask::GET_STATUS, |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetRealStatus", "value");
         }
@@ -569,7 +587,7 @@ pub unsafe fn get_boolean_status<M: Model>(
     kind: c_int,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2GetBooleanStatus", mask::GET_STATUS, |inst| {
+    with_instance::<M, _>(c, "fmi2GetBooleanStatus", mask::GET_STATUS, |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetBooleanStatus", "value");
         }

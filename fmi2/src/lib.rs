@@ -3,10 +3,13 @@
 //!
 //! A model implements [`Model`]: a variable table ([`Variable`]) and its equations
 //! (initialize, calculate, do_step, save/restore of its internal states). [`export_fmu!`]
-//! emits every `fmi2*` symbol for it. The layer provides the standard's state machine (one
-//! allowed-state mask per function), guards on causality/variability/state and on NaN input,
-//! one logging path, panic containment, FMU state get/set/serialize, and the
-//! modelDescription.xml (the [`schema`] types, also used by the importer to read foreign FMUs).
+//! emits every `fmi2*` symbol for it. The state machine, the guards on
+//! causality/variability/state and on NaN input, time keeping and FMU state are the core's
+//! engine ([`fmu_core::engine`], shared with the FMI 3.0 adapter `fmi3`); this crate is the
+//! thin C shell around it: the C types ([`types`]), the symbols and panic containment
+//! ([`export`]), the allowed-state mask of each fmi2 function and the GUID check
+//! ([`instance`]), the log callback ([`log`]), and the modelDescription.xml (the [`schema`]
+//! types, also used by the importer to read foreign FMUs).
 #![warn(missing_docs)]
 
 pub mod description;

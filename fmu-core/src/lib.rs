@@ -3,13 +3,16 @@
 //! Layout (issue 11): this crate holds what a model is (the [`Model`] trait, its variable
 //! table [`Variable`], its facts [`ModelInfo`] with capability flags and license, the
 //! [`Status`] its equations report, the typed value storage [`Store`] and the instance
-//! lifecycle [`State`]). It knows no FMI type. An adapter per FMI version sits on top and is
-//! written once for all FMUs: `fmi2` (FMI 2.0 Co-Simulation, the C symbols, the
-//! modelDescription.xml); an FMI 3.0 adapter is the next step. The adapters re-export this
-//! crate's items, so a model crate may name them through either.
+//! lifecycle [`State`]), and the [`engine`] that drives one instance of a model (state
+//! machine, guards, time keeping, FMU state, log categories). It knows no FMI type. An
+//! adapter per FMI version sits on top and is written once for all FMUs: `fmi2` (FMI 2.0
+//! Co-Simulation) and `fmi3` (FMI 3.0 Co-Simulation), each a thin C shell (the symbols, the
+//! C types, the log callback, the modelDescription.xml). The adapters re-export this crate's
+//! items, so a model crate may name them through either.
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+pub mod engine;
 pub mod model;
 pub mod table;
 pub mod units;

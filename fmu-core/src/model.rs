@@ -4,8 +4,8 @@
 use crate::variables::{EnumType, Variable};
 
 /// The status the model's equations report, mapped by each adapter onto its FMI status
-/// (FMI 2.0: fmi2OK .. fmi2Fatal; FMI 3.0: fmi3OK .. fmi3Fatal).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// (FMI 2.0: fmi2OK .. fmi2Fatal; FMI 3.0: fmi3OK .. fmi3Fatal). Ordered by severity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Status {
     /// All well.
     Ok,

@@ -1,0 +1,693 @@
+//! One FMU instance, generic over the model and the adapter's log sink: the Co-Simulation
+//! state machine with an allowed-state mask per function, the guarded getters and setters,
+//! time keeping, FMU state. Safe Rust, in the core's [`Status`]; each adapter maps it onto its
+//! FMI status and names its functions in the messages ([`Names`]).
+//!
+//! What the engine guarantees for every model, whatever the importer sends:
+//! - a value outside its declared [min, max] (or not an item of its enumeration), a NaN or
+//!   infinite Real, a call in the wrong state, a non-positive or non-finite step, a
+//!   communication point that is not the FMU's time (relative tolerance [`TIME_RTOL`] of the
+//!   time, never of the step) are Error with a message, and change nothing;
+//! - no output is ever returned with OK unless it is finite: the last check of every
+//!   computation of the outputs (initialization, each read, the end of each step of a model
+//!   without direct feedthrough) is on the outputs, and a non-finite one is Error naming
+//!   the variable;
+//! - a deserialized FMU state is checked beyond its checksum: a legal instance state (never
+//!   Fatal), finite times consistent with each other and with the stop time, finite values
+//!   within their ranges, and model states the model accepts ([`Model::restore`]).
+//!
+//! The engine never names `M::MODEL_IDENTIFIER` nor calls `M::info()`: the adapter gives the
+//! identifier and the table at construction, so that one model type can serve tables built at
+//! run time (the FMI 3.0 controller's structural parameter `n`).
+
+use super::log::{Category, Logger, Sink};
+use super::snapshot::{self, SnapshotError};
+use crate::model::{Context, Model, ModelError, ModelInfo, Restored, State, Status, Store};
+use crate::variables::{Accessor, Causality, Dependencies, EnumType, VarType, Variable};
+
+/// The adapter's function names, as the engine's messages use them (`fmi2SetReal: ...`).
+#[derive(Clone, Copy, Debug)]
+pub struct Names {
+    /// The function prefix (`fmi2`, `fmi3`).
+    pub prefix: &'static str,
+    /// FreeInstance (the only call left after Fatal).
+    pub free_instance: &'static str,
+    /// Reset.
+    pub reset: &'static str,
+    /// SetFMUstate.
+    pub set_fmu_state: &'static str,
+    /// SetDebugLogging.
+    pub set_debug_logging: &'static str,
+    /// Where start and stop time are given (fmi2SetupExperiment, fmi3EnterInitializationMode).
+    pub setup_experiment: &'static str,
+    /// ExitInitializationMode.
+    pub exit_initialization_mode: &'static str,
+    /// DoStep.
+    pub do_step: &'static str,
+}
+
+/// A saved FMU state (GetFMUstate).
+#[derive(Clone, Debug)]
+pub struct Snapshot<M> {
+    pub(crate) state: State,
+    pub(crate) time: f64,
+    pub(crate) values: Store,
+    pub(crate) model: M,
+    pub(crate) dirty: bool,
+    pub(crate) stop_time: Option<f64>,
+    pub(crate) start_time: f64,
+    pub(crate) last_successful_time: f64,
+    pub(crate) terminated: bool,
+}
+
+impl<M> Snapshot<M> {
+    /// The instance state it was saved in.
+    pub fn state(&self) -> State {
+        self.state
+    }
+}
+
+/// Relative tolerance on the communication point in DoStep (masters send e.g.
+/// 2.95000000000300 for 2.95): `|t - time| <= TIME_RTOL * max(|time|, 1 s)`. It scales with
+/// the FMU's time only, never with the step size (an instance at t = 0 refuses
+/// `DoStep(t = 1e-3, h = 1e6)`).
+pub const TIME_RTOL: f64 = 1e-9;
+
+/// The tolerance on a time near `time` (see [`TIME_RTOL`]).
+pub fn time_tolerance(time: f64) -> f64 {
+    TIME_RTOL * time.abs().max(1.0)
+}
+
+/// One instance of model `M`, logging through sink `S`.
+pub struct Instance<M: Model, S: Sink> {
+    logger: Logger<S>,
+    names: &'static Names,
+    id: &'static str,
+    vars: Vec<Variable>,
+    enums: Vec<EnumType>,
+    guid: String,
+    start_values: Store,
+    model_start_time: f64,
+    cur: Snapshot<M>,
+    /// Value references of the Real outputs: checked finite whenever they are computed.
+    real_outputs: Vec<u32>,
+    /// No output depends directly on an input: the outputs at the end of a step are known
+    /// when the step ends, and are computed and checked there.
+    outputs_after_step: bool,
+    /// Directory of the unpacked `resources/`, if the master gave a usable URI.
+    pub resource_dir: Option<std::path::PathBuf>,
+}
+
+impl<M: Model, S: Sink> Instance<M, S> {
+    /// An instance of model `M` (modelIdentifier `id`) with the table `info`, in the
+    /// instantiated state. `guid` (the GUID or instantiation token the adapter checked) marks
+    /// its serialized states.
+    pub fn new(
+        logger: Logger<S>,
+        names: &'static Names,
+        id: &'static str,
+        info: ModelInfo,
+        guid: String,
+        resource_dir: Option<std::path::PathBuf>,
+    ) -> Self {
+        let start_values = Store::from_start_values(&info.variables);
+        let outputs = || {
+            info.variables
+                .iter()
+                .filter(|v| v.causality == Causality::Output)
+        };
+        let real_outputs = outputs()
+            .filter(|v| v.ty.accessor() == Accessor::Real)
+            .map(|v| v.vr)
+            .collect();
+        let outputs_after_step = outputs().all(|v| v.dependencies == Dependencies::On(vec![]));
+        Instance {
+            logger,
+            names,
+            id,
+            guid,
+            cur: Self::fresh(&start_values, info.start_time),
+            start_values,
+            model_start_time: info.start_time,
+            vars: info.variables,
+            enums: info.enum_types,
+            real_outputs,
+            outputs_after_step,
+            resource_dir,
+        }
+    }
+
+    /// The instantiated state: start values, time `t0`.
+    fn fresh(start_values: &Store, t0: f64) -> Snapshot<M> {
+        Snapshot {
+            state: State::Instantiated,
+            time: t0,
+            values: start_values.clone(),
+            model: M::new(start_values),
+            dirty: true,
+            stop_time: None,
+            start_time: t0,
+            last_successful_time: t0,
+            terminated: false,
+        }
+    }
+
+    /// The state of the state machine.
+    pub fn state(&self) -> State {
+        self.cur.state
+    }
+    /// The current communication time in s.
+    pub fn time(&self) -> f64 {
+        self.cur.time
+    }
+    /// The GUID (or instantiation token) of this model's modelDescription.xml.
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+    /// The modelIdentifier the adapter gave.
+    pub fn id(&self) -> &'static str {
+        self.id
+    }
+    /// The variable table, indexed by value reference.
+    pub fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+    /// The current values of all variables.
+    pub fn values(&self) -> &Store {
+        &self.cur.values
+    }
+    /// The model's internal states.
+    pub fn model(&self) -> &M {
+        &self.cur.model
+    }
+
+    /// Check the state mask of function `func`; log "illegal call sequence" if not allowed.
+    pub fn allowed(&self, func: &str, mask: u32) -> Result<(), Status> {
+        if self.cur.state == State::Fatal {
+            self.logger.status(
+                Status::Fatal,
+                &format!(
+                    "{func}: the instance had a fatal error; only {} is allowed",
+                    self.names.free_instance
+                ),
+            );
+            return Err(Status::Fatal);
+        }
+        if self.cur.state as u32 & mask == 0 {
+            self.logger.status(
+                Status::Error,
+                &format!(
+                    "{func}: illegal call sequence: not allowed in state {:?}",
+                    self.cur.state
+                ),
+            );
+            return Err(Status::Error);
+        }
+        Ok(())
+    }
+
+    fn fail(&mut self, func: &str, e: ModelError) -> Status {
+        let status = e.status;
+        self.logger.status(
+            status,
+            &format!("{func} at t = {}: {}", self.cur.time, e.message),
+        );
+        match status {
+            Status::Error if !e.refused => self.cur.state = State::Error,
+            Status::Fatal => self.cur.state = State::Fatal,
+            _ => {}
+        }
+        status
+    }
+
+    fn ctx_run<R>(&mut self, f: impl FnOnce(&mut M, &mut Context) -> R) -> R {
+        let Snapshot {
+            values,
+            model,
+            time,
+            state,
+            ..
+        } = &mut self.cur;
+        let initializing = matches!(state, State::Instantiated | State::InitializationMode);
+        let mut ctx = Context::new(values, *time, initializing, &self.logger);
+        f(model, &mut ctx)
+    }
+
+    /// Recompute outputs if inputs or parameters changed since the last computation; the last
+    /// check is that every Real output is finite.
+    fn update(&mut self, func: &str) -> Status {
+        if !self.cur.dirty {
+            return Status::Ok;
+        }
+        if let Err(e) = self.ctx_run(|m, c| m.calculate(c)) {
+            return self.fail(func, e);
+        }
+        if let Some(&vr) = self
+            .real_outputs
+            .iter()
+            .find(|&&vr| !self.cur.values.real(vr).is_finite())
+        {
+            let (name, x) = (&self.vars[vr as usize].name, self.cur.values.real(vr));
+            let e = ModelError::error(format!(
+                "{}: output '{name}' = {x} is not finite; the outputs are not usable ({}, or {} to an earlier state)",
+                self.id, self.names.reset, self.names.set_fmu_state
+            ));
+            return self.fail(func, e);
+        }
+        self.cur.dirty = false;
+        Status::Ok
+    }
+
+    /// SetDebugLogging: switches the named categories, or all when `categories` is empty.
+    /// Returns Error for an undeclared category name.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.logger.set_all(on);
+            return Status::Ok;
+        }
+        for c in categories {
+            match Category::from_name(c) {
+                Some(cat) => self.logger.set(cat, on),
+                None => {
+                    self.logger.status(Status::Error, &format!("{}: unknown log category '{c}'; declared categories are logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll", self.names.set_debug_logging));
+                    return Status::Error;
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    /// Sets the start and stop time (s) (fmi2SetupExperiment; FMI 3.0: the arguments of
+    /// fmi3EnterInitializationMode). Error if the start is not finite or the stop is NaN or
+    /// before the start.
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        if !start.is_finite() || stop.is_some_and(|s| !s.is_finite() || s < start) {
+            self.logger.status(Status::Error, &format!("{}: invalid start time {start} / stop time {stop:?}: need a finite start and a finite stop >= start", self.names.setup_experiment));
+            return Status::Error;
+        }
+        self.cur.time = start;
+        self.cur.start_time = start;
+        self.cur.last_successful_time = start;
+        self.cur.stop_time = stop;
+        Status::Ok
+    }
+
+    /// EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.cur.state = State::InitializationMode;
+        self.cur.dirty = true;
+        Status::Ok
+    }
+
+    /// ExitInitializationMode: runs `Model::initialize` and computes the outputs; on success
+    /// the instance is in `StepComplete`.
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        let func = self.names.exit_initialization_mode;
+        match self.ctx_run(|m, c| m.initialize(c)) {
+            Ok(()) => {}
+            Err(e) => return self.fail(func, e),
+        }
+        self.cur.dirty = true;
+        let st = self.update(func);
+        if st == Status::Ok {
+            self.cur.state = State::StepComplete;
+            let t = self.cur.time;
+            self.logger.log(
+                Status::Ok,
+                Category::Events,
+                &format!("initialized at t = {t}"),
+            );
+        }
+        st
+    }
+
+    /// Terminate.
+    pub fn terminate(&mut self) -> Status {
+        self.cur.state = State::Terminated;
+        Status::Ok
+    }
+
+    /// Reset: start values, fresh internal states, start time of the model, state
+    /// `Instantiated`.
+    pub fn reset(&mut self) -> Status {
+        self.cur = Self::fresh(&self.start_values, self.model_start_time);
+        Status::Ok
+    }
+
+    fn lookup(&self, func: &str, vr: u32, acc: Accessor) -> Result<&Variable, Status> {
+        match self.vars.get(vr as usize) {
+            Some(v) if v.vr == vr && v.ty.accessor() == acc => Ok(v),
+            Some(v) if v.vr == vr => {
+                let p = self.names.prefix.len();
+                let verb = func.get(p..p + 3).unwrap_or("Get");
+                self.logger.status(Status::Error, &format!("{func}: variable '{}' (value reference {vr}) is of type {}, not {}; use {}{verb}{}", v.name, v.ty.accessor().name(), acc.name(), self.names.prefix, v.ty.accessor().name()));
+                Err(Status::Error)
+            }
+            _ => {
+                self.logger.status(
+                    Status::Error,
+                    &format!("{func}: unknown value reference {vr} of {}", self.id),
+                );
+                Err(Status::Error)
+            }
+        }
+    }
+
+    /// Check that variable `v` may be set now (causality, variability, state).
+    fn check_settable(&self, func: &str, v: &Variable) -> Result<(), Status> {
+        let ok = match self.cur.state {
+            State::Instantiated => v.settable_before_init(),
+            State::InitializationMode => v.settable_in_init(),
+            State::StepComplete => v.settable_after_init(),
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        self.logger.status(
+            Status::Error,
+            &format!(
+                "{func}: variable '{}' (causality {:?}, variability {:?}) cannot be set in state {:?}{}",
+                v.name,
+                v.causality,
+                v.variability,
+                self.cur.state,
+                if v.causality == Causality::Parameter {
+                    format!("; fixed parameters are set before {}, tunable ones at any communication point", self.names.exit_initialization_mode)
+                } else {
+                    String::new()
+                }
+            ),
+        );
+        Err(Status::Error)
+    }
+
+    /// The outputs, recomputed if inputs or parameters changed; call before a read (`func`
+    /// names the getter in messages). The getters call it themselves.
+    pub fn refresh(&mut self, func: &str) -> Status {
+        self.update(func)
+    }
+
+    /// GetReal (`func` names it in messages): recomputes the outputs if inputs changed, then
+    /// copies the values of `vrs` to `out`.
+    pub fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        let st = self.update(func);
+        if st > Status::Warning {
+            return st;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup(func, *vr, Accessor::Real) {
+                return s;
+            }
+            *o = self.cur.values.reals[*vr as usize];
+        }
+        Status::Ok
+    }
+
+    /// GetInteger / GetBoolean (`acc`; Enumerations are Integer): like [`Self::get_real`].
+    pub fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status {
+        let st = self.update(func);
+        if st > Status::Warning {
+            return st;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup(func, *vr, acc) {
+                return s;
+            }
+            *o = self.cur.values.ints[*vr as usize];
+        }
+        Status::Ok
+    }
+
+    /// The checks of SetReal without applying anything (type, settable in this state,
+    /// finite, within min/max); `Err` has been logged.
+    pub fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
+        for (vr, x) in vrs.iter().zip(vals) {
+            let v = self.lookup(func, *vr, Accessor::Real)?;
+            self.check_settable(func, v)?;
+            if !x.is_finite() {
+                self.logger.status(Status::Error, &format!("{func}: value {x} for '{}' is not a finite number; the value was not applied", v.name));
+                return Err(Status::Error);
+            }
+            if v.min.is_some_and(|m| *x < m) || v.max.is_some_and(|m| *x > m) {
+                self.logger.status(
+                    Status::Error,
+                    &format!(
+                        "{func}: value {x} for '{}' is outside [{}, {}]; the value was not applied",
+                        v.name,
+                        v.min.unwrap_or(f64::NEG_INFINITY),
+                        v.max.unwrap_or(f64::INFINITY)
+                    ),
+                );
+                return Err(Status::Error);
+            }
+        }
+        Ok(())
+    }
+
+    /// Apply Real values checked by [`Self::check_reals`].
+    pub fn apply_reals(&mut self, vrs: &[u32], vals: &[f64]) {
+        for (vr, x) in vrs.iter().zip(vals) {
+            self.cur.values.reals[*vr as usize] = *x;
+        }
+        if !vrs.is_empty() {
+            self.cur.dirty = true;
+        }
+    }
+
+    /// SetReal: checks every value first, then applies all or none.
+    pub fn set_real(&mut self, func: &str, vrs: &[u32], vals: &[f64]) -> Status {
+        // Validate all first, so that a rejected call changes nothing.
+        if let Err(s) = self.check_reals(func, vrs, vals) {
+            return s;
+        }
+        self.apply_reals(vrs, vals);
+        Status::Ok
+    }
+
+    /// The checks of SetInteger / SetBoolean without applying anything (type, settable,
+    /// within min/max, an item of its enumeration); `Err` has been logged.
+    pub fn check_ints(
+        &self,
+        func: &str,
+        acc: Accessor,
+        vrs: &[u32],
+        vals: &[i32],
+    ) -> Result<(), Status> {
+        for (vr, x) in vrs.iter().zip(vals) {
+            let v = self.lookup(func, *vr, acc)?;
+            self.check_settable(func, v)?;
+            let mut bad =
+                v.min.is_some_and(|m| (*x as f64) < m) || v.max.is_some_and(|m| (*x as f64) > m);
+            if let VarType::Enumeration(t) = v.ty {
+                bad |= !self
+                    .enums
+                    .iter()
+                    .find(|e| e.name == t)
+                    .is_some_and(|e| e.contains(*x));
+            }
+            if bad {
+                self.logger.status(
+                    Status::Error,
+                    &format!(
+                        "{func}: value {x} is not allowed for '{}'; the value was not applied",
+                        v.name
+                    ),
+                );
+                return Err(Status::Error);
+            }
+        }
+        Ok(())
+    }
+
+    /// Apply values checked by [`Self::check_ints`] (a Boolean's non-zero is stored as 1).
+    pub fn apply_ints(&mut self, acc: Accessor, vrs: &[u32], vals: &[i32]) {
+        for (vr, x) in vrs.iter().zip(vals) {
+            self.cur.values.ints[*vr as usize] = if acc == Accessor::Boolean {
+                (*x != 0) as i32
+            } else {
+                *x
+            };
+        }
+        if !vrs.is_empty() {
+            self.cur.dirty = true;
+        }
+    }
+
+    /// SetInteger / SetBoolean: checks every value first, then applies all or none.
+    pub fn set_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], vals: &[i32]) -> Status {
+        if let Err(s) = self.check_ints(func, acc, vrs, vals) {
+            return s;
+        }
+        self.apply_ints(acc, vrs, vals);
+        Status::Ok
+    }
+
+    /// DoStep from `t` by `h` (s). Error if `h` is not positive and finite, `t` is not the
+    /// instance's time (within [`TIME_RTOL`]) or the step passes the stop time; Discard from
+    /// the model moves to `StepFailed`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        let func = self.names.do_step;
+        let now = self.cur.time;
+        if !(h.is_finite() && h > 0.0) {
+            self.logger.status(Status::Error, &format!("{func}: communication step size {h} at t = {now} must be a positive finite number"));
+            return Status::Error;
+        }
+        if !(t + h).is_finite() {
+            self.logger.status(
+                Status::Error,
+                &format!(
+                    "{func}: the step from {t} by {h} ends at a time that is not a finite number"
+                ),
+            );
+            return Status::Error;
+        }
+        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
+            self.logger.status(Status::Error, &format!("{func}: currentCommunicationPoint {t} does not match the FMU's time {now}; steps must be contiguous (use {} to go back)", self.names.set_fmu_state));
+            return Status::Error;
+        }
+        if let Some(stop) = self.cur.stop_time {
+            if t + h > stop + time_tolerance(stop) {
+                self.logger.status(
+                    Status::Error,
+                    &format!(
+                        "{func}: step from {t} by {h} goes past the stop time {stop} given in {}",
+                        self.names.setup_experiment
+                    ),
+                );
+                return Status::Error;
+            }
+        }
+        match self.ctx_run(|m, c| m.do_step(c, h)) {
+            Ok(()) => {
+                // Take the master's time: no drift against the master's own clock.
+                self.cur.time = t + h;
+                self.cur.last_successful_time = self.cur.time;
+                self.cur.dirty = true;
+                if self.outputs_after_step {
+                    // The outputs at t + h follow from the states alone: the step's last
+                    // check is on them.
+                    return self.update(func);
+                }
+                // Outputs at t + h depend on inputs the master sets next: computed (and
+                // checked) when they are read.
+                Status::Ok
+            }
+            Err(e) if e.status == Status::Discard => {
+                self.cur.state = State::StepFailed;
+                self.cur.terminated = true;
+                self.cur.dirty = true;
+                self.fail(func, e)
+            }
+            Err(e) => self.fail(func, e),
+        }
+    }
+
+    /// The time (s) reached by the last successful step.
+    pub fn last_successful_time(&self) -> f64 {
+        self.cur.last_successful_time
+    }
+    /// True after a step was discarded (the FMU cannot continue).
+    pub fn terminated(&self) -> bool {
+        self.cur.terminated
+    }
+
+    /// GetFMUstate: a copy of the whole instance state.
+    pub fn get_fmu_state(&self) -> Snapshot<M> {
+        self.cur.clone()
+    }
+
+    /// GetFMUstate into an existing state (reuses its buffers).
+    pub fn get_fmu_state_into(&self, s: &mut Snapshot<M>) {
+        s.clone_from(&self.cur);
+    }
+
+    /// SetFMUstate: restores a state taken from this instance.
+    pub fn set_fmu_state(&mut self, s: &Snapshot<M>) {
+        self.cur.clone_from(s);
+    }
+
+    /// SerializeFMUstate: the bytes of a saved state (see [`super::snapshot`]).
+    pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
+        snapshot::serialize(&self.guid, s)
+    }
+
+    /// DeSerializeFMUstate: a saved state from bytes; rejects foreign, truncated or
+    /// corrupted buffers, and any state a correct instance of this model could not have
+    /// produced.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, SnapshotError> {
+        let template = Snapshot {
+            model: M::new(&self.start_values),
+            values: self.start_values.clone(),
+            ..self.cur.clone()
+        };
+        let (mut snap, data) = snapshot::deserialize(&self.guid, bytes, template)?;
+        let invalid = SnapshotError::Invalid;
+        snapshot::check_times(&snap).map_err(invalid)?;
+        for v in &self.vars {
+            self.check_value(v, &snap.values).map_err(invalid)?;
+        }
+        let at = Restored {
+            state: snap.state,
+            time: snap.time,
+        };
+        snap.model
+            .restore(&snap.values, &data, &at)
+            .map_err(|e| SnapshotError::Invalid(format!("model states: {e}")))?;
+        // Outputs are recomputed from the restored states at the next read, never taken
+        // from the buffer.
+        snap.dirty = true;
+        Ok(snap)
+    }
+
+    /// A decoded value of variable `v`: finite, within [min, max], an item of its enumeration.
+    fn check_value(&self, v: &Variable, values: &Store) -> Result<(), String> {
+        let x = match v.ty.accessor() {
+            Accessor::Real => values.real(v.vr),
+            _ => values.int(v.vr) as f64,
+        };
+        let bad = !x.is_finite()
+            || v.min.is_some_and(|m| x < m)
+            || v.max.is_some_and(|m| x > m)
+            || match v.ty {
+                VarType::Boolean => !(x == 0.0 || x == 1.0),
+                VarType::Enumeration(t) => !self
+                    .enums
+                    .iter()
+                    .find(|e| e.name == t)
+                    .is_some_and(|e| e.contains(x as i32)),
+                _ => false,
+            };
+        if bad {
+            return Err(format!(
+                "variable '{}' = {x} is not a value this FMU accepts (finite, within [{}, {}])",
+                v.name,
+                v.min.unwrap_or(f64::NEG_INFINITY),
+                v.max.unwrap_or(f64::INFINITY)
+            ));
+        }
+        Ok(())
+    }
+
+    /// Log an error message (the adapter's own checks).
+    pub fn log_error(&self, message: &str) {
+        self.logger.status(Status::Error, message);
+    }
+
+    /// Mark the instance unusable after a contained panic.
+    pub fn set_fatal(&mut self) {
+        self.cur.state = State::Fatal;
+    }
+
+    /// Mark the instance in error after a failed adapter call that left it unusable.
+    pub fn set_error(&mut self) {
+        if self.cur.state != State::Fatal {
+            self.cur.state = State::Error;
+        }
+    }
+
+    /// The instance's logger.
+    pub fn logger(&self) -> &Logger<S> {
+        &self.logger
+    }
+}
