@@ -690,4 +690,10 @@ impl<M: Model, S: Sink> Instance<M, S> {
     pub fn logger(&self) -> &Logger<S> {
         &self.logger
     }
+
+    /// The logger, with its flags, for the instance that replaces this one (FMI 3.0: a new
+    /// structural parameter at the end of configuration mode).
+    pub fn into_logger(self) -> Logger<S> {
+        self.logger
+    }
 }

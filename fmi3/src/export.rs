@@ -1,0 +1,759 @@
+//! The C boundary: every fmi3 function, generic over the FMU, and the `export_fmu3!` macro
+//! that emits the `#[no_mangle]` symbols for one FMU. This module and `log` hold all of the
+//! adapter's `unsafe`. No panic crosses it: every entry point runs under `catch_unwind`; a
+//! panic becomes fmi3Fatal plus a log line.
+#![allow(unsafe_code)] // the FMI boundary: every unsafe block has a `// SAFETY:` comment
+
+use std::ffi::{CStr, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use fmu_core::Status;
+
+use crate::Fmu3;
+use crate::instance::{Fmu3State, Instance3, mask};
+use crate::types::fmi3Status::{self, *};
+use crate::types::*;
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
+    p.downcast_ref::<&str>()
+        .copied()
+        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
+        .unwrap_or("(no message)")
+}
+
+/// Run `f` on the instance behind `c` if `func` is allowed (`in_config`: also in
+/// configuration mode); contain panics.
+#[inline]
+pub fn with_instance<F: Fmu3, R: Into<fmi3Status>>(
+    c: fmi3Instance,
+    func: &'static str,
+    allowed: u32,
+    in_config: bool,
+    f: impl FnOnce(&mut Instance3<F>) -> R,
+) -> fmi3Status {
+    if c.is_null() {
+        return fmi3Error;
+    }
+    // SAFETY: a non-null instance is, by the FMI contract, a pointer returned by this FMU's
+    // fmi3InstantiateCoSimulation (a leaked Box<Instance3<F>>) and not yet freed; the importer
+    // calls one function of an instance at a time, so the exclusive borrow is unique.
+    let inst = unsafe { &mut *(c as *mut Instance3<F>) };
+    if let Err(s) = inst.allowed(func, allowed, in_config) {
+        return s.into();
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+        Ok(s) => s.into(),
+        Err(p) => {
+            let msg = format!(
+                "{func}: internal error (panic: {}); the instance is unusable, free it",
+                panic_text(&*p)
+            );
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.set_fatal(&msg)));
+            fmi3Fatal
+        }
+    }
+}
+
+/// Borrow a C array as a slice (empty when n == 0); `None` if the pointer is NULL.
+///
+/// # Safety
+/// `p` must point to `n` valid elements when non-null.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        return Some(&[]);
+    }
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null and, by the caller's contract, valid for n elements.
+    Some(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// # Safety
+/// `p` must point to `n` writable elements when non-null.
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        return Some(&mut []);
+    }
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null and, by the caller's contract, valid and exclusive for n elements.
+    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// # Safety
+/// `s` must be NULL or a NUL-terminated string.
+unsafe fn str_arg<'a>(s: fmi3String) -> Option<&'a str> {
+    if s.is_null() {
+        return None;
+    }
+    // SAFETY: non-null, NUL-terminated by the caller's contract.
+    unsafe { CStr::from_ptr(s) }.to_str().ok()
+}
+
+fn null_arg<F: Fmu3>(inst: &Instance3<F>, func: &str, arg: &str) -> fmi3Status {
+    inst.log_error(&format!("{func}: argument '{arg}' is NULL"));
+    fmi3Error
+}
+
+/// `fmi3GetVersion`: the static string `"3.0"`.
+pub fn get_version() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+/// fmi3InstantiateCoSimulation (event mode and early return are not supported and ignored:
+/// `hasEventMode = false`, no intermediate update).
+///
+/// # Safety
+/// The arguments follow the FMI 3.0 contract (strings NUL-terminated or NULL).
+pub unsafe fn instantiate<F: Fmu3>(
+    instance_name: fmi3String,
+    token: fmi3String,
+    resource_path: fmi3String,
+    logging_on: fmi3Boolean,
+    env: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        let logger = crate::log::logger(log_message, env, logging_on);
+        // SAFETY: FMI strings are NUL-terminated or NULL.
+        let name = unsafe { str_arg(instance_name) }.unwrap_or("");
+        if name.is_empty() {
+            logger.status(Status::Error, "fmi3InstantiateCoSimulation: the instance name is NULL or empty; give each instance a non-empty name");
+            return std::ptr::null_mut();
+        }
+        // SAFETY: as above.
+        let Some(token) = (unsafe { str_arg(token) }) else {
+            logger.status(
+                Status::Error,
+                "fmi3InstantiateCoSimulation: instantiationToken is NULL or not UTF-8",
+            );
+            return std::ptr::null_mut();
+        };
+        // SAFETY: as above.
+        let res = unsafe { str_arg(resource_path) };
+        match Instance3::<F>::new(logger, token, res) {
+            Ok(inst) => Box::into_raw(Box::new(inst)) as fmi3Instance,
+            Err((logger, msg)) => {
+                logger.status(Status::Error, &msg);
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// fmi3InstantiateModelExchange / fmi3InstantiateScheduledExecution: not supported; logs
+/// that and returns NULL.
+pub fn instantiate_other<F: Fmu3>(
+    func: &str,
+    env: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        crate::log::logger(log_message, env, false).status(
+            Status::Error,
+            &format!(
+                "{func}: not supported: {} is a Co-Simulation FMU only (fmi3InstantiateCoSimulation)",
+                F::MODEL_IDENTIFIER
+            ),
+        )
+    }));
+    std::ptr::null_mut()
+}
+
+/// fmi3FreeInstance.
+///
+/// # Safety
+/// `c` is NULL or an instance of this FMU not yet freed.
+pub unsafe fn free_instance<F: Fmu3>(c: fmi3Instance) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: created by Box::into_raw in `instantiate`, freed exactly once here.
+        drop(unsafe { Box::from_raw(c as *mut Instance3<F>) });
+    }));
+}
+
+/// # Safety
+/// FMI contract for fmi3SetDebugLogging.
+pub unsafe fn set_debug_logging<F: Fmu3>(
+    c: fmi3Instance,
+    on: fmi3Boolean,
+    n: usize,
+    cats: *const fmi3String,
+) -> fmi3Status {
+    let func = "fmi3SetDebugLogging";
+    with_instance::<F, _>(c, func, mask::ANY, true, |inst| {
+        // SAFETY: `cats` has n entries by the FMI contract.
+        let Some(cats) = (unsafe { slice(cats, n) }) else {
+            return null_arg(inst, func, "categories");
+        };
+        let mut names: [&str; 16] = [""; 16];
+        if cats.len() > names.len() {
+            inst.log_error("fmi3SetDebugLogging: more than 16 categories given; this FMU declares 6");
+            return fmi3Error;
+        }
+        for (i, p) in cats.iter().enumerate() {
+            // SAFETY: each entry is a NUL-terminated string.
+            match unsafe { str_arg(*p) } {
+                Some(s) => names[i] = s,
+                None => return null_arg(inst, func, "categories[i]"),
+            }
+        }
+        inst.engine()
+            .set_debug_logging(on, &names[..cats.len()])
+            .into()
+    })
+}
+
+/// `fmi3EnterInitializationMode` (the tolerance is ignored).
+pub fn enter_initialization_mode<F: Fmu3>(
+    c: fmi3Instance,
+    start: f64,
+    stop_defined: fmi3Boolean,
+    stop: f64,
+) -> fmi3Status {
+    with_instance::<F, _>(
+        c,
+        "fmi3EnterInitializationMode",
+        mask::ENTER_INITIALIZATION_MODE,
+        false,
+        |i| i.enter_initialization_mode(start, stop_defined.then_some(stop)),
+    )
+}
+
+/// `fmi3ExitInitializationMode`.
+pub fn exit_initialization_mode<F: Fmu3>(c: fmi3Instance) -> fmi3Status {
+    with_instance::<F, _>(
+        c,
+        "fmi3ExitInitializationMode",
+        mask::EXIT_INITIALIZATION_MODE,
+        false,
+        |i| i.engine().exit_initialization_mode(),
+    )
+}
+
+/// `fmi3EnterConfigurationMode`.
+pub fn enter_configuration_mode<F: Fmu3>(c: fmi3Instance) -> fmi3Status {
+    with_instance::<F, _>(
+        c,
+        "fmi3EnterConfigurationMode",
+        mask::ENTER_CONFIGURATION_MODE,
+        true,
+        |i| i.enter_configuration_mode(),
+    )
+}
+
+/// `fmi3ExitConfigurationMode`.
+pub fn exit_configuration_mode<F: Fmu3>(c: fmi3Instance) -> fmi3Status {
+    with_instance::<F, _>(c, "fmi3ExitConfigurationMode", mask::ANY, true, |i| {
+        i.exit_configuration_mode()
+    })
+}
+
+/// `fmi3Terminate`.
+pub fn terminate<F: Fmu3>(c: fmi3Instance) -> fmi3Status {
+    with_instance::<F, _>(c, "fmi3Terminate", mask::TERMINATE, false, |i| {
+        i.engine().terminate()
+    })
+}
+
+/// `fmi3Reset`.
+pub fn reset<F: Fmu3>(c: fmi3Instance) -> fmi3Status {
+    with_instance::<F, _>(c, "fmi3Reset", mask::ANY, true, |i| i.reset())
+}
+
+macro_rules! getter {
+    ($name:ident, $fname:literal, $t:ty, $mask:expr, $cfg:expr, |$i:ident, $vr:ident, $out:ident| $call:expr) => {
+        /// # Safety
+        /// FMI contract: `vr` has `nvr` elements, `value` has `nv` writable elements.
+        pub unsafe fn $name<F: Fmu3>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            value: *mut $t,
+            nv: usize,
+        ) -> fmi3Status {
+            with_instance::<F, _>(c, $fname, $mask, $cfg, |$i| {
+                // SAFETY: `vr` has nvr elements, by the FMI contract.
+                let vr = unsafe { slice(vr, nvr) };
+                // SAFETY: `value` has nv writable elements, by the FMI contract.
+                let out = unsafe { slice_mut(value, nv) };
+                let (Some($vr), Some($out)) = (vr, out) else {
+                    return null_arg($i, $fname, "valueReferences or values");
+                };
+                fmi3Status::from($call)
+            })
+        }
+    };
+}
+
+macro_rules! setter {
+    ($name:ident, $fname:literal, $t:ty, $mask:expr, $cfg:expr, |$i:ident, $vr:ident, $v:ident| $call:expr) => {
+        /// # Safety
+        /// FMI contract: `vr` has `nvr` elements, `value` has `nv` elements.
+        pub unsafe fn $name<F: Fmu3>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            value: *const $t,
+            nv: usize,
+        ) -> fmi3Status {
+            with_instance::<F, _>(c, $fname, $mask, $cfg, |$i| {
+                // SAFETY: `vr` has nvr elements, by the FMI contract.
+                let vr = unsafe { slice(vr, nvr) };
+                // SAFETY: `value` has nv elements, by the FMI contract.
+                let v = unsafe { slice(value, nv) };
+                let (Some($vr), Some($v)) = (vr, v) else {
+                    return null_arg($i, $fname, "valueReferences or values");
+                };
+                fmi3Status::from($call)
+            })
+        }
+    };
+}
+
+getter!(get_float64, "fmi3GetFloat64", f64, mask::GET, false, |i, vr, out| i
+    .get_float64("fmi3GetFloat64", vr, out));
+getter!(get_int32, "fmi3GetInt32", i32, mask::GET, false, |i, vr, out| i
+    .get_int32(vr, out));
+getter!(get_int64, "fmi3GetInt64", i64, mask::GET, false, |i, vr, out| i
+    .get_int64(vr, out));
+getter!(get_boolean, "fmi3GetBoolean", bool, mask::GET, false, |i, vr, out| i
+    .get_boolean(vr, out));
+getter!(get_uint64, "fmi3GetUInt64", u64, mask::ANY, true, |i, vr, out| i
+    .get_uint64(vr, out));
+setter!(set_float64, "fmi3SetFloat64", f64, mask::SET, false, |i, vr, v| i
+    .set_float64("fmi3SetFloat64", vr, v));
+setter!(set_int32, "fmi3SetInt32", i32, mask::SET, false, |i, vr, v| i
+    .set_int32(vr, v));
+setter!(set_int64, "fmi3SetInt64", i64, mask::SET, false, |i, vr, v| i
+    .set_int64(vr, v));
+setter!(set_boolean, "fmi3SetBoolean", bool, mask::SET, false, |i, vr, v| i
+    .set_boolean(vr, v));
+setter!(set_uint64, "fmi3SetUInt64", u64, mask::ANY, true, |i, vr, v| i
+    .set_uint64(vr, v));
+
+/// The getters and setters of types without variables here (Float32, Int8, UInt8, Int16,
+/// UInt16, UInt32, String, Binary, Clock).
+///
+/// # Safety
+/// FMI contract: `vr` has `nvr` elements.
+pub unsafe fn no_such_type<F: Fmu3>(
+    c: fmi3Instance,
+    func: &'static str,
+    ty: &'static str,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+) -> fmi3Status {
+    with_instance::<F, _>(c, func, mask::ANY, true, |inst| {
+        // SAFETY: `vr` has nvr elements, by the FMI contract.
+        match unsafe { slice(vr, nvr) } {
+            Some(vr) => inst.no_such_type(func, ty, vr).into(),
+            None => null_arg(inst, func, "valueReferences"),
+        }
+    })
+}
+
+/// `fmi3DoStep` with its out-arguments (each written when not NULL).
+///
+/// # Safety
+/// FMI contract: the out-pointers are NULL or writable.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<F: Fmu3>(
+    c: fmi3Instance,
+    t: f64,
+    h: f64,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut f64,
+) -> fmi3Status {
+    with_instance::<F, _>(c, "fmi3DoStep", mask::DO_STEP, false, |inst| {
+        let (st, terminated, last) = inst.do_step(t, h);
+        // SAFETY: each pointer is NULL or writable, by the FMI contract.
+        unsafe {
+            if let Some(p) = event_handling_needed.as_mut() {
+                *p = false;
+            }
+            if let Some(p) = terminate_simulation.as_mut() {
+                *p = terminated;
+            }
+            if let Some(p) = early_return.as_mut() {
+                *p = false;
+            }
+            if let Some(p) = last_successful_time.as_mut() {
+                *p = last;
+            }
+        }
+        st
+    })
+}
+
+/// # Safety
+/// FMI contract: `state` is writable; `*state` is NULL or a state of this FMU.
+pub unsafe fn get_fmu_state<F: Fmu3>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    with_instance::<F, _>(c, "fmi3GetFMUState", mask::ANY, false, |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi3GetFMUState", "FMUState");
+        }
+        // SAFETY: non-null, writable by the FMI contract.
+        let slot = unsafe { &mut *state };
+        // SAFETY: a non-null state was made by this FMU's fmi3GetFMUState/DeserializeFMUState.
+        let old = (!slot.is_null()).then(|| unsafe { &mut *(*slot as *mut Fmu3State) });
+        if let Some(new) = inst.get_fmu_state(old) {
+            *slot = Box::into_raw(Box::new(new)) as fmi3FMUState;
+        }
+        fmi3OK
+    })
+}
+
+/// # Safety
+/// FMI contract: `state` is a state of this FMU.
+pub unsafe fn set_fmu_state<F: Fmu3>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+    with_instance::<F, _>(c, "fmi3SetFMUState", mask::ANY, false, |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi3SetFMUState", "FMUState");
+        }
+        // SAFETY: made by this FMU's fmi3GetFMUState/DeserializeFMUState, not yet freed.
+        inst.set_fmu_state(unsafe { &*(state as *const Fmu3State) })
+            .into()
+    })
+}
+
+/// # Safety
+/// FMI contract: `state` points to NULL or a state of this FMU.
+pub unsafe fn free_fmu_state<F: Fmu3>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    with_instance::<F, _>(c, "fmi3FreeFMUState", mask::ANY, true, |_inst| {
+        if state.is_null() {
+            return fmi3OK;
+        }
+        // SAFETY: writable by the FMI contract; the state was made by Box::into_raw here.
+        unsafe {
+            if !(*state).is_null() {
+                drop(Box::from_raw(*state as *mut Fmu3State));
+            }
+            *state = std::ptr::null_mut();
+        }
+        fmi3OK
+    })
+}
+
+/// # Safety
+/// FMI contract.
+pub unsafe fn serialized_fmu_state_size<F: Fmu3>(
+    c: fmi3Instance,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    let func = "fmi3SerializedFMUStateSize";
+    with_instance::<F, _>(c, func, mask::ANY, false, |inst| {
+        if state.is_null() || size.is_null() {
+            return null_arg(inst, func, "FMUState or size");
+        }
+        // SAFETY: a state of this FMU.
+        match inst.serialize(unsafe { &*(state as *const Fmu3State) }) {
+            Some(b) => {
+                // SAFETY: `size` writable.
+                unsafe { *size = b.len() };
+                fmi3OK
+            }
+            None => {
+                inst.log_error(&format!("{func}: the state belongs to another model"));
+                fmi3Error
+            }
+        }
+    })
+}
+
+/// # Safety
+/// FMI contract: `bytes` has `size` writable bytes.
+pub unsafe fn serialize_fmu_state<F: Fmu3>(
+    c: fmi3Instance,
+    state: fmi3FMUState,
+    bytes: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    let func = "fmi3SerializeFMUState";
+    with_instance::<F, _>(c, func, mask::ANY, false, |inst| {
+        if state.is_null() || bytes.is_null() {
+            return null_arg(inst, func, "FMUState or serializedState");
+        }
+        // SAFETY: a state of this FMU.
+        let Some(data) = inst.serialize(unsafe { &*(state as *const Fmu3State) }) else {
+            inst.log_error(&format!("{func}: the state belongs to another model"));
+            return fmi3Error;
+        };
+        if data.len() != size {
+            inst.log_error(&format!(
+                "{func}: buffer size {size} differs from fmi3SerializedFMUStateSize = {}",
+                data.len()
+            ));
+            return fmi3Error;
+        }
+        // SAFETY: `bytes` has `size` == data.len() writable bytes.
+        unsafe { std::ptr::copy_nonoverlapping(data.as_ptr(), bytes, size) };
+        fmi3OK
+    })
+}
+
+/// # Safety
+/// FMI contract: `bytes` has `size` bytes; `state` writable, pointing to NULL or a state.
+pub unsafe fn deserialize_fmu_state<F: Fmu3>(
+    c: fmi3Instance,
+    bytes: *const fmi3Byte,
+    size: usize,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    let func = "fmi3DeserializeFMUState";
+    with_instance::<F, _>(c, func, mask::ANY, false, |inst| {
+        if state.is_null() {
+            return null_arg(inst, func, "FMUState");
+        }
+        // SAFETY: `size` readable bytes by the FMI contract.
+        let Some(b) = (unsafe { slice(bytes, size) }) else {
+            return null_arg(inst, func, "serializedState");
+        };
+        match inst.deserialize(b) {
+            Ok(snap) => {
+                // SAFETY: writable; a non-null old value is a state of this FMU.
+                unsafe {
+                    if (*state).is_null() {
+                        *state = Box::into_raw(Box::new(snap)) as fmi3FMUState;
+                    } else {
+                        *(*state as *mut Fmu3State) = snap;
+                    }
+                }
+                fmi3OK
+            }
+            Err(e) => {
+                inst.log_error(&format!("{func}: {e}"));
+                fmi3Error
+            }
+        }
+    })
+}
+
+/// A function this FMU does not implement: logs that and returns `fmi3Error`.
+pub fn not_supported<F: Fmu3>(c: fmi3Instance, func: &'static str) -> fmi3Status {
+    with_instance::<F, _>(c, func, mask::ANY, true, |inst| {
+        inst.log_error(&format!(
+            "{func} is not supported by {} (a Co-Simulation FMU without event mode, clocks or derivatives; see modelDescription.xml)",
+            F::MODEL_IDENTIFIER
+        ));
+        fmi3Error
+    })
+}
+
+/// Emit every fmi3 symbol for one FMU type implementing [`Fmu3`]. Invoke once per cdylib.
+#[macro_export]
+macro_rules! export_fmu3 {
+    ($fmu:ty) => {
+        #[allow(non_snake_case, unsafe_code, clippy::missing_safety_doc, clippy::too_many_arguments)]
+        mod __fmi3_exports {
+            use super::*;
+            use ::std::ffi::c_char;
+            use $crate::export as x;
+            use $crate::types::*;
+            type F = $fmu;
+
+            macro_rules! unsupported {
+                ($name:ident ( $($arg:ident : $t:ty),* )) => {
+                    #[unsafe(no_mangle)]
+                    pub extern "C" fn $name(c: fmi3Instance, $($arg: $t),*) -> fmi3Status {
+                        let _ = ($($arg),*);
+                        x::not_supported::<F>(c, stringify!($name))
+                    }
+                };
+            }
+            macro_rules! no_type {
+                ($get:ident, $set:ident, $ty:literal, $t:ty) => {
+                    #[unsafe(no_mangle)]
+                    pub unsafe extern "C" fn $get(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *mut $t, _nv: usize) -> fmi3Status {
+                        // SAFETY: forwarded under the FMI contract.
+                        unsafe { x::no_such_type::<F>(c, stringify!($get), $ty, vr, nvr) }
+                    }
+                    #[unsafe(no_mangle)]
+                    pub unsafe extern "C" fn $set(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *const $t, _nv: usize) -> fmi3Status {
+                        // SAFETY: forwarded under the FMI contract.
+                        unsafe { x::no_such_type::<F>(c, stringify!($set), $ty, vr, nvr) }
+                    }
+                };
+            }
+            macro_rules! typed {
+                ($get:ident, $set:ident, $t:ty, $g:ident, $s:ident) => {
+                    #[unsafe(no_mangle)]
+                    pub unsafe extern "C" fn $get(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, v: *mut $t, nv: usize) -> fmi3Status {
+                        // SAFETY: forwarded under the FMI contract.
+                        unsafe { x::$g::<F>(c, vr, nvr, v, nv) }
+                    }
+                    #[unsafe(no_mangle)]
+                    pub unsafe extern "C" fn $set(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, v: *const $t, nv: usize) -> fmi3Status {
+                        // SAFETY: forwarded under the FMI contract.
+                        unsafe { x::$s::<F>(c, vr, nvr, v, nv) }
+                    }
+                };
+            }
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3GetVersion() -> *const c_char {
+                x::get_version()
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SetDebugLogging(c: fmi3Instance, on: fmi3Boolean, n: usize, cats: *const fmi3String) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::set_debug_logging::<F>(c, on, n, cats) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3InstantiateModelExchange(_name: fmi3String, _token: fmi3String, _res: fmi3String, _visible: fmi3Boolean, _logging: fmi3Boolean, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback) -> fmi3Instance {
+                x::instantiate_other::<F>("fmi3InstantiateModelExchange", env, log)
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3InstantiateCoSimulation(name: fmi3String, token: fmi3String, res: fmi3String, _visible: fmi3Boolean, logging: fmi3Boolean, _event_mode_used: fmi3Boolean, _early_return_allowed: fmi3Boolean, _required: *const fmi3ValueReference, _n_required: usize, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, _update: fmi3IntermediateUpdateCallback) -> fmi3Instance {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::instantiate::<F>(name, token, res, logging, env, log) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3InstantiateScheduledExecution(_name: fmi3String, _token: fmi3String, _res: fmi3String, _visible: fmi3Boolean, _logging: fmi3Boolean, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, _clock: fmi3OtherCallback, _lock: fmi3OtherCallback, _unlock: fmi3OtherCallback) -> fmi3Instance {
+                x::instantiate_other::<F>("fmi3InstantiateScheduledExecution", env, log)
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::free_instance::<F>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3EnterInitializationMode(c: fmi3Instance, _tol_defined: fmi3Boolean, _tol: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64) -> fmi3Status {
+                x::enter_initialization_mode::<F>(c, start, stop_defined, stop)
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
+                x::exit_initialization_mode::<F>(c)
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
+                x::enter_configuration_mode::<F>(c)
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
+                x::exit_configuration_mode::<F>(c)
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
+                x::terminate::<F>(c)
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
+                x::reset::<F>(c)
+            }
+            typed!(fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, get_float64, set_float64);
+            typed!(fmi3GetInt32, fmi3SetInt32, fmi3Int32, get_int32, set_int32);
+            typed!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, get_int64, set_int64);
+            typed!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, get_uint64, set_uint64);
+            typed!(fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, get_boolean, set_boolean);
+            no_type!(fmi3GetFloat32, fmi3SetFloat32, "Float32", fmi3Float32);
+            no_type!(fmi3GetInt8, fmi3SetInt8, "Int8", fmi3Int8);
+            no_type!(fmi3GetUInt8, fmi3SetUInt8, "UInt8", fmi3UInt8);
+            no_type!(fmi3GetInt16, fmi3SetInt16, "Int16", fmi3Int16);
+            no_type!(fmi3GetUInt16, fmi3SetUInt16, "UInt16", fmi3UInt16);
+            no_type!(fmi3GetUInt32, fmi3SetUInt32, "UInt32", fmi3UInt32);
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3GetString(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *mut fmi3String, _nv: usize) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::no_such_type::<F>(c, "fmi3GetString", "String", vr, nvr) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SetString(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *const fmi3String, _nv: usize) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::no_such_type::<F>(c, "fmi3SetString", "String", vr, nvr) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3GetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _sizes: *mut usize, _v: *mut fmi3Binary, _nv: usize) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::no_such_type::<F>(c, "fmi3GetBinary", "Binary", vr, nvr) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _sizes: *const usize, _v: *const fmi3Binary, _nv: usize) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::no_such_type::<F>(c, "fmi3SetBinary", "Binary", vr, nvr) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3GetClock(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *mut fmi3Clock) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::no_such_type::<F>(c, "fmi3GetClock", "Clock", vr, nvr) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SetClock(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *const fmi3Clock) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::no_such_type::<F>(c, "fmi3SetClock", "Clock", vr, nvr) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3DoStep(c: fmi3Instance, t: fmi3Float64, h: fmi3Float64, _no_set_prior: fmi3Boolean, event: *mut fmi3Boolean, terminate: *mut fmi3Boolean, early: *mut fmi3Boolean, last: *mut fmi3Float64) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::do_step::<F>(c, t, h, event, terminate, early, last) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::get_fmu_state::<F>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::set_fmu_state::<F>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::free_fmu_state::<F>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut usize) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::serialized_fmu_state_size::<F>(c, s, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, b: *mut fmi3Byte, size: usize) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::serialize_fmu_state::<F>(c, s, b, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi3DeserializeFMUState(c: fmi3Instance, b: *const fmi3Byte, size: usize, s: *mut fmi3FMUState) -> fmi3Status {
+                // SAFETY: forwarded under the FMI contract.
+                unsafe { x::deserialize_fmu_state::<F>(c, b, size, s) }
+            }
+            unsupported!(fmi3EnterEventMode());
+            unsupported!(fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference, _n: *mut usize));
+            unsupported!(fmi3GetVariableDependencies(_dep: fmi3ValueReference, _ei: *mut usize, _ind: *mut fmi3ValueReference, _eii: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize));
+            unsupported!(fmi3GetDirectionalDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
+            unsupported!(fmi3GetAdjointDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
+            unsupported!(fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier));
+            unsupported!(fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier));
+            unsupported!(fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *mut fmi3Float64));
+            unsupported!(fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64));
+            unsupported!(fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *const fmi3Float64));
+            unsupported!(fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
+            unsupported!(fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *const fmi3Float64));
+            unsupported!(fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
+            unsupported!(fmi3EvaluateDiscreteStates());
+            unsupported!(fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _c2: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Float64));
+            unsupported!(fmi3EnterContinuousTimeMode());
+            unsupported!(fmi3CompletedIntegratorStep(_no_prior: fmi3Boolean, _enter: *mut fmi3Boolean, _term: *mut fmi3Boolean));
+            unsupported!(fmi3SetTime(_t: fmi3Float64));
+            unsupported!(fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize));
+            unsupported!(fmi3GetContinuousStateDerivatives(_dx: *mut fmi3Float64, _n: usize));
+            unsupported!(fmi3GetEventIndicators(_z: *mut fmi3Float64, _n: usize));
+            unsupported!(fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize));
+            unsupported!(fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize));
+            unsupported!(fmi3GetNumberOfEventIndicators(_n: *mut usize));
+            unsupported!(fmi3GetNumberOfContinuousStates(_n: *mut usize));
+            unsupported!(fmi3EnterStepMode());
+            unsupported!(fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize));
+            unsupported!(fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64));
+        }
+        pub use __fmi3_exports::*;
+    };
+}

@@ -1,0 +1,668 @@
+//! One FMI 3.0 Co-Simulation instance: the engine for the current `n` behind [`Engine`], the
+//! [`Layout`] of array variables onto flat value references, configuration and
+//! reconfiguration mode on top of the engine's state machine, the typed getters and setters
+//! (array serialization, nValues checked), `fmi3DoStep`'s out-arguments and FMU states that
+//! record `n`. Safe Rust; the C boundary is in `export`.
+
+use fmu_core::engine::Names;
+use fmu_core::variables::Accessor;
+use fmu_core::{State, Status};
+
+use crate::Fmu3;
+use crate::engine::{Engine, Saved};
+use crate::layout::{Kind, Layout, Var};
+use crate::log::Logger;
+
+/// The fmi3 function names in the engine's messages.
+pub static NAMES: Names = Names {
+    prefix: "fmi3",
+    free_instance: "fmi3FreeInstance",
+    reset: "fmi3Reset",
+    set_fmu_state: "fmi3SetFMUState",
+    set_debug_logging: "fmi3SetDebugLogging",
+    setup_experiment: "fmi3EnterInitializationMode",
+    exit_initialization_mode: "fmi3ExitInitializationMode",
+    do_step: "fmi3DoStep",
+};
+
+/// Allowed-state masks of the fmi3 functions over the engine's states (after the Reference
+/// FMUs' fmi3Functions.c, Co-Simulation without event mode). Configuration and
+/// reconfiguration mode are the adapter's ([`Mode`]).
+pub mod mask {
+    use fmu_core::State::{self, *};
+    const fn m(s: &[State]) -> u32 {
+        let mut r = 0;
+        let mut i = 0;
+        while i < s.len() {
+            r |= s[i] as u32;
+            i += 1;
+        }
+        r
+    }
+    /// Every state except `Fatal`.
+    pub const ANY: u32 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
+    /// `fmi3EnterInitializationMode`.
+    pub const ENTER_INITIALIZATION_MODE: u32 = m(&[Instantiated]);
+    /// `fmi3ExitInitializationMode`.
+    pub const EXIT_INITIALIZATION_MODE: u32 = m(&[InitializationMode]);
+    /// `fmi3EnterConfigurationMode` (Instantiated: configuration; StepMode: reconfiguration).
+    pub const ENTER_CONFIGURATION_MODE: u32 = m(&[Instantiated, StepComplete]);
+    /// `fmi3Terminate`.
+    pub const TERMINATE: u32 = m(&[StepComplete, StepFailed]);
+    /// The getters (the structural parameter is readable in every state but Fatal).
+    pub const GET: u32 = m(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
+    /// The setters (which variables may be set in each state is the engine's check).
+    pub const SET: u32 = m(&[Instantiated, InitializationMode, StepComplete]);
+    /// `fmi3DoStep`.
+    pub const DO_STEP: u32 = m(&[StepComplete]);
+    /// `fmi3GetDirectionalDerivative`, `fmi3GetAdjointDerivative`, `fmi3GetOutputDerivatives`
+    /// (not supported; the mask picks the message).
+    pub const DERIVATIVES: u32 = m(&[InitializationMode, StepComplete, StepFailed, Terminated]);
+}
+
+/// The adapter's modes on top of the engine's state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// The engine's state machine decides.
+    Engine,
+    /// ConfigurationMode (from Instantiated): structural parameters may be set.
+    Configuration,
+    /// ReconfigurationMode (from StepMode): tunable structural parameters may be set (`n` is
+    /// fixed, so none).
+    Reconfiguration,
+}
+
+/// A saved FMI 3.0 FMU state: the engine's, with the `n` it was saved with.
+pub struct Fmu3State {
+    /// The structural parameter.
+    pub n: usize,
+    /// The engine's state.
+    pub saved: Saved,
+}
+
+const MAGIC: &[u8; 8] = b"RSFMI3ST";
+
+/// One FMI 3.0 instance of FMU `F`.
+pub struct Instance3<F: Fmu3> {
+    engine: Option<Box<dyn Engine>>,
+    layout: Layout,
+    mode: Mode,
+    /// `n` as set in configuration mode (applied when it ends).
+    pending_n: usize,
+    token: String,
+    resource_dir: Option<std::path::PathBuf>,
+    _fmu: std::marker::PhantomData<F>,
+}
+
+/// The structural parameter's value reference.
+pub const N_VR: u32 = 0;
+
+impl<F: Fmu3> Instance3<F> {
+    /// fmi3InstantiateCoSimulation's checks, the strings already converted: the token must
+    /// be this binary's. `Err` carries the logger and the message (the caller returns NULL).
+    pub fn new(
+        logger: Logger,
+        token_given: &str,
+        resource_path: Option<&str>,
+    ) -> Result<Self, (Logger, String)> {
+        let token = crate::description::token::<F>();
+        if token_given != token {
+            return Err((
+                logger,
+                format!(
+                    "fmi3InstantiateCoSimulation: instantiationToken '{token_given}' does not match this binary's token '{token}' of {}: the modelDescription.xml and the binary come from different builds; rebuild the FMU",
+                    F::MODEL_IDENTIFIER
+                ),
+            ));
+        }
+        let resource_dir = resource_path
+            .filter(|p| !p.is_empty())
+            .map(std::path::PathBuf::from);
+        let n = F::AXES.start();
+        let info = F::info(n);
+        let layout = Layout::new(F::ROWS, n, &info.variables);
+        let engine = F::engine(n, logger, info, token.clone(), resource_dir.clone());
+        Ok(Instance3 {
+            engine: Some(engine),
+            layout,
+            mode: Mode::Engine,
+            pending_n: n,
+            token,
+            resource_dir,
+            _fmu: std::marker::PhantomData,
+        })
+    }
+
+    /// The engine (always present between calls).
+    #[inline]
+    pub fn engine(&mut self) -> &mut dyn Engine {
+        self.engine
+            .as_deref_mut()
+            .expect("the engine is only taken out while it is rebuilt")
+    }
+    fn engine_ref(&self) -> &dyn Engine {
+        self.engine
+            .as_deref()
+            .expect("the engine is only taken out while it is rebuilt")
+    }
+
+    /// The current number of axes.
+    pub fn n(&self) -> usize {
+        self.layout.n
+    }
+    /// The adapter's mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+    /// The layout of the variables for the current `n`.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    fn error(&self, message: &str) -> Status {
+        self.engine_ref().log(Status::Error, message);
+        Status::Error
+    }
+
+    /// Check the state mask of `func`; outside [`Mode::Engine`] only functions with
+    /// `in_config` are allowed.
+    pub fn allowed(&self, func: &str, mask: u32, in_config: bool) -> Result<(), Status> {
+        if self.mode != Mode::Engine && !in_config {
+            let mode = match self.mode {
+                Mode::Configuration => "ConfigurationMode",
+                _ => "ReconfigurationMode",
+            };
+            return Err(self.error(&format!("{func}: illegal call sequence: not allowed in {mode}; call fmi3ExitConfigurationMode first")));
+        }
+        self.engine_ref().allowed(func, mask)
+    }
+
+    /// Log an error message.
+    pub fn log_error(&self, message: &str) {
+        self.engine_ref().log(Status::Error, message);
+    }
+
+    /// Log a fatal message and mark the instance unusable (a contained panic).
+    pub fn set_fatal(&mut self, message: &str) {
+        if let Some(e) = self.engine.as_deref_mut() {
+            e.set_fatal();
+            e.log(Status::Fatal, message);
+        }
+    }
+
+    /// `fmi3EnterConfigurationMode`: from Instantiated into ConfigurationMode, from StepMode
+    /// into ReconfigurationMode.
+    pub fn enter_configuration_mode(&mut self) -> Status {
+        if self.mode != Mode::Engine {
+            return self.error("fmi3EnterConfigurationMode: illegal call sequence: already in configuration mode");
+        }
+        if !F::AXES.is_structural() {
+            return self.error(&format!("fmi3EnterConfigurationMode: {} has no structural parameters (n = {} is fixed)", F::MODEL_IDENTIFIER, self.n()));
+        }
+        self.mode = match self.engine_ref().state() {
+            State::Instantiated => Mode::Configuration,
+            _ => Mode::Reconfiguration,
+        };
+        self.pending_n = self.n();
+        Status::Ok
+    }
+
+    /// `fmi3ExitConfigurationMode`: a new `n` rebuilds the engine (start values, the new
+    /// layout) for it.
+    pub fn exit_configuration_mode(&mut self) -> Status {
+        match self.mode {
+            Mode::Engine => {
+                return self.error("fmi3ExitConfigurationMode: illegal call sequence: not in configuration or reconfiguration mode");
+            }
+            Mode::Reconfiguration => {}
+            Mode::Configuration if self.pending_n != self.n() => {
+                let n = self.pending_n;
+                let logger = self
+                    .engine
+                    .take()
+                    .expect("the engine is present")
+                    .into_logger();
+                let info = F::info(n);
+                self.layout = Layout::new(F::ROWS, n, &info.variables);
+                self.engine = Some(F::engine(
+                    n,
+                    logger,
+                    info,
+                    self.token.clone(),
+                    self.resource_dir.clone(),
+                ));
+            }
+            Mode::Configuration => {}
+        }
+        self.mode = Mode::Engine;
+        Status::Ok
+    }
+
+    /// `fmi3EnterInitializationMode` with its start and stop time.
+    pub fn enter_initialization_mode(&mut self, start: f64, stop: Option<f64>) -> Status {
+        let st = self.engine().setup_experiment(start, stop);
+        if st != Status::Ok {
+            return st;
+        }
+        self.engine().enter_initialization_mode()
+    }
+
+    /// `fmi3Reset`: the start values of the current `n` (a structural parameter keeps its
+    /// value, as a configuration of the instance).
+    pub fn reset(&mut self) -> Status {
+        self.mode = Mode::Engine;
+        self.engine().reset()
+    }
+
+    /// Look up `vr` for the Get/Set family `kind` of function `func`.
+    fn lookup(&self, func: &str, vr: u32, kind: Kind) -> Result<&Var, Status> {
+        match self.layout.var(vr) {
+            Some(v) if v.kind == kind => Ok(v),
+            Some(v) => Err(self.error(&format!(
+                "{func}: variable '{}' (value reference {vr}) is of type {}, not {}; use fmi3{}{}",
+                v.name,
+                v.kind.access_name(),
+                kind.access_name(),
+                &func[4..7],
+                v.kind.access_name()
+            ))),
+            None if vr == N_VR && F::AXES.is_structural() => Err(self.error(&format!(
+                "{func}: variable 'n' (value reference 0) is of type UInt64; use fmi3{}UInt64",
+                &func[4..7]
+            ))),
+            None => Err(self.error(&format!(
+                "{func}: unknown value reference {vr} of {}",
+                F::MODEL_IDENTIFIER
+            ))),
+        }
+    }
+
+    /// The element count of `vrs` (all of type `kind`), checked against `n_values`.
+    fn count(&self, func: &str, vrs: &[u32], kind: Kind, n_values: usize) -> Result<(), Status> {
+        let mut total = 0usize;
+        for vr in vrs {
+            total += self.lookup(func, *vr, kind)?.len as usize;
+        }
+        if total != n_values {
+            return Err(self.error(&format!("{func}: nValues = {n_values}, but the {} variables given have {total} elements (n = {}); arrays are serialized element by element", vrs.len(), self.n())));
+        }
+        Ok(())
+    }
+
+    /// `fmi3GetFloat64`: the elements of each variable in turn.
+    pub fn get_float64(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        if let Err(s) = self.count(func, vrs, Kind::Float64, out.len()) {
+            return s;
+        }
+        let Instance3 { engine, layout, .. } = self;
+        let engine = engine.as_deref_mut().expect("the engine is present");
+        let mut pos = 0;
+        for vr in vrs {
+            let v = layout.var(*vr).expect("checked by count");
+            let len = v.len as usize;
+            let st = engine.get_real(func, layout.flat(v), &mut out[pos..pos + len]);
+            if st > Status::Warning {
+                return st;
+            }
+            pos += len;
+        }
+        Status::Ok
+    }
+
+    /// `fmi3SetFloat64`: every element checked first, then all applied or none.
+    pub fn set_float64(&mut self, func: &str, vrs: &[u32], vals: &[f64]) -> Status {
+        if let Err(s) = self.count(func, vrs, Kind::Float64, vals.len()) {
+            return s;
+        }
+        let Instance3 { engine, layout, .. } = self;
+        let engine = engine.as_deref_mut().expect("the engine is present");
+        let mut pos = 0;
+        for vr in vrs {
+            let v = layout.var(*vr).expect("checked by count");
+            let len = v.len as usize;
+            if let Err(s) = engine.check_reals(func, layout.flat(v), &vals[pos..pos + len]) {
+                return s;
+            }
+            pos += len;
+        }
+        pos = 0;
+        for vr in vrs {
+            let v = layout.var(*vr).expect("checked by count");
+            let len = v.len as usize;
+            engine.apply_reals(layout.flat(v), &vals[pos..pos + len]);
+            pos += len;
+        }
+        Status::Ok
+    }
+
+    /// The getters of integer-valued families (Int32, Int64 for Enumerations, Boolean), one
+    /// element at a time through `put`.
+    fn get_ints(
+        &mut self,
+        func: &str,
+        kind: Kind,
+        vrs: &[u32],
+        n_values: usize,
+        mut put: impl FnMut(usize, i32),
+    ) -> Status {
+        if let Err(s) = self.count(func, vrs, kind, n_values) {
+            return s;
+        }
+        let acc = accessor(kind);
+        let Instance3 { engine, layout, .. } = self;
+        let engine = engine.as_deref_mut().expect("the engine is present");
+        let mut pos = 0;
+        for vr in vrs {
+            let v = layout.var(*vr).expect("checked by count");
+            for k in layout.flat(v) {
+                let mut x = [0i32];
+                let st = engine.get_ints(func, acc, std::slice::from_ref(k), &mut x);
+                if st > Status::Warning {
+                    return st;
+                }
+                put(pos, x[0]);
+                pos += 1;
+            }
+        }
+        Status::Ok
+    }
+
+    /// The setters of integer-valued families: `get(i)` is element `i` as i32 (`Err`: the
+    /// value does not fit, with its text); checked first, then all applied or none.
+    fn set_ints(
+        &mut self,
+        func: &str,
+        kind: Kind,
+        vrs: &[u32],
+        n_values: usize,
+        get: impl Fn(usize) -> Result<i32, String>,
+    ) -> Status {
+        if let Err(s) = self.count(func, vrs, kind, n_values) {
+            return s;
+        }
+        let acc = accessor(kind);
+        for pass in [false, true] {
+            let mut pos = 0;
+            for vr in vrs {
+                let v = self.layout.var(*vr).expect("checked by count");
+                let (flat, len) = (v.flat, v.len);
+                for k in flat..flat + len {
+                    let x = match get(pos) {
+                        Ok(x) => x,
+                        Err(text) => {
+                            let name = &self.layout.var(*vr).expect("checked").name;
+                            return self.error(&format!("{func}: value {text} for '{name}' is outside the range of the variable; the value was not applied"));
+                        }
+                    };
+                    if pass {
+                        self.engine().apply_ints(acc, &[k], &[x]);
+                    } else if let Err(s) = self.engine_ref().check_ints(func, acc, &[k], &[x]) {
+                        return s;
+                    }
+                    pos += 1;
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    /// `fmi3GetInt32`.
+    pub fn get_int32(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_ints("fmi3GetInt32", Kind::Int32, vrs, out.len(), |i, x| out[i] = x)
+    }
+    /// `fmi3SetInt32`.
+    pub fn set_int32(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
+        self.set_ints("fmi3SetInt32", Kind::Int32, vrs, vals.len(), |i| Ok(vals[i]))
+    }
+    /// `fmi3GetInt64` (Enumerations).
+    pub fn get_int64(&mut self, vrs: &[u32], out: &mut [i64]) -> Status {
+        self.get_ints("fmi3GetInt64", Kind::Enumeration, vrs, out.len(), |i, x| {
+            out[i] = x as i64
+        })
+    }
+    /// `fmi3SetInt64` (Enumerations; the item values fit i32).
+    pub fn set_int64(&mut self, vrs: &[u32], vals: &[i64]) -> Status {
+        self.set_ints("fmi3SetInt64", Kind::Enumeration, vrs, vals.len(), |i| {
+            i32::try_from(vals[i]).map_err(|_| vals[i].to_string())
+        })
+    }
+    /// `fmi3GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+        self.get_ints("fmi3GetBoolean", Kind::Boolean, vrs, out.len(), |i, x| {
+            out[i] = x != 0
+        })
+    }
+    /// `fmi3SetBoolean`.
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[bool]) -> Status {
+        self.set_ints("fmi3SetBoolean", Kind::Boolean, vrs, vals.len(), |i| {
+            Ok(vals[i] as i32)
+        })
+    }
+
+    /// `fmi3GetUInt64`: the structural parameter `n` (in configuration mode: as set there).
+    pub fn get_uint64(&mut self, vrs: &[u32], out: &mut [u64]) -> Status {
+        let func = "fmi3GetUInt64";
+        if !F::AXES.is_structural() && vrs.is_empty() && out.is_empty() {
+            return Status::Ok;
+        }
+        for vr in vrs {
+            if *vr != N_VR || !F::AXES.is_structural() {
+                return self.lookup(func, *vr, Kind::Float64).err().map_or_else(
+                    || self.error(&format!("{func}: variable at value reference {vr} is not UInt64")),
+                    |s| s,
+                );
+            }
+        }
+        if vrs.len() != out.len() {
+            return self.error(&format!(
+                "{func}: nValues = {}, but the {} variables given have {} elements",
+                out.len(),
+                vrs.len(),
+                vrs.len()
+            ));
+        }
+        let n = if self.mode == Mode::Configuration {
+            self.pending_n
+        } else {
+            self.n()
+        };
+        out.fill(n as u64);
+        Status::Ok
+    }
+
+    /// `fmi3SetUInt64`: the structural parameter `n`, in configuration mode only, within
+    /// its [min, max].
+    pub fn set_uint64(&mut self, vrs: &[u32], vals: &[u64]) -> Status {
+        let func = "fmi3SetUInt64";
+        if vrs.is_empty() && vals.is_empty() {
+            return Status::Ok;
+        }
+        for vr in vrs {
+            if *vr != N_VR || !F::AXES.is_structural() {
+                return self.lookup(func, *vr, Kind::Float64).err().map_or_else(
+                    || self.error(&format!("{func}: variable at value reference {vr} is not UInt64")),
+                    |s| s,
+                );
+            }
+        }
+        if vrs.len() != vals.len() {
+            return self.error(&format!(
+                "{func}: nValues = {}, but the {} variables given have {} elements",
+                vals.len(),
+                vrs.len(),
+                vrs.len()
+            ));
+        }
+        let (min, max) = F::AXES.range();
+        match self.mode {
+            Mode::Configuration => {}
+            Mode::Reconfiguration => {
+                return self.error(&format!("{func}: the structural parameter 'n' has variability fixed: it cannot change after initialization (it is {})", self.n()));
+            }
+            Mode::Engine => {
+                return self.error(&format!("{func}: the structural parameter 'n' is set in configuration mode: call fmi3EnterConfigurationMode right after fmi3InstantiateCoSimulation, set n, then fmi3ExitConfigurationMode"));
+            }
+        }
+        for &x in vals {
+            if x < min as u64 || x > max as u64 {
+                return self.error(&format!(
+                    "{func}: value {x} for 'n' is outside [{min}, {max}]; the value was not applied"
+                ));
+            }
+        }
+        if let Some(&x) = vals.last() {
+            self.pending_n = x as usize;
+        }
+        Status::Ok
+    }
+
+    /// The getters and setters of the types this FMU has no variables of (Float32, Int8..,
+    /// String, Binary, Clock): OK for no value references, else Error naming the type.
+    pub fn no_such_type(&self, func: &str, ty: &str, vrs: &[u32]) -> Status {
+        match vrs.first() {
+            None => Status::Ok,
+            Some(vr) => match self.layout.var(*vr) {
+                Some(v) => self.error(&format!(
+                    "{func}: variable '{}' (value reference {vr}) is of type {}, not {ty}",
+                    v.name,
+                    v.kind.access_name()
+                )),
+                None if *vr == N_VR && F::AXES.is_structural() => self.error(&format!(
+                    "{func}: variable 'n' (value reference 0) is of type UInt64, not {ty}"
+                )),
+                None => self.error(&format!(
+                    "{func}: unknown value reference {vr} of {} (it has no {ty} variables)",
+                    F::MODEL_IDENTIFIER
+                )),
+            },
+        }
+    }
+
+    /// `fmi3DoStep`; the out-arguments: no event handling, `terminateSimulation` after a
+    /// discarded step, no early return, the last successful time.
+    pub fn do_step(&mut self, t: f64, h: f64) -> (Status, bool, f64) {
+        let st = self.engine().do_step(t, h);
+        let e = self.engine_ref();
+        (st, e.terminated(), e.last_successful_time())
+    }
+
+    /// `fmi3GetFMUState`: a new state, or into `old` (reused when it has the same `n`).
+    pub fn get_fmu_state(&self, old: Option<&mut Fmu3State>) -> Option<Fmu3State> {
+        let e = self.engine_ref();
+        match old {
+            Some(s) => {
+                if !(s.n == self.n() && e.save_into(&mut s.saved)) {
+                    *s = Fmu3State {
+                        n: self.n(),
+                        saved: e.save(),
+                    };
+                }
+                None
+            }
+            None => Some(Fmu3State {
+                n: self.n(),
+                saved: e.save(),
+            }),
+        }
+    }
+
+    /// `fmi3SetFMUState`: only a state of the same `n`.
+    pub fn set_fmu_state(&mut self, s: &Fmu3State) -> Status {
+        if s.n != self.n() {
+            return self.error(&format!("fmi3SetFMUState: the state was saved with n = {}, this instance has n = {}; set n in configuration mode first", s.n, self.n()));
+        }
+        if !self.engine().restore(&s.saved) {
+            return self.error("fmi3SetFMUState: the state belongs to another model");
+        }
+        self.mode = Mode::Engine;
+        Status::Ok
+    }
+
+    /// `fmi3SerializeFMUState`: magic, `n`, then the engine's bytes.
+    pub fn serialize(&self, s: &Fmu3State) -> Option<Vec<u8>> {
+        let inner = self.engine_ref().serialize(&s.saved)?;
+        let mut out = Vec::with_capacity(16 + inner.len());
+        out.extend_from_slice(MAGIC);
+        out.extend_from_slice(&(s.n as u64).to_le_bytes());
+        out.extend_from_slice(&inner);
+        Some(out)
+    }
+
+    /// `fmi3DeserializeFMUState`: the header must be this project's and name this
+    /// instance's `n`; the engine checks the rest.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Fmu3State, String> {
+        if bytes.len() < 16 || &bytes[..8] != MAGIC {
+            return Err("not a serialized FMI 3.0 FMU state of this project (bad magic or truncated)".into());
+        }
+        let n = u64::from_le_bytes(bytes[8..16].try_into().expect("8 bytes"));
+        if n != self.n() as u64 {
+            return Err(format!("the state was saved with n = {n}, this instance has n = {}; set n in configuration mode first", self.n()));
+        }
+        let saved = self
+            .engine_ref()
+            .deserialize(&bytes[16..])
+            .map_err(|e| e.to_string())?;
+        Ok(Fmu3State {
+            n: n as usize,
+            saved,
+        })
+    }
+}
+
+fn accessor(kind: Kind) -> Accessor {
+    match kind {
+        Kind::Float64 => Accessor::Real,
+        Kind::Boolean => Accessor::Boolean,
+        Kind::Int32 | Kind::Enumeration => Accessor::Integer,
+    }
+}
+
+/// The number of axes of an FMU: fixed, or the structural parameter `n`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axes {
+    /// Fixed (arrays `<Dimension start="n"/>`, no structural parameter).
+    Fixed(usize),
+    /// The structural parameter `n` at VR 0 (UInt64, fixed), with start and [min, max].
+    Structural {
+        /// The start value.
+        start: usize,
+        /// The smallest allowed value.
+        min: usize,
+        /// The largest allowed value.
+        max: usize,
+    },
+}
+
+impl Axes {
+    /// The number of axes after instantiation.
+    pub const fn start(self) -> usize {
+        match self {
+            Axes::Fixed(n) => n,
+            Axes::Structural { start, .. } => start,
+        }
+    }
+    /// True for a structural parameter.
+    pub const fn is_structural(self) -> bool {
+        matches!(self, Axes::Structural { .. })
+    }
+    /// The allowed range of `n`.
+    pub const fn range(self) -> (usize, usize) {
+        match self {
+            Axes::Fixed(n) => (n, n),
+            Axes::Structural { min, max, .. } => (min, max),
+        }
+    }
+}

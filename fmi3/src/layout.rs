@@ -1,0 +1,143 @@
+//! FMI 3.0 value references onto the engine's flat ones. VR 0 is the structural parameter
+//! `n` (where the FMU has one); then one VR per table row in row order: a family over the
+//! axes is ONE array variable of `n` elements, a scalar one variable, a block of k the k
+//! scalars the model declares. Element `i` of the variable of row `r` is the flat (FMI 2.0)
+//! value reference `table::family(rows, n, r.name).first + i`, so the engine keeps working on
+//! flat stores. The layout is built when the instance is made and when configuration mode
+//! ends (the only times `n` changes); the calls then look up and slice, never allocate.
+
+use fmu_core::table::{Row, Size, family};
+use fmu_core::variables::{VarType, Variable};
+
+/// The FMI 3.0 type of a variable (its Get/Set family).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// `Float64` (the table's Real).
+    Float64,
+    /// `Int32` (the table's Integer).
+    Int32,
+    /// `Enumeration`, accessed as `Int64`.
+    Enumeration,
+    /// `Boolean`.
+    Boolean,
+}
+
+impl Kind {
+    /// The kind of a table type.
+    pub fn of(ty: VarType) -> Kind {
+        match ty {
+            VarType::Real => Kind::Float64,
+            VarType::Integer => Kind::Int32,
+            VarType::Enumeration(_) => Kind::Enumeration,
+            VarType::Boolean => Kind::Boolean,
+        }
+    }
+    /// The type name of the Get/Set family (`Float64`, `Int32`, `Int64`, `Boolean`).
+    pub fn access_name(self) -> &'static str {
+        match self {
+            Kind::Float64 => "Float64",
+            Kind::Int32 => "Int32",
+            Kind::Enumeration => "Int64",
+            Kind::Boolean => "Boolean",
+        }
+    }
+}
+
+/// One FMI 3.0 variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Var {
+    /// Its value reference.
+    pub vr: u32,
+    /// Its name (the row's name; a block member's own name).
+    pub name: String,
+    /// The table row it comes from.
+    pub row: usize,
+    /// The first flat value reference of its elements.
+    pub flat: u32,
+    /// The number of elements (1 for a scalar).
+    pub len: u32,
+    /// An array (a family over the axes).
+    pub array: bool,
+    /// The FMI 3.0 type.
+    pub kind: Kind,
+}
+
+/// The FMI 3.0 variables of a table for `n` axes.
+#[derive(Clone, Debug)]
+pub struct Layout {
+    /// The variables in VR order, from VR 1 (index `vr - 1`).
+    pub vars: Vec<Var>,
+    /// The number of axes.
+    pub n: usize,
+    /// Flat value references `0, 1, ..`: a variable's elements are a slice of it.
+    ident: Vec<u32>,
+    /// The FMI 3.0 VR of each flat value reference.
+    of_flat: Vec<u32>,
+}
+
+impl Layout {
+    /// The layout of `rows` for `n` axes; `flat` is the model's flat table for `n` (it names
+    /// and types the blocks' members).
+    pub fn new(rows: &[Row], n: usize, flat: &[Variable]) -> Layout {
+        let mut vars = Vec::new();
+        for (r, row) in rows.iter().enumerate() {
+            let f = family(rows, n, row.name);
+            let mut push = |name: String, flat_vr: u32, len: u32, array: bool, ty: VarType| {
+                let vr = vars.len() as u32 + 1;
+                vars.push(Var {
+                    vr,
+                    name,
+                    row: r,
+                    flat: flat_vr,
+                    len,
+                    array,
+                    kind: Kind::of(ty),
+                });
+            };
+            match row.size {
+                Size::One => push(row.name.into(), f.first, 1, false, row.ty),
+                Size::Axes => push(row.name.into(), f.first, f.len, true, row.ty),
+                Size::Block(_) => {
+                    for vr in f.vrs() {
+                        let v = flat.iter().find(|v| v.vr == vr);
+                        let (name, ty) = v.map_or((format!("{}[{vr}]", row.name), row.ty), |v| {
+                            (v.name.clone(), v.ty)
+                        });
+                        push(name, vr, 1, false, ty);
+                    }
+                }
+            }
+        }
+        let count = fmu_core::table::count(rows, n);
+        let mut of_flat = vec![0; count as usize];
+        for v in &vars {
+            for k in v.flat..v.flat + v.len {
+                of_flat[k as usize] = v.vr;
+            }
+        }
+        Layout {
+            vars,
+            n,
+            ident: (0..count).collect(),
+            of_flat,
+        }
+    }
+
+    /// The variable at FMI 3.0 value reference `vr` (VR 0, the structural parameter, is not
+    /// in the layout).
+    #[inline]
+    pub fn var(&self, vr: u32) -> Option<&Var> {
+        self.vars.get((vr as usize).wrapping_sub(1))
+    }
+
+    /// The flat value references of a variable's elements.
+    #[inline]
+    pub fn flat(&self, v: &Var) -> &[u32] {
+        &self.ident[v.flat as usize..(v.flat + v.len) as usize]
+    }
+
+    /// The FMI 3.0 value reference of a flat one.
+    pub fn of_flat(&self, flat: u32) -> Option<u32> {
+        self.of_flat.get(flat as usize).copied()
+    }
+}

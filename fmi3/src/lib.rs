@@ -1,0 +1,57 @@
+//! The FMI 3.0 Co-Simulation adapter of the project, written once for all FMUs, on the engine
+//! of `fmu-core` (the same state machine, guards, time keeping and FMU state as the FMI 2.0
+//! adapter `fmi2`; only this C shell differs).
+//!
+//! Design:
+//! - A model crate implements [`Fmu3`]: its table rows, its axes ([`Axes`]: fixed, or the
+//!   structural parameter `n` at value reference 0), its flat table for `n` axes and the
+//!   engine for `n` (for the controller a dispatch over N = 2..=16 onto the monomorphized
+//!   `SyncControllerN<N>`, so the FMI 3.0 controller runs the FMI 2.0 one's arithmetic).
+//! - [`export_fmu3!`] emits every `fmi3*` function (the unsupported ones, Model Exchange,
+//!   Scheduled Execution, clocks, derivatives, return fmi3Error with a message).
+//! - Value references are row-based ([`layout`]): a family over the axes is one array
+//!   variable (`<Dimension valueReference="0"/>` on `n`, or `<Dimension start="3"/>`), whose
+//!   elements map onto the engine's flat value references; nValues is the sum of the element
+//!   counts. Enumerations are accessed as Int64, `n` as UInt64, Booleans as C `bool`.
+//! - ConfigurationMode (from Instantiated) sets `n`; fmi3ExitConfigurationMode builds the
+//!   engine and the layout for it (the only allocation besides instantiation and FMU states).
+//!   ReconfigurationMode (from StepMode) exists, but `n` is fixed, so nothing changes there.
+//! - [`description`] writes the FMI 3.0 modelDescription.xml (instantiationToken = a hash of
+//!   the XML written without it, like the FMI 2.0 GUID).
+//!
+//! `unsafe` lives in [`export`] and [`log`] only, each block with a `// SAFETY:` line.
+#![warn(missing_docs)]
+
+pub mod description;
+pub mod engine;
+pub mod export;
+pub mod instance;
+pub mod layout;
+pub mod log;
+pub mod testing;
+pub mod types;
+
+pub use engine::{Engine, engine_of};
+pub use instance::{Axes, Instance3, Mode};
+
+use fmu_core::{ModelInfo, Row};
+
+/// An FMI 3.0 Co-Simulation FMU: a table and an engine per number of axes.
+pub trait Fmu3: 'static {
+    /// The modelIdentifier (the FMI 2.0 one: `target/fmu/3.0/<id>.fmu`).
+    const MODEL_IDENTIFIER: &'static str;
+    /// The table rows; the FMI 3.0 variables in order (value references 1, 2, ..).
+    const ROWS: &'static [Row];
+    /// Fixed axes or the structural parameter `n`.
+    const AXES: Axes;
+    /// The model's flat table and facts for `n` axes (FMI 2.0 numbering).
+    fn info(n: usize) -> ModelInfo;
+    /// The engine for `n` axes with the table `info` (see [`engine_of`]).
+    fn engine(
+        n: usize,
+        logger: log::Logger,
+        info: ModelInfo,
+        token: String,
+        resource_dir: Option<std::path::PathBuf>,
+    ) -> Box<dyn Engine>;
+}
