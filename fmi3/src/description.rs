@@ -7,7 +7,6 @@
 use std::fmt::Write;
 
 use fmu_core::engine::snapshot::fnv1a64;
-use fmu_core::table::Size;
 use fmu_core::units;
 use fmu_core::variables::{Causality, Dependencies, Initial, VarType, Variability, Variable};
 
@@ -75,7 +74,7 @@ fn deps(layout: &Layout, flat: &[Variable], v: &Var, initial: bool) -> Option<St
     )
 }
 
-fn variable_xml<F: Fmu3>(s: &mut String, layout: &Layout, flat: &[Variable], v: &Var) {
+fn variable_xml<F: Fmu3>(s: &mut String, flat: &[Variable], v: &Var) {
     let row = &F::ROWS[v.row];
     let x = &flat[v.flat as usize];
     let tag = match v.kind {
@@ -89,7 +88,12 @@ fn variable_xml<F: Fmu3>(s: &mut String, layout: &Layout, flat: &[Variable], v: 
     } else {
         x.description.clone()
     };
-    let _ = write!(s, "    <{tag} name=\"{}\" valueReference=\"{}\"", esc(&v.name), v.vr);
+    let _ = write!(
+        s,
+        "    <{tag} name=\"{}\" valueReference=\"{}\"",
+        esc(&v.name),
+        v.vr
+    );
     if let VarType::Enumeration(t) = x.ty {
         let _ = write!(s, " declaredType=\"{t}\"");
     }
@@ -147,13 +151,12 @@ fn variable_xml<F: Fmu3>(s: &mut String, layout: &Layout, flat: &[Variable], v: 
         }
     }
     let _ = writeln!(s, "    </{tag}>");
-    let _ = (layout, row.size == Size::Axes);
 }
 
 fn units_xml(s: &mut String, flat: &[Variable]) {
     let used: Vec<&units::Unit> = units::UNITS
         .iter()
-        .filter(|u| flat.iter().any(|v| v.unit == Some(u.name)))
+        .filter(|u| u.name == "s" || flat.iter().any(|v| v.unit == Some(u.name)))
         .collect();
     if used.is_empty() {
         return;
@@ -280,8 +283,13 @@ pub fn model_description<F: Fmu3>(token: &str) -> String {
         );
     }
     for v in &layout.vars {
-        variable_xml::<F>(&mut s, &layout, flat, v);
+        variable_xml::<F>(&mut s, flat, v);
     }
+    let _ = writeln!(
+        s,
+        "    <Float64 name=\"time\" valueReference=\"{}\" description=\"simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>",
+        layout.time_vr()
+    );
     s.push_str("  </ModelVariables>\n  <ModelStructure>\n");
     let outputs: Vec<&Var> = layout
         .vars

@@ -30,11 +30,17 @@ pub trait Engine: Send {
     fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status;
     fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status>;
     fn apply_reals(&mut self, vrs: &[u32], vals: &[f64]);
-    fn check_ints(&self, func: &str, acc: Accessor, vrs: &[u32], vals: &[i32])
-    -> Result<(), Status>;
+    fn check_ints(
+        &self,
+        func: &str,
+        acc: Accessor,
+        vrs: &[u32],
+        vals: &[i32],
+    ) -> Result<(), Status>;
     fn apply_ints(&mut self, acc: Accessor, vrs: &[u32], vals: &[i32]);
     fn do_step(&mut self, t: f64, h: f64) -> Status;
     fn last_successful_time(&self) -> f64;
+    fn time(&self) -> f64;
     fn terminated(&self) -> bool;
     /// A copy of the whole state.
     fn save(&self) -> Saved;
@@ -129,6 +135,9 @@ impl<M: Model> Engine for Instance<M, Callback> {
     fn terminated(&self) -> bool {
         Instance::terminated(self)
     }
+    fn time(&self) -> f64 {
+        Instance::time(self)
+    }
     fn save(&self) -> Saved {
         Box::new(self.get_fmu_state())
     }
@@ -151,7 +160,8 @@ impl<M: Model> Engine for Instance<M, Callback> {
         }
     }
     fn serialize(&self, s: &Saved) -> Option<Vec<u8>> {
-        s.downcast_ref::<Snap<M>>().map(|s| Instance::serialize(self, s))
+        s.downcast_ref::<Snap<M>>()
+            .map(|s| Instance::serialize(self, s))
     }
     fn deserialize(&self, bytes: &[u8]) -> Result<Saved, SnapshotError> {
         Instance::deserialize(self, bytes).map(|s| Box::new(s) as Saved)

@@ -193,7 +193,9 @@ pub unsafe fn set_debug_logging<F: Fmu3>(
         };
         let mut names: [&str; 16] = [""; 16];
         if cats.len() > names.len() {
-            inst.log_error("fmi3SetDebugLogging: more than 16 categories given; this FMU declares 6");
+            inst.log_error(
+                "fmi3SetDebugLogging: more than 16 categories given; this FMU declares 6",
+            );
             return fmi3Error;
         }
         for (i, p) in cats.iter().enumerate() {
@@ -316,26 +318,86 @@ macro_rules! setter {
     };
 }
 
-getter!(get_float64, "fmi3GetFloat64", f64, mask::GET, false, |i, vr, out| i
-    .get_float64("fmi3GetFloat64", vr, out));
-getter!(get_int32, "fmi3GetInt32", i32, mask::GET, false, |i, vr, out| i
-    .get_int32(vr, out));
-getter!(get_int64, "fmi3GetInt64", i64, mask::GET, false, |i, vr, out| i
-    .get_int64(vr, out));
-getter!(get_boolean, "fmi3GetBoolean", bool, mask::GET, false, |i, vr, out| i
-    .get_boolean(vr, out));
-getter!(get_uint64, "fmi3GetUInt64", u64, mask::ANY, true, |i, vr, out| i
-    .get_uint64(vr, out));
-setter!(set_float64, "fmi3SetFloat64", f64, mask::SET, false, |i, vr, v| i
-    .set_float64("fmi3SetFloat64", vr, v));
-setter!(set_int32, "fmi3SetInt32", i32, mask::SET, false, |i, vr, v| i
-    .set_int32(vr, v));
-setter!(set_int64, "fmi3SetInt64", i64, mask::SET, false, |i, vr, v| i
-    .set_int64(vr, v));
-setter!(set_boolean, "fmi3SetBoolean", bool, mask::SET, false, |i, vr, v| i
-    .set_boolean(vr, v));
-setter!(set_uint64, "fmi3SetUInt64", u64, mask::ANY, true, |i, vr, v| i
-    .set_uint64(vr, v));
+getter!(
+    get_float64,
+    "fmi3GetFloat64",
+    f64,
+    mask::GET,
+    false,
+    |i, vr, out| i.get_float64("fmi3GetFloat64", vr, out)
+);
+getter!(
+    get_int32,
+    "fmi3GetInt32",
+    i32,
+    mask::GET,
+    false,
+    |i, vr, out| i.get_int32(vr, out)
+);
+getter!(
+    get_int64,
+    "fmi3GetInt64",
+    i64,
+    mask::GET,
+    false,
+    |i, vr, out| i.get_int64(vr, out)
+);
+getter!(
+    get_boolean,
+    "fmi3GetBoolean",
+    bool,
+    mask::GET,
+    false,
+    |i, vr, out| i.get_boolean(vr, out)
+);
+getter!(
+    get_uint64,
+    "fmi3GetUInt64",
+    u64,
+    mask::ANY,
+    true,
+    |i, vr, out| i.get_uint64(vr, out)
+);
+setter!(
+    set_float64,
+    "fmi3SetFloat64",
+    f64,
+    mask::SET,
+    false,
+    |i, vr, v| i.set_float64("fmi3SetFloat64", vr, v)
+);
+setter!(
+    set_int32,
+    "fmi3SetInt32",
+    i32,
+    mask::SET,
+    false,
+    |i, vr, v| i.set_int32(vr, v)
+);
+setter!(
+    set_int64,
+    "fmi3SetInt64",
+    i64,
+    mask::SET,
+    false,
+    |i, vr, v| i.set_int64(vr, v)
+);
+setter!(
+    set_boolean,
+    "fmi3SetBoolean",
+    bool,
+    mask::SET,
+    false,
+    |i, vr, v| i.set_boolean(vr, v)
+);
+setter!(
+    set_uint64,
+    "fmi3SetUInt64",
+    u64,
+    mask::ANY,
+    true,
+    |i, vr, v| i.set_uint64(vr, v)
+);
 
 /// The getters and setters of types without variables here (Float32, Int8, UInt8, Int16,
 /// UInt16, UInt32, String, Binary, Clock).
@@ -548,6 +610,77 @@ pub fn not_supported<F: Fmu3>(c: fmi3Instance, func: &'static str) -> fmi3Status
     })
 }
 
+/// Helpers of [`export_fmu3!`] (one symbol each; `F` is the FMU type).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_unsupported {
+    ($F:ty, $name:ident ( $($arg:ident : $t:ty),* )) => {
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name(c: fmi3Instance, $($arg: $t),*) -> fmi3Status {
+            let _ = ($($arg),*);
+            $crate::export::not_supported::<$F>(c, stringify!($name))
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_no_type {
+    ($F:ty, $get:ident, $set:ident, $ty:literal, $t:ty) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            _v: *mut $t,
+            _nv: usize,
+        ) -> fmi3Status {
+            // SAFETY: forwarded under the FMI contract.
+            unsafe { $crate::export::no_such_type::<$F>(c, stringify!($get), $ty, vr, nvr) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            _v: *const $t,
+            _nv: usize,
+        ) -> fmi3Status {
+            // SAFETY: forwarded under the FMI contract.
+            unsafe { $crate::export::no_such_type::<$F>(c, stringify!($set), $ty, vr, nvr) }
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_typed {
+    ($F:ty, $get:ident, $set:ident, $t:ty, $g:ident, $s:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            v: *mut $t,
+            nv: usize,
+        ) -> fmi3Status {
+            // SAFETY: forwarded under the FMI contract.
+            unsafe { $crate::export::$g::<$F>(c, vr, nvr, v, nv) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            v: *const $t,
+            nv: usize,
+        ) -> fmi3Status {
+            // SAFETY: forwarded under the FMI contract.
+            unsafe { $crate::export::$s::<$F>(c, vr, nvr, v, nv) }
+        }
+    };
+}
+
 /// Emit every fmi3 symbol for one FMU type implementing [`Fmu3`]. Invoke once per cdylib.
 #[macro_export]
 macro_rules! export_fmu3 {
@@ -559,44 +692,6 @@ macro_rules! export_fmu3 {
             use $crate::export as x;
             use $crate::types::*;
             type F = $fmu;
-
-            macro_rules! unsupported {
-                ($name:ident ( $($arg:ident : $t:ty),* )) => {
-                    #[unsafe(no_mangle)]
-                    pub extern "C" fn $name(c: fmi3Instance, $($arg: $t),*) -> fmi3Status {
-                        let _ = ($($arg),*);
-                        x::not_supported::<F>(c, stringify!($name))
-                    }
-                };
-            }
-            macro_rules! no_type {
-                ($get:ident, $set:ident, $ty:literal, $t:ty) => {
-                    #[unsafe(no_mangle)]
-                    pub unsafe extern "C" fn $get(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *mut $t, _nv: usize) -> fmi3Status {
-                        // SAFETY: forwarded under the FMI contract.
-                        unsafe { x::no_such_type::<F>(c, stringify!($get), $ty, vr, nvr) }
-                    }
-                    #[unsafe(no_mangle)]
-                    pub unsafe extern "C" fn $set(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *const $t, _nv: usize) -> fmi3Status {
-                        // SAFETY: forwarded under the FMI contract.
-                        unsafe { x::no_such_type::<F>(c, stringify!($set), $ty, vr, nvr) }
-                    }
-                };
-            }
-            macro_rules! typed {
-                ($get:ident, $set:ident, $t:ty, $g:ident, $s:ident) => {
-                    #[unsafe(no_mangle)]
-                    pub unsafe extern "C" fn $get(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, v: *mut $t, nv: usize) -> fmi3Status {
-                        // SAFETY: forwarded under the FMI contract.
-                        unsafe { x::$g::<F>(c, vr, nvr, v, nv) }
-                    }
-                    #[unsafe(no_mangle)]
-                    pub unsafe extern "C" fn $set(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, v: *const $t, nv: usize) -> fmi3Status {
-                        // SAFETY: forwarded under the FMI contract.
-                        unsafe { x::$s::<F>(c, vr, nvr, v, nv) }
-                    }
-                };
-            }
 
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi3GetVersion() -> *const c_char {
@@ -649,17 +744,17 @@ macro_rules! export_fmu3 {
             pub extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
                 x::reset::<F>(c)
             }
-            typed!(fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, get_float64, set_float64);
-            typed!(fmi3GetInt32, fmi3SetInt32, fmi3Int32, get_int32, set_int32);
-            typed!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, get_int64, set_int64);
-            typed!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, get_uint64, set_uint64);
-            typed!(fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, get_boolean, set_boolean);
-            no_type!(fmi3GetFloat32, fmi3SetFloat32, "Float32", fmi3Float32);
-            no_type!(fmi3GetInt8, fmi3SetInt8, "Int8", fmi3Int8);
-            no_type!(fmi3GetUInt8, fmi3SetUInt8, "UInt8", fmi3UInt8);
-            no_type!(fmi3GetInt16, fmi3SetInt16, "Int16", fmi3Int16);
-            no_type!(fmi3GetUInt16, fmi3SetUInt16, "UInt16", fmi3UInt16);
-            no_type!(fmi3GetUInt32, fmi3SetUInt32, "UInt32", fmi3UInt32);
+            $crate::__fmi3_typed!(F, fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, get_float64, set_float64);
+            $crate::__fmi3_typed!(F, fmi3GetInt32, fmi3SetInt32, fmi3Int32, get_int32, set_int32);
+            $crate::__fmi3_typed!(F, fmi3GetInt64, fmi3SetInt64, fmi3Int64, get_int64, set_int64);
+            $crate::__fmi3_typed!(F, fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, get_uint64, set_uint64);
+            $crate::__fmi3_typed!(F, fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, get_boolean, set_boolean);
+            $crate::__fmi3_no_type!(F, fmi3GetFloat32, fmi3SetFloat32, "Float32", fmi3Float32);
+            $crate::__fmi3_no_type!(F, fmi3GetInt8, fmi3SetInt8, "Int8", fmi3Int8);
+            $crate::__fmi3_no_type!(F, fmi3GetUInt8, fmi3SetUInt8, "UInt8", fmi3UInt8);
+            $crate::__fmi3_no_type!(F, fmi3GetInt16, fmi3SetInt16, "Int16", fmi3Int16);
+            $crate::__fmi3_no_type!(F, fmi3GetUInt16, fmi3SetUInt16, "UInt16", fmi3UInt16);
+            $crate::__fmi3_no_type!(F, fmi3GetUInt32, fmi3SetUInt32, "UInt32", fmi3UInt32);
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetString(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *mut fmi3String, _nv: usize) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
@@ -725,34 +820,34 @@ macro_rules! export_fmu3 {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::deserialize_fmu_state::<F>(c, b, size, s) }
             }
-            unsupported!(fmi3EnterEventMode());
-            unsupported!(fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference, _n: *mut usize));
-            unsupported!(fmi3GetVariableDependencies(_dep: fmi3ValueReference, _ei: *mut usize, _ind: *mut fmi3ValueReference, _eii: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize));
-            unsupported!(fmi3GetDirectionalDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
-            unsupported!(fmi3GetAdjointDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
-            unsupported!(fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier));
-            unsupported!(fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier));
-            unsupported!(fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *mut fmi3Float64));
-            unsupported!(fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64));
-            unsupported!(fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *const fmi3Float64));
-            unsupported!(fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
-            unsupported!(fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *const fmi3Float64));
-            unsupported!(fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
-            unsupported!(fmi3EvaluateDiscreteStates());
-            unsupported!(fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _c2: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Float64));
-            unsupported!(fmi3EnterContinuousTimeMode());
-            unsupported!(fmi3CompletedIntegratorStep(_no_prior: fmi3Boolean, _enter: *mut fmi3Boolean, _term: *mut fmi3Boolean));
-            unsupported!(fmi3SetTime(_t: fmi3Float64));
-            unsupported!(fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize));
-            unsupported!(fmi3GetContinuousStateDerivatives(_dx: *mut fmi3Float64, _n: usize));
-            unsupported!(fmi3GetEventIndicators(_z: *mut fmi3Float64, _n: usize));
-            unsupported!(fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize));
-            unsupported!(fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize));
-            unsupported!(fmi3GetNumberOfEventIndicators(_n: *mut usize));
-            unsupported!(fmi3GetNumberOfContinuousStates(_n: *mut usize));
-            unsupported!(fmi3EnterStepMode());
-            unsupported!(fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize));
-            unsupported!(fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64));
+            $crate::__fmi3_unsupported!(F, fmi3EnterEventMode());
+            $crate::__fmi3_unsupported!(F, fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference, _n: *mut usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetVariableDependencies(_dep: fmi3ValueReference, _ei: *mut usize, _ind: *mut fmi3ValueReference, _eii: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetDirectionalDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetAdjointDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier));
+            $crate::__fmi3_unsupported!(F, fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier));
+            $crate::__fmi3_unsupported!(F, fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *mut fmi3Float64));
+            $crate::__fmi3_unsupported!(F, fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64));
+            $crate::__fmi3_unsupported!(F, fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *const fmi3Float64));
+            $crate::__fmi3_unsupported!(F, fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
+            $crate::__fmi3_unsupported!(F, fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *const fmi3Float64));
+            $crate::__fmi3_unsupported!(F, fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
+            $crate::__fmi3_unsupported!(F, fmi3EvaluateDiscreteStates());
+            $crate::__fmi3_unsupported!(F, fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _c2: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Float64));
+            $crate::__fmi3_unsupported!(F, fmi3EnterContinuousTimeMode());
+            $crate::__fmi3_unsupported!(F, fmi3CompletedIntegratorStep(_no_prior: fmi3Boolean, _enter: *mut fmi3Boolean, _term: *mut fmi3Boolean));
+            $crate::__fmi3_unsupported!(F, fmi3SetTime(_t: fmi3Float64));
+            $crate::__fmi3_unsupported!(F, fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetContinuousStateDerivatives(_dx: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetEventIndicators(_z: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetNumberOfEventIndicators(_n: *mut usize));
+            $crate::__fmi3_unsupported!(F, fmi3GetNumberOfContinuousStates(_n: *mut usize));
+            $crate::__fmi3_unsupported!(F, fmi3EnterStepMode());
+            $crate::__fmi3_unsupported!(F, fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize));
+            $crate::__fmi3_unsupported!(F, fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64));
         }
         pub use __fmi3_exports::*;
     };

@@ -207,10 +207,16 @@ impl<F: Fmu3> Instance3<F> {
     /// into ReconfigurationMode.
     pub fn enter_configuration_mode(&mut self) -> Status {
         if self.mode != Mode::Engine {
-            return self.error("fmi3EnterConfigurationMode: illegal call sequence: already in configuration mode");
+            return self.error(
+                "fmi3EnterConfigurationMode: illegal call sequence: already in configuration mode",
+            );
         }
         if !F::AXES.is_structural() {
-            return self.error(&format!("fmi3EnterConfigurationMode: {} has no structural parameters (n = {} is fixed)", F::MODEL_IDENTIFIER, self.n()));
+            return self.error(&format!(
+                "fmi3EnterConfigurationMode: {} has no structural parameters (n = {} is fixed)",
+                F::MODEL_IDENTIFIER,
+                self.n()
+            ));
         }
         self.mode = match self.engine_ref().state() {
             State::Instantiated => Mode::Configuration,
@@ -294,7 +300,11 @@ impl<F: Fmu3> Instance3<F> {
     fn count(&self, func: &str, vrs: &[u32], kind: Kind, n_values: usize) -> Result<(), Status> {
         let mut total = 0usize;
         for vr in vrs {
-            total += self.lookup(func, *vr, kind)?.len as usize;
+            total += if *vr == self.layout.time_vr() && kind == Kind::Float64 {
+                1
+            } else {
+                self.lookup(func, *vr, kind)?.len as usize
+            };
         }
         if total != n_values {
             return Err(self.error(&format!("{func}: nValues = {n_values}, but the {} variables given have {total} elements (n = {}); arrays are serialized element by element", vrs.len(), self.n())));
@@ -311,6 +321,11 @@ impl<F: Fmu3> Instance3<F> {
         let engine = engine.as_deref_mut().expect("the engine is present");
         let mut pos = 0;
         for vr in vrs {
+            if *vr == layout.time_vr() {
+                out[pos] = engine.time();
+                pos += 1;
+                continue;
+            }
             let v = layout.var(*vr).expect("checked by count");
             let len = v.len as usize;
             let st = engine.get_real(func, layout.flat(v), &mut out[pos..pos + len]);
@@ -324,6 +339,9 @@ impl<F: Fmu3> Instance3<F> {
 
     /// `fmi3SetFloat64`: every element checked first, then all applied or none.
     pub fn set_float64(&mut self, func: &str, vrs: &[u32], vals: &[f64]) -> Status {
+        if vrs.contains(&self.layout.time_vr()) {
+            return self.error(&format!("{func}: 'time' (value reference {}) is the independent variable; it cannot be set (fmi3DoStep advances it)", self.layout.time_vr()));
+        }
         if let Err(s) = self.count(func, vrs, Kind::Float64, vals.len()) {
             return s;
         }
@@ -421,11 +439,19 @@ impl<F: Fmu3> Instance3<F> {
 
     /// `fmi3GetInt32`.
     pub fn get_int32(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_ints("fmi3GetInt32", Kind::Int32, vrs, out.len(), |i, x| out[i] = x)
+        self.get_ints("fmi3GetInt32", Kind::Int32, vrs, out.len(), |i, x| {
+            out[i] = x
+        })
     }
     /// `fmi3SetInt32`.
     pub fn set_int32(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
-        self.set_ints("fmi3SetInt32", Kind::Int32, vrs, vals.len(), |i| Ok(vals[i]))
+        self.set_ints(
+            "fmi3SetInt32",
+            Kind::Int32,
+            vrs,
+            vals.len(),
+            |i| Ok(vals[i]),
+        )
     }
     /// `fmi3GetInt64` (Enumerations).
     pub fn get_int64(&mut self, vrs: &[u32], out: &mut [i64]) -> Status {
@@ -461,7 +487,11 @@ impl<F: Fmu3> Instance3<F> {
         for vr in vrs {
             if *vr != N_VR || !F::AXES.is_structural() {
                 return self.lookup(func, *vr, Kind::Float64).err().map_or_else(
-                    || self.error(&format!("{func}: variable at value reference {vr} is not UInt64")),
+                    || {
+                        self.error(&format!(
+                            "{func}: variable at value reference {vr} is not UInt64"
+                        ))
+                    },
                     |s| s,
                 );
             }
@@ -493,7 +523,11 @@ impl<F: Fmu3> Instance3<F> {
         for vr in vrs {
             if *vr != N_VR || !F::AXES.is_structural() {
                 return self.lookup(func, *vr, Kind::Float64).err().map_or_else(
-                    || self.error(&format!("{func}: variable at value reference {vr} is not UInt64")),
+                    || {
+                        self.error(&format!(
+                            "{func}: variable at value reference {vr} is not UInt64"
+                        ))
+                    },
                     |s| s,
                 );
             }
@@ -605,11 +639,17 @@ impl<F: Fmu3> Instance3<F> {
     /// instance's `n`; the engine checks the rest.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Fmu3State, String> {
         if bytes.len() < 16 || &bytes[..8] != MAGIC {
-            return Err("not a serialized FMI 3.0 FMU state of this project (bad magic or truncated)".into());
+            return Err(
+                "not a serialized FMI 3.0 FMU state of this project (bad magic or truncated)"
+                    .into(),
+            );
         }
         let n = u64::from_le_bytes(bytes[8..16].try_into().expect("8 bytes"));
         if n != self.n() as u64 {
-            return Err(format!("the state was saved with n = {n}, this instance has n = {}; set n in configuration mode first", self.n()));
+            return Err(format!(
+                "the state was saved with n = {n}, this instance has n = {}; set n in configuration mode first",
+                self.n()
+            ));
         }
         let saved = self
             .engine_ref()

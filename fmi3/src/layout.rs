@@ -136,6 +136,11 @@ impl Layout {
         &self.ident[v.flat as usize..(v.flat + v.len) as usize]
     }
 
+    /// The value reference of the independent variable `time` (after the last row's).
+    pub fn time_vr(&self) -> u32 {
+        self.vars.len() as u32 + 1
+    }
+
     /// The FMI 3.0 value reference of a flat one.
     pub fn of_flat(&self, flat: u32) -> Option<u32> {
         self.of_flat.get(flat as usize).copied()

@@ -44,7 +44,14 @@ impl Sink for Callback {
         let category = CString::new(cat.name()).unwrap_or_default();
         // SAFETY: `cb` is the importer's fmi3LogMessageCallback; both strings are valid
         // NUL-terminated C strings that outlive the call.
-        unsafe { cb(self.env, fmi3Status::from(status), category.as_ptr(), msg.as_ptr()) };
+        unsafe {
+            cb(
+                self.env,
+                fmi3Status::from(status),
+                category.as_ptr(),
+                msg.as_ptr(),
+            )
+        };
     }
 }
 
