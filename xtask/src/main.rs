@@ -71,6 +71,36 @@ const FMUS: &[FmuCrate] = &[
     },
 ];
 
+/// An FMI 3.0 FMU of the workspace: packed to `target/fmu/3.0/<modelIdentifier>.fmu` with the
+/// FMI 2.0 model identifiers; the cdylib is `libfmi3_<modelIdentifier>.so` (no clash with the
+/// FMI 2.0 ones in the same target directory), packed as `binaries/x86_64-linux/<id>.so`.
+struct Fmu3Crate {
+    package: &'static str,
+    model_identifier: &'static str,
+    description_bin: &'static str,
+}
+
+const FMUS3: &[Fmu3Crate] = &[
+    Fmu3Crate {
+        package: "sync-controller-fmi3",
+        model_identifier: "SyncController",
+        description_bin: "sync-controller-fmi3-description",
+    },
+    Fmu3Crate {
+        package: "prr-plant-fmu-3",
+        model_identifier: "PrrPlant",
+        description_bin: "prr-plant-fmu-3-description",
+    },
+    Fmu3Crate {
+        package: "prr-trajectory-fmu-3",
+        model_identifier: "PrrTrajectory",
+        description_bin: "prr-trajectory-fmu-3-description",
+    },
+];
+
+/// The number of fmi3 functions every FMI 3.0 binary exports (fmi3Functions.h).
+const FMI3_FUNCTIONS: usize = 75;
+
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
@@ -110,17 +140,25 @@ fn output(cmd: &mut Command) -> Result<String> {
 }
 
 fn description(f: &FmuCrate, what: &str) -> Result<String> {
+    description_of(f.package, f.description_bin, what)
+}
+
+fn description_of(package: &str, bin: &str, what: &str) -> Result<String> {
     output(cargo().args([
         "run",
         "--quiet",
         "--release",
         "-p",
-        f.package,
+        package,
         "--bin",
-        f.description_bin,
+        bin,
         "--",
         what,
     ]))
+}
+
+fn description3(f: &Fmu3Crate) -> Result<String> {
+    description_of(f.package, f.description_bin, "xml")
 }
 
 /// Replace the text between the README markers of model `id` with `table`.
@@ -151,11 +189,26 @@ fn model_descriptions() -> Result<bool> {
         eprintln!("xtask: updated the variable tables in README.md (commit it)");
         changed = true;
     }
-    for f in FMUS {
-        let xml = description(f, "xml")?;
-        let path = root()
-            .join("modelDescription")
-            .join(format!("{}.xml", f.model_identifier));
+    let xmls = FMUS
+        .iter()
+        .map(|f| {
+            Ok((
+                description(f, "xml")?,
+                root()
+                    .join("modelDescription")
+                    .join(format!("{}.xml", f.model_identifier)),
+            ))
+        })
+        .chain(FMUS3.iter().map(|f| {
+            Ok((
+                description3(f)?,
+                root()
+                    .join("modelDescription/3.0")
+                    .join(format!("{}.xml", f.model_identifier)),
+            ))
+        }))
+        .collect::<Result<Vec<_>>>()?;
+    for (xml, path) in xmls {
         if std::fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
             std::fs::create_dir_all(path.parent().unwrap())?;
             std::fs::write(&path, &xml)?;
@@ -205,6 +258,79 @@ fn pack(f: &FmuCrate, dir: &Path) -> Result<PathBuf> {
     Ok(fmu)
 }
 
+/// The FMI 3.0 FMU's shared library in the build directory `dir`.
+fn so3_in(dir: &Path, f: &Fmu3Crate) -> PathBuf {
+    dir.join(format!("libfmi3_{}.so", f.model_identifier))
+}
+
+/// Pack target/fmu/3.0/<id>.fmu: modelDescription.xml and binaries/x86_64-linux/<id>.so.
+fn pack3(f: &Fmu3Crate, dir: &Path) -> Result<PathBuf> {
+    let so = so3_in(dir, f);
+    if !so.exists() {
+        bail!(
+            "{} not found: the release build of {} did not produce it",
+            so.display(),
+            f.package
+        );
+    }
+    let xml = description3(f)?;
+    let out_dir = root().join("target/fmu/3.0");
+    std::fs::create_dir_all(&out_dir)?;
+    let fmu = out_dir.join(format!("{}.fmu", f.model_identifier));
+    let file =
+        std::fs::File::create(&fmu).with_context(|| format!("cannot create {}", fmu.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    zip.start_file("modelDescription.xml", opts)?;
+    zip.write_all(xml.as_bytes())?;
+    zip.start_file(
+        format!("binaries/x86_64-linux/{}.so", f.model_identifier),
+        opts.unix_permissions(0o755),
+    )?;
+    zip.write_all(&std::fs::read(&so)?)?;
+    zip.finish()?;
+    eprintln!("xtask: wrote {}", fmu.display());
+    Ok(fmu)
+}
+
+/// `nm -D` of an FMI 3.0 binary must show the 75 fmi3 functions and nothing else of ours.
+fn check_symbols3(f: &Fmu3Crate, dir: &Path) -> Result<()> {
+    let so = so3_in(dir, f);
+    let Ok(out) = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&so)
+        .output()
+    else {
+        eprintln!(
+            "xtask: nm not found, symbol check of 3.0/{} skipped (install binutils)",
+            f.model_identifier
+        );
+        return Ok(());
+    };
+    let out = String::from_utf8(out.stdout)?;
+    let syms: Vec<&str> = out
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    let foreign: Vec<&&str> = syms.iter().filter(|s| !s.starts_with("fmi3")).collect();
+    if !foreign.is_empty() || syms.len() != FMI3_FUNCTIONS {
+        bail!(
+            "3.0/{}: exported symbols must be exactly the {FMI3_FUNCTIONS} fmi3 functions; found {} ({} others: {:?})",
+            f.model_identifier,
+            syms.len(),
+            foreign.len(),
+            foreign
+        );
+    }
+    eprintln!(
+        "xtask: 3.0/{}.so exports exactly the {FMI3_FUNCTIONS} fmi3 functions",
+        f.model_identifier
+    );
+    Ok(())
+}
+
 /// `nm -D` of the binary must show the fmi2 functions and nothing else of ours.
 fn check_symbols(f: &FmuCrate, dir: &Path) -> Result<()> {
     let so = so_in(dir, f);
@@ -252,11 +378,21 @@ fn fmu_binaries() -> Result<(Vec<PathBuf>, portable::Binaries)> {
     let venv = venv().map_err(|e| format!("{e:#}"));
     let packages: Vec<&str> = FMUS.iter().map(|f| f.package).collect();
     let bins = portable::build(&root(), venv.as_deref().map_err(String::clone), &packages)?;
+    // A build of their own: built together with the FMI 2.0 crates, cargo would unify the
+    // features of the model crates, and the FMI 3.0 binaries would carry the fmi2 symbols.
+    let packages3: Vec<&str> = FMUS3.iter().map(|f| f.package).collect();
+    let bins3 = portable::build(&root(), venv.as_deref().map_err(String::clone), &packages3)?;
+    if bins3.dir != bins.dir {
+        bail!("the FMI 2.0 and FMI 3.0 binaries were built differently (zig for one only)");
+    }
     model_descriptions()?;
     let fmus = FMUS
         .iter()
         .map(|f| pack(f, &bins.dir))
-        .collect::<Result<_>>()?;
+        .collect::<Result<Vec<_>>>()?;
+    for f in FMUS3 {
+        pack3(f, &bins.dir)?;
+    }
     Ok((fmus, bins))
 }
 
@@ -267,6 +403,11 @@ fn check_binaries(bins: &portable::Binaries) -> Result<()> {
         check_symbols(f, &bins.dir)?;
         portable::check_glibc(f.model_identifier, &so_in(&bins.dir, f), bins.portable)?;
         xmls.push(description(f, "xml")?);
+    }
+    for f in FMUS3 {
+        check_symbols3(f, &bins.dir)?;
+        let id = format!("3.0/{}", f.model_identifier);
+        portable::check_glibc(&id, &so3_in(&bins.dir, f), bins.portable)?;
     }
     let sos: Vec<PathBuf> = FMUS.iter().map(|f| so_in(&bins.dir, f)).collect();
     let fmus: Vec<memcheck::Fmu> = FMUS
