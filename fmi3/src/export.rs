@@ -434,18 +434,21 @@ pub unsafe fn do_step<F: Fmu3>(
     early_return: *mut fmi3Boolean,
     last_successful_time: *mut f64,
 ) -> fmi3Status {
+    // No event mode, no early return: false whatever the call does (also when refused).
+    // SAFETY: each pointer is NULL or writable, by the FMI contract.
+    unsafe {
+        for p in [event_handling_needed, early_return, terminate_simulation] {
+            if let Some(p) = p.as_mut() {
+                *p = false;
+            }
+        }
+    }
     with_instance::<F, _>(c, "fmi3DoStep", mask::DO_STEP, false, |inst| {
         let (st, terminated, last) = inst.do_step(t, h);
         // SAFETY: each pointer is NULL or writable, by the FMI contract.
         unsafe {
-            if let Some(p) = event_handling_needed.as_mut() {
-                *p = false;
-            }
             if let Some(p) = terminate_simulation.as_mut() {
                 *p = terminated;
-            }
-            if let Some(p) = early_return.as_mut() {
-                *p = false;
             }
             if let Some(p) = last_successful_time.as_mut() {
                 *p = last;
