@@ -1,12 +1,16 @@
 //! Controller hot path: one period through the FMI boundary (fmi2SetReal of 15 inputs,
-//! fmi2GetReal of 9 outputs, fmi2DoStep) vs the same law called directly in Rust.
-//! Prints the ratio and checks that the FMI path makes no allocation.
+//! fmi2GetReal of 9 outputs, fmi2DoStep; FMI 3.0: fmi3SetFloat64 of the 5 input arrays,
+//! fmi3GetFloat64 of the 3 output arrays, fmi3DoStep, n = 3) vs the same law called directly
+//! in Rust. Prints both ratios, measured in the same run, and checks that neither FMI path
+//! allocates.
 use criterion::{Criterion, criterion_group};
 use std::hint::black_box;
 use std::time::Instant;
 
 #[path = "../tests/common/alloc_counter.rs"]
 mod alloc_counter;
+#[path = "../controllers/fmi3/tests/common/hot3.rs"]
+mod hot3;
 #[path = "../tests/common/hot_path.rs"]
 mod hot_path;
 
@@ -56,6 +60,11 @@ fn benches(c: &mut Criterion) {
     g.bench_function("fmi_boundary_set15_get9_dostep", |b| {
         b.iter(|| black_box(hot.period()))
     });
+    let sink3 = fmi3::testing::LogSink::default();
+    let mut hot3 = hot3::Hot3::new(&sink3, 1, 3);
+    g.bench_function("fmi3_boundary_set5arrays_get3arrays_dostep", |b| {
+        b.iter(|| black_box(hot3.period()))
+    });
     g.bench_function("pure_law_output_advance", |b| {
         b.iter(|| black_box(pure_period(&p, &mut st, black_box(&x))))
     });
@@ -74,6 +83,16 @@ fn ratio_report() {
     }
     let fmi = t0.elapsed().as_secs_f64() / n as f64;
     let allocs = alloc_counter::allocations() - a0;
+    let sink3 = fmi3::testing::LogSink::default();
+    let mut hot3 = hot3::Hot3::new(&sink3, 1, 3);
+    hot3.period();
+    let a0 = alloc_counter::allocations();
+    let t0 = Instant::now();
+    for _ in 0..n {
+        black_box(hot3.period());
+    }
+    let fmi3 = t0.elapsed().as_secs_f64() / n as f64;
+    let allocs3 = alloc_counter::allocations() - a0;
     let (p, mut st, x) = pure_setup();
     let t0 = Instant::now();
     for _ in 0..n {
@@ -86,7 +105,14 @@ fn ratio_report() {
         pure * 1e9,
         fmi / pure
     );
+    println!(
+        "controller period through the FMI 3.0 boundary (n = 3, arrays): {:.1} ns; ratio FMI 3.0/pure = {:.2} (FMI 2.0: {:.2}, same run); allocations in {n} FMI 3.0 periods: {allocs3}",
+        fmi3 * 1e9,
+        fmi3 / pure,
+        fmi / pure
+    );
     assert_eq!(allocs, 0, "the hot path allocated");
+    assert_eq!(allocs3, 0, "the FMI 3.0 hot path allocated");
 }
 
 criterion_group!(group, benches);
