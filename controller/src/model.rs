@@ -1,6 +1,10 @@
 //! The SyncController FMU: its variable table (names fixed by the project, flat `_i` names,
 //! i = 1..3) and the mapping of values to the control laws in [`crate::laws`].
 //!
+//! The laws it offers are listed in one place, the registration line of [`registry`]: each
+//! brings its `controller` item, its parameter rows, the reading of its parameters and its
+//! saved state; adding a law changes nothing else here (see [`registry`], "Adding a law").
+//!
 //! Bad input and what the FMU answers (besides the layer's guards, see `fmi2::instance`): a
 //! gain outside its range (declared min/max) is fmi2Error at fmi2SetReal; a reference too
 //! close to 0 for `coupling = inverse_reference`, or any result that would not be finite, is
@@ -13,11 +17,11 @@ use fmi2::{
     VarType, Variable,
 };
 
-use crate::laws::law::{Adaptive, ControlLaw, Output, Pid, Synchronous, Valid};
-use crate::laws::{
-    AdaptiveParams, AdaptiveState, Coupling, Law, LawError, LawOutput, PidParams, PidState,
-    Signals, SyncCoupling, SyncParams, SyncState,
-};
+use crate::laws::law::Output;
+use crate::laws::{LawError, LawOutput, Signals};
+
+pub mod registry;
+use registry::{Active, States};
 
 /// Number of actuators of the P-R-R manipulator (the `SyncController` FMU).
 pub const N: usize = 3;
@@ -130,36 +134,16 @@ pub mod defaults {
 
 /// The controller for `N` axes: the internal states, one per law, so that switching the law
 /// between runs needs no reallocation. `SyncController` (n = 3) is [`SyncController`]; the
-/// FMUs for other n are `SyncController<n>` (see `controllers/`).
+/// FMUs for other n are `SyncController<n>` (see `controllers/`). The laws it offers are listed
+/// in one place, [`registry`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SyncControllerN<const N: usize> {
-    sync: SyncState<N>,
-    pid: PidState<N>,
-    adaptive: AdaptiveState<N>,
+    states: States<N>,
     /// The selected law with its parameters as last validated; validated again only when a
     /// value differs (a cache of the parameter values, not a state: not saved).
     active: Option<Active<N>>,
     /// eps and e could not be formed at the last output (logged once per episode).
     diagnostics_failed: bool,
-}
-
-/// The selected law and its validated parameters: the one place that lists the laws.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Active<const N: usize> {
-    Synchronous(Valid<SyncParams<N>>),
-    Pid(Valid<PidParams<N>>),
-    Adaptive(Valid<AdaptiveParams<N>>),
-}
-
-/// The cached set when its values are the current ones, else the current ones validated.
-fn keep_or_validate<const N: usize, L: ControlLaw<N>>(
-    cached: Option<Valid<L::Params>>,
-    now: L::Params,
-) -> Result<Valid<L::Params>, LawError> {
-    match cached {
-        Some(p) if *p.get() == now => Ok(p),
-        _ => L::validate(now),
-    }
 }
 
 /// The P-R-R controller, n = 3 (modelIdentifier `SyncController`).
@@ -185,63 +169,6 @@ impl<const N: usize> SyncControllerN<N> {
         }
     }
 
-    fn coupling(v: &Store) -> Result<SyncCoupling<N>, LawError> {
-        Ok(SyncCoupling {
-            coupling: Coupling::try_from(v.int(Vr::<N>::COUPLING))?,
-            s: v.reals_at(Vr::<N>::S.first),
-            q_ref_min: v.real(Vr::<N>::Q_REF_MIN),
-        })
-    }
-
-    fn law(v: &Store) -> Result<Law, LawError> {
-        Law::try_from(v.int(Vr::<N>::CONTROLLER))
-    }
-
-    fn sync_params(v: &Store) -> Result<SyncParams<N>, LawError> {
-        type R<const N: usize> = Vr<N>;
-        let p = SyncParams {
-            coupling: Self::coupling(v)?,
-            beta: v.real(R::<N>::BETA),
-            lambda: v.real(R::<N>::LAMBDA),
-            kh: v.reals_at(R::<N>::KH.first),
-            kc: v.reals_at(R::<N>::KC.first),
-            kr: v.reals_at(R::<N>::KR.first),
-            keps: v.real(R::<N>::KEPS),
-            delta_h: v.real(R::<N>::DELTA_H),
-            delta_c: v.real(R::<N>::DELTA_C),
-            sat_width: v.real(R::<N>::SAT_WIDTH),
-            tau_max: v.real(R::<N>::TAU_MAX),
-        };
-        Ok(p)
-    }
-
-    fn pid_params(v: &Store) -> Result<PidParams<N>, LawError> {
-        let p = PidParams {
-            kp: v.reals_at(Vr::<N>::KP.first),
-            ki: v.reals_at(Vr::<N>::KI.first),
-            kd: v.reals_at(Vr::<N>::KD.first),
-            tau_max: v.real(Vr::<N>::TAU_MAX),
-            coupling: Self::coupling(v)?,
-        };
-        Ok(p)
-    }
-
-    fn adaptive_params(v: &Store) -> Result<AdaptiveParams<N>, LawError> {
-        let p = AdaptiveParams {
-            lambda: v.real(Vr::<N>::LAMBDA_A),
-            ka: v.reals_at(Vr::<N>::KA.first),
-            gamma: [
-                v.real(Vr::<N>::GAMMA_M),
-                v.real(Vr::<N>::GAMMA_B),
-                v.real(Vr::<N>::GAMMA_C),
-            ],
-            v_smooth: v.real(Vr::<N>::V_SMOOTH),
-            tau_max: v.real(Vr::<N>::TAU_MAX),
-            coupling: Self::coupling(v)?,
-        };
-        Ok(p)
-    }
-
     /// The selected law with its parameters, validated only if they changed since the last
     /// call.
     fn refresh(&mut self, v: &Store) -> Result<Active<N>, LawError> {
@@ -253,43 +180,11 @@ impl<const N: usize> SyncControllerN<N> {
     /// The selected law with its current parameters: the cached set if the values are the
     /// same, else the values validated.
     fn active_now(&self, v: &Store) -> Result<Active<N>, LawError> {
-        use Active as A;
-        let a = match (Self::law(v)?, self.active) {
-            (Law::Synchronous, c) => A::Synchronous(keep_or_validate::<N, Synchronous>(
-                if let Some(A::Synchronous(p)) = c {
-                    Some(p)
-                } else {
-                    None
-                },
-                Self::sync_params(v)?,
-            )?),
-            (Law::Pid, c) => A::Pid(keep_or_validate::<N, Pid>(
-                if let Some(A::Pid(p)) = c {
-                    Some(p)
-                } else {
-                    None
-                },
-                Self::pid_params(v)?,
-            )?),
-            (Law::Adaptive, c) => A::Adaptive(keep_or_validate::<N, Adaptive>(
-                if let Some(A::Adaptive(p)) = c {
-                    Some(p)
-                } else {
-                    None
-                },
-                Self::adaptive_params(v)?,
-            )?),
-        };
-        Ok(a)
+        Active::select(v.int(Vr::<N>::CONTROLLER), self.active, v)
     }
 
     fn output_of(&self, a: &Active<N>, v: &Store) -> Result<Output<N>, LawError> {
-        let x = Self::signals(v);
-        match a {
-            Active::Synchronous(p) => Synchronous::output(p, &self.sync, &x),
-            Active::Pid(p) => Pid::output(p, &self.pid, &x),
-            Active::Adaptive(p) => Adaptive::output(p, &self.adaptive, &x),
-        }
+        a.output(&self.states, &Self::signals(v))
     }
 
     /// The outputs of the selected law at the current signals (no state change). eps and e
@@ -309,26 +204,16 @@ impl<const N: usize> SyncControllerN<N> {
     /// Advance the selected law's states over `h` with the signals held.
     pub fn advance(&mut self, v: &Store, h: f64) -> Result<(), LawError> {
         let a = self.refresh(v)?;
-        let x = Self::signals(v);
-        match &a {
-            Active::Synchronous(p) => Synchronous::advance(p, &mut self.sync, &x, h),
-            Active::Pid(p) => Pid::advance(p, &mut self.pid, &x, h),
-            Active::Adaptive(p) => Adaptive::advance(p, &mut self.adaptive, &x, h),
-        }
+        a.advance(&mut self.states, &Self::signals(v), h)
     }
 }
 
-/// The table, one row per variable or per family over the joints (`{i}`: the joint). Value
-/// references are the rows' positions ([`Vr`]). Gains: every gain is >= 0 (the constant
-/// coupling coefficients may be negative, and must be nonzero); the upper bounds are about
-/// 1000 times the largest value a tuned set or a sweep of this project uses: beyond them the
-/// controller only saturates.
+/// The rows every law shares: signals, outputs, the law's selector and the coupling of eps
+/// and e; the laws' own parameters follow ([`registry`]).
 #[rustfmt::skip]
-pub const ROWS: &[Row] = {
+const COMMON_ROWS: &[Row] = {
     use defaults as d;
-    const fn gain(name: &'static str, start: f64, min: f64, max: f64, unit: &'static str, display: &'static str, what: &'static str) -> Row {
-        Row::real(name).tunable(start).range(min, max).unit(unit, display).describe(what)
-    }
+    use registry::gain;
     &[
         Row::real("q_ref").axes().input(d::Q_START).unit("m", "mm").describe("desired position q^d of joint {i}"),
         Row::real("v_ref").axes().input(0.0).unit("m/s", "mm/s").describe("desired velocity of joint {i}"),
@@ -342,26 +227,28 @@ pub const ROWS: &[Row] = {
         Row::typed("coupling", VarType::Enumeration("CouplingType")).fixed(1.0).describe("coupling coefficients: inverse_reference s_i = 1/q_ref_i (eq. 23) or constant s_i"),
         gain("s",         d::S,         -1e6, 1e6, "1/m",      "",     "constant coupling coefficient s_i (coupling = constant), nonzero").axes(),
         gain("q_ref_min", d::Q_REF_MIN, 0.0, 1.0,  "m",        "mm",   "inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN"),
-        gain("beta",      d::BETA,      0.0, 1e5,  "1/s",      "",     "weight of the synchronization integral, eq. (7)"),
-        gain("Lambda",    d::LAMBDA,    0.0, 1e6,  "1/s",      "",     "command vector gain, eq. (9)"),
-        gain("KH",        d::KH,        0.0, 1e5,  "kg",       "",     "feedforward gain K^H_i, eq. (11)").axes(),
-        gain("KC",        d::KC,        0.0, 1e6,  "N.s/m",    "",     "feedforward gain K^C_i, eq. (11)").axes(),
-        gain("Kr",        d::KR,        0.0, 1e8,  "N.s/m",    "",     "feedback gain K_ri, eq. (11)").axes(),
-        gain("Keps",      d::KEPS,      0.0, 1e8,  "N.m",      "",     "synchronization feedback gain K_eps, eq. (11)"),
-        gain("DeltaH",    d::DELTA_H,   0.0, 1e5,  "kg",       "",     "robust gain Delta^H, eq. (12)"),
-        gain("DeltaC",    d::DELTA_C,   0.0, 1e6,  "N.s/m",    "",     "robust gain Delta^C, eq. (12)"),
-        gain("sat_width", d::SAT_WIDTH, 0.0, 10.0, "m/s",      "mm/s", "0: sign() in eq. (11); > 0: tanh(x / sat_width) against chattering"),
-        gain("tau_max",   0.0,          0.0, 1e9,  "N",        "",     "output saturation |tau_i| <= tau_max for every law (0 = none)"),
-        gain("Kp",        d::KP,        0.0, 1e10, "N/m",      "",     "PID proportional gain").axes(),
-        gain("Ki",        d::KI,        0.0, 1e12, "N/(m.s)",  "",     "PID integral gain (conditional-integration anti-windup)").axes(),
-        gain("Kd",        d::KD,        0.0, 1e8,  "N.s/m",    "",     "PID derivative gain").axes(),
-        gain("Lambda_a",  d::LAMBDA_A,  0.0, 1e6,  "1/s",      "",     "adaptive: sliding surface gain, s = dq' + Lambda_a dq"),
-        gain("Ka",        d::KA,        0.0, 1e8,  "N.s/m",    "",     "adaptive: feedback gain K_a, eq. (24)").axes(),
-        gain("Gamma_m",   d::GAMMA_M,   0.0, 1e8,  "kg.s2/m2", "",     "adaptive: adaptation gain of the mass estimate, eq. (25)"),
-        gain("Gamma_b",   d::GAMMA_B,   0.0, 1e10, "kg/m2",    "",     "adaptive: adaptation gain of the viscous-friction estimate, eq. (25)"),
-        gain("Gamma_c",   d::GAMMA_C,   0.0, 1e10, "N/m",      "",     "adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)"),
-        gain("v_smooth",  d::V_SMOOTH,  0.0, 10.0, "m/s",      "mm/s", "adaptive: velocity scale of the Coulomb regressor tanh(q_r'/v_smooth)"),
     ]
+};
+
+/// The table, one row per variable or per family over the joints (`{i}`: the joint): the
+/// common rows, then each registered law's parameters in registration order. Value
+/// references are the rows' positions ([`Vr`]). Gains: every gain is >= 0 (the constant
+/// coupling coefficients may be negative, and must be nonzero); the upper bounds are about
+/// 1000 times the largest value a tuned set or a sweep of this project uses: beyond them the
+/// controller only saturates.
+pub const ROWS: &[Row] = &{
+    const LEN: usize = COMMON_ROWS.len() + registry::LAW_ROWS.len();
+    let mut a = [Row::real(""); LEN];
+    let mut k = 0;
+    while k < LEN {
+        a[k] = if k < COMMON_ROWS.len() {
+            COMMON_ROWS[k]
+        } else {
+            registry::LAW_ROWS[k - COMMON_ROWS.len()]
+        };
+        k += 1;
+    }
+    a
 };
 
 /// Value references of every parameter (the knowns of initialization mode besides inputs).
@@ -476,23 +363,7 @@ impl<const N: usize> Model for SyncControllerN<N> {
                 EnumType {
                     name: "ControllerType",
                     description: "control law",
-                    items: vec![
-                        EnumItem {
-                            name: "synchronous",
-                            value: 1,
-                            description: "synchronous control, eq. (6)-(12)",
-                        },
-                        EnumItem {
-                            name: "pid",
-                            value: 2,
-                            description: "independent joint PID",
-                        },
-                        EnumItem {
-                            name: "adaptive",
-                            value: 3,
-                            description: "Slotine-Li adaptive control, eq. (24)-(25)",
-                        },
-                    ],
+                    items: registry::items(),
                 },
                 EnumType {
                     name: "CouplingType",
@@ -557,27 +428,20 @@ impl<const N: usize> Model for SyncControllerN<N> {
     }
 
     fn save(&self, out: &mut Vec<f64>) {
-        out.extend_from_slice(&self.sync.integral);
-        out.extend_from_slice(&self.pid.integral);
-        for th in &self.adaptive.theta {
-            out.extend_from_slice(th);
-        }
+        self.states.save(out);
     }
 
     fn restore(&mut self, _values: &Store, d: &[f64], _at: &Restored) -> Result<(), String> {
-        if d.len() != 2 * N + 3 * N {
-            return Err(format!("{} numbers, expected {}", d.len(), 5 * N));
+        let len = States::<N>::LEN;
+        if d.len() != len {
+            return Err(format!("{} numbers, expected {len}", d.len()));
         }
         if let Some(x) = d.iter().find(|x| !x.is_finite()) {
             return Err(format!(
                 "a controller state (integral or estimate) is {x}, not a finite number"
             ));
         }
-        self.sync.integral.copy_from_slice(&d[0..N]);
-        self.pid.integral.copy_from_slice(&d[N..2 * N]);
-        for (i, th) in self.adaptive.theta.iter_mut().enumerate() {
-            th.copy_from_slice(&d[2 * N + 3 * i..2 * N + 3 * i + 3]);
-        }
+        self.states.restore(d);
         Ok(())
     }
 }

@@ -28,7 +28,7 @@ impl TryFrom<i32> for Coupling {
             _ => Err(LawError::InvalidSelector {
                 name: "coupling",
                 value,
-                allowed: "1 = inverse_reference, 2 = constant",
+                allowed: &[(1, "inverse_reference"), (2, "constant")],
             }),
         }
     }

@@ -9,8 +9,9 @@
 //!   `Result` of its own. A law whose control uses eps and e (synchronous, eq. 11) fails as a
 //!   whole; PID and adaptive control return tau even when eps and e cannot be formed (e.g.
 //!   `s_i = 1/q_ref_i` with the reference at 0).
-//! - A fourth law implements [`ControlLaw`]; the controller model dispatches over the laws in
-//!   one enum (`model::Active`).
+//! - A fourth law implements [`ControlLaw`] here (the pure law), and its face in the table
+//!   (`model::registry`: its rows, how its parameters are read, its state saved) next to the
+//!   one registration line there; nothing else in the model changes.
 
 use super::adaptive::{adaptive_advance_valid, adaptive_terms_valid};
 use super::pid::{pid_advance_valid, pid_unsaturated_valid};
@@ -25,6 +26,14 @@ use super::{
 pub struct Valid<P>(P);
 
 impl<P> Valid<P> {
+    /// `p` if it passes `check`: how a law's [`ControlLaw::validate`] makes its valid set.
+    pub(crate) fn checked(
+        p: P,
+        check: impl FnOnce(&P) -> Result<(), LawError>,
+    ) -> Result<Self, LawError> {
+        check(&p).map(|()| Valid(p))
+    }
+
     /// The parameters.
     pub fn get(&self) -> &P {
         &self.0
@@ -83,7 +92,7 @@ impl<const N: usize> ControlLaw<N> for Synchronous {
     type Params = SyncParams<N>;
     type State = SyncState<N>;
     fn validate(p: SyncParams<N>) -> Result<Valid<SyncParams<N>>, LawError> {
-        p.validate().map(|()| Valid(p))
+        Valid::checked(p, SyncParams::validate)
     }
     fn output(
         p: &Valid<SyncParams<N>>,
@@ -119,7 +128,7 @@ impl<const N: usize> ControlLaw<N> for Pid {
     type Params = PidParams<N>;
     type State = PidState<N>;
     fn validate(p: PidParams<N>) -> Result<Valid<PidParams<N>>, LawError> {
-        p.validate().map(|()| Valid(p))
+        Valid::checked(p, PidParams::validate)
     }
     fn output(
         p: &Valid<PidParams<N>>,
@@ -146,7 +155,7 @@ impl<const N: usize> ControlLaw<N> for Adaptive {
     type Params = AdaptiveParams<N>;
     type State = AdaptiveState<N>;
     fn validate(p: AdaptiveParams<N>) -> Result<Valid<AdaptiveParams<N>>, LawError> {
-        p.validate().map(|()| Valid(p))
+        Valid::checked(p, AdaptiveParams::validate)
     }
     fn output(
         p: &Valid<AdaptiveParams<N>>,

@@ -4,9 +4,12 @@
 //! Three laws are provided for `N >= 2` actuators arranged in a ring (joint `N`'s neighbour
 //! is joint 1, eq. (6)):
 //!
-//! * [`Law::Synchronous`]: the proposed cross-coupled law, eq. (6)-(12), in [`synchronous`].
-//! * [`Law::Pid`]: independent joint PID with conditional-integration anti-windup, in [`pid`].
-//! * [`Law::Adaptive`]: Slotine-Li adaptive control, eq. (24)-(25), in [`adaptive`].
+//! * [`law::Synchronous`]: the proposed cross-coupled law, eq. (6)-(12), in [`synchronous`].
+//! * [`law::Pid`]: independent joint PID with conditional-integration anti-windup, in [`pid`].
+//! * [`law::Adaptive`]: Slotine-Li adaptive control, eq. (24)-(25), in [`adaptive`].
+//!
+//! Which laws the controller model offers, and under which `controller` value, is decided in
+//! one place: the registration line in `model::registry`.
 //!
 //! Every law has the same sampled-data contract:
 //!
@@ -130,34 +133,6 @@ impl<const N: usize> Default for LawOutput<N> {
     }
 }
 
-/// Selects the control law.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Law {
-    /// The proposed synchronous (cross-coupled) control, eq. (6)-(12).
-    Synchronous = 1,
-    /// Independent joint PID control.
-    Pid = 2,
-    /// Slotine-Li adaptive control, eq. (24)-(25).
-    Adaptive = 3,
-}
-
-impl TryFrom<i32> for Law {
-    type Error = LawError;
-
-    fn try_from(value: i32) -> Result<Self, Self::Error> {
-        match value {
-            1 => Ok(Self::Synchronous),
-            2 => Ok(Self::Pid),
-            3 => Ok(Self::Adaptive),
-            _ => Err(LawError::InvalidSelector {
-                name: "law",
-                value,
-                allowed: "1 = synchronous, 2 = pid, 3 = adaptive",
-            }),
-        }
-    }
-}
-
 /// Errors of the control laws. Joint indices are 1-based, as in the paper.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum LawError {
@@ -193,12 +168,19 @@ pub enum LawError {
     #[error("invalid step size h = {h} s (must be finite and >= 0)")]
     InvalidStep { h: f64 },
     /// An integer selector (law or coupling) has no meaning.
-    #[error("invalid {name} selector {value} (allowed: {allowed})")]
+    #[error("invalid {name} selector {value} (allowed: {})", choices(allowed))]
     InvalidSelector {
         name: &'static str,
         value: i32,
-        allowed: &'static str,
+        /// The allowed values and their names.
+        allowed: &'static [(i32, &'static str)],
     },
+}
+
+/// `1 = a, 2 = b`: the allowed values of a selector.
+fn choices(allowed: &[(i32, &str)]) -> String {
+    let items: Vec<String> = allowed.iter().map(|(v, n)| format!("{v} = {n}")).collect();
+    items.join(", ")
 }
 
 fn joint_suffix(joint: Option<usize>) -> String {
@@ -315,18 +297,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn law_selector_round_trip() {
-        for l in [Law::Synchronous, Law::Pid, Law::Adaptive] {
-            assert_eq!(Law::try_from(l as i32), Ok(l));
-        }
-        assert!(matches!(
-            Law::try_from(0),
-            Err(LawError::InvalidSelector { value: 0, .. })
-        ));
-        assert!(Law::try_from(4).is_err());
-    }
-
-    #[test]
     fn saturation_and_switching() {
         assert_eq!(saturate([3.0, -3.0, 1.0], 2.0), [2.0, -2.0, 1.0]);
         assert_eq!(saturate([3.0, -3.0], 0.0), [3.0, -3.0]);
@@ -366,6 +336,16 @@ mod tests {
         assert_eq!(
             m,
             "invalid parameter kr of joint 3: -1 (must be finite and >= 0)"
+        );
+        let m = LawError::InvalidSelector {
+            name: "coupling",
+            value: 3,
+            allowed: &[(1, "inverse_reference"), (2, "constant")],
+        }
+        .to_string();
+        assert_eq!(
+            m,
+            "invalid coupling selector 3 (allowed: 1 = inverse_reference, 2 = constant)"
         );
     }
 }
