@@ -308,7 +308,29 @@ fn variables<const N: usize>() -> Vec<Variable> {
     v
 }
 
-/// The FMUs of the controller: (n, modelIdentifier, description). n = 3 is the P-R-R's.
+/// The largest number of joints a controller is made for (the FMI 3.0 structural parameter
+/// `n` has the range 2..=MAX_JOINTS).
+pub const MAX_JOINTS: usize = 16;
+
+/// `(n, "SyncController<n>", description)` for an n-actuator manipulator.
+macro_rules! variant_n {
+    ($n:literal) => {
+        (
+            $n,
+            concat!("SyncController", $n),
+            concat!(
+                "Synchronized (cross-coupled) control of a ",
+                $n,
+                "-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison"
+            ),
+        )
+    };
+}
+
+/// The controllers for every n in 2..=[`MAX_JOINTS`]: (n, modelIdentifier, description).
+/// n = 3 is the P-R-R's `SyncController`; `cargo xtask fmu` packs n = 2, 3, 4, 6 as FMI 2.0
+/// FMUs, the others are in-process models (and for an FMI 3.0 adapter that picks n at run
+/// time).
 const VARIANTS: &[(usize, &str, &str)] = &[
     (
         2,
@@ -320,16 +342,19 @@ const VARIANTS: &[(usize, &str, &str)] = &[
         "SyncController",
         "Synchronized (cross-coupled) control of a 3-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison",
     ),
-    (
-        4,
-        "SyncController4",
-        "Synchronized (cross-coupled) control of a 4-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison",
-    ),
-    (
-        6,
-        "SyncController6",
-        "Synchronized (cross-coupled) control of a 6-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison",
-    ),
+    variant_n!(4),
+    variant_n!(5),
+    variant_n!(6),
+    variant_n!(7),
+    variant_n!(8),
+    variant_n!(9),
+    variant_n!(10),
+    variant_n!(11),
+    variant_n!(12),
+    variant_n!(13),
+    variant_n!(14),
+    variant_n!(15),
+    variant_n!(16),
 ];
 
 const fn variant(n: usize) -> (&'static str, &'static str) {
@@ -340,7 +365,7 @@ const fn variant(n: usize) -> (&'static str, &'static str) {
         }
         k += 1;
     }
-    panic!("no SyncController FMU for this number of joints (add it to VARIANTS)")
+    panic!("a SyncController has 2 to MAX_JOINTS = 16 joints")
 }
 
 impl<const N: usize> Model for SyncControllerN<N> {
