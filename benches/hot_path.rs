@@ -17,6 +17,7 @@ use ::SyncController::laws::{
     Signals, SyncCoupling, SyncParams, SyncState, sync_advance, sync_output,
 };
 use ::SyncController::model::defaults as d;
+use ::SyncController::*;
 
 fn pure_setup() -> (SyncParams<3>, SyncState<3>, Signals<3>) {
     let p = SyncParams {
@@ -50,7 +51,7 @@ fn pure_period(p: &SyncParams<3>, st: &mut SyncState<3>, x: &Signals<3>) -> f64 
 
 fn benches(c: &mut Criterion) {
     let sink = fmi2::testing::LogSink::default();
-    let mut hot = hot_path::Hot::new(&sink, 1);
+    let mut hot = hot_path::Hot::new::<3>(&fmi2::fuzz_api!(), &sink, 1);
     let (p, mut st, x) = pure_setup();
     let mut g = c.benchmark_group("controller_period");
     g.bench_function("fmi_boundary_set15_get9_dostep", |b| {
@@ -65,7 +66,7 @@ fn benches(c: &mut Criterion) {
 fn ratio_report() {
     let n = 200_000;
     let sink = fmi2::testing::LogSink::default();
-    let mut hot = hot_path::Hot::new(&sink, 1);
+    let mut hot = hot_path::Hot::new::<3>(&fmi2::fuzz_api!(), &sink, 1);
     hot.period();
     let a0 = alloc_counter::allocations();
     let t0 = Instant::now();

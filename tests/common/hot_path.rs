@@ -1,9 +1,11 @@
-//! The controller's hot path through the exported C functions: set inputs, get outputs, doStep.
+//! The controller's hot path through the exported C functions: set inputs, get outputs, doStep,
+//! for the SyncController of any n (its `fmi2*` symbols given as an [`Api`]). Shared by the
+//! no-allocation tests of every controller FMU (tests/no_alloc.rs, controllers/n*/tests/no_alloc.rs) and
+//! the benchmark.
 #![allow(unsafe_code)] // calls the FMI C boundary / implements an allocator; each block has a `// SAFETY:` comment
-use ::SyncController::{
-    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
-    fmi2GetReal, fmi2Instantiate, fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment,
-};
+#![allow(dead_code)] // each includer uses a part
+use ::sync_control::model::{SyncControllerN, Vr};
+use fmi2::fuzz::Api;
 use fmi2::testing::{LogSink, callbacks};
 use fmi2::types::*;
 use std::ffi::CString;
@@ -12,15 +14,23 @@ pub struct Hot {
     pub c: fmi2Component,
     pub t: f64,
     pub h: f64,
-    pub inputs: [u32; 15],
-    pub outputs: [u32; 9],
-    pub x: [f64; 15],
-    pub y: [f64; 9],
+    /// q_ref, v_ref, a_ref, q, v of every joint.
+    pub inputs: Vec<u32>,
+    /// tau, eps, e of every joint.
+    pub outputs: Vec<u32>,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    set_real: unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> fmi2Status,
+    get_real: unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status,
+    do_step: unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status,
+    free_instance: unsafe extern "C" fn(fmi2Component),
 }
 
 impl Hot {
-    pub fn new(sink: &LogSink, law: i32) -> Self {
-        let xml = fmi2::description::generate::<::SyncController::SyncController>();
+    /// An initialized instance of the `N`-joint controller behind `api` with law `law`.
+    pub fn new<const N: usize>(api: &Api, sink: &LogSink, law: i32) -> Self {
+        type R<const N: usize> = Vr<N>;
+        let xml = fmi2::description::generate::<SyncControllerN<N>>();
         let g = CString::new(
             fmi2::schema::FmiModelDescription::from_xml(&xml)
                 .unwrap()
@@ -29,42 +39,74 @@ impl Hot {
         .unwrap();
         let cb = callbacks(sink);
         // SAFETY: valid strings and callbacks that outlive the instance.
-        let c =
-            unsafe { fmi2Instantiate(c"hot".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+        let c = unsafe {
+            (api.instantiate)(c"hot".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0)
+        };
         assert!(!c.is_null());
-        let vr = ::SyncController::model::vr::CONTROLLER;
-        // SAFETY: one element.
-        unsafe { fmi2SetInteger(c, &vr, 1, &law) };
-        fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
-        fmi2EnterInitializationMode(c);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
-        let mut x = [0.0; 15];
-        for i in 0..3 {
+        let vr = R::<N>::CONTROLLER;
+        // SAFETY: one element; a live instance.
+        unsafe {
+            (api.set_integer)(c, &vr, 1, &law);
+            (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0);
+            (api.enter_initialization_mode)(c);
+            assert_eq!((api.exit_initialization_mode)(c), fmi2Status::fmi2OK);
+        }
+        let inputs: Vec<u32> = [
+            R::<N>::Q_REF,
+            R::<N>::V_REF,
+            R::<N>::A_REF,
+            R::<N>::Q,
+            R::<N>::V,
+        ]
+        .iter()
+        .flat_map(|f| f.vrs())
+        .collect();
+        let outputs: Vec<u32> = [R::<N>::TAU, R::<N>::EPS, R::<N>::E]
+            .iter()
+            .flat_map(|f| f.vrs())
+            .collect();
+        // a_ref = 0; q slightly behind q_ref, v slightly behind v_ref.
+        let mut x = vec![0.0; 5 * N];
+        for i in 0..N {
             x[i] = 0.05 + 0.01 * i as f64;
-            x[9 + i] = x[i] - 1e-4;
-            x[3 + i] = 0.1;
-            x[12 + i] = 0.099;
+            x[3 * N + i] = x[i] - 1e-4;
+            x[N + i] = 0.1;
+            x[4 * N + i] = 0.099;
         }
         Hot {
             c,
             t: 0.0,
             h: 1e-3,
-            inputs: std::array::from_fn(|i| i as u32),
-            outputs: std::array::from_fn(|i| 15 + i as u32),
+            inputs,
+            y: vec![0.0; outputs.len()],
+            outputs,
             x,
-            y: [0.0; 9],
+            set_real: api.set_real,
+            get_real: api.get_real,
+            do_step: api.do_step,
+            free_instance: api.free_instance,
         }
     }
 
-    /// One sampled-controller period: set the 15 inputs, read the 9 outputs, step.
+    /// One sampled-controller period: set the 5n inputs, read the 3n outputs, step.
     #[inline]
     pub fn period(&mut self) -> fmi2Status {
         // SAFETY: arrays of the given lengths; instance valid.
-        unsafe {
-            fmi2SetReal(self.c, self.inputs.as_ptr(), 15, self.x.as_ptr());
-            fmi2GetReal(self.c, self.outputs.as_ptr(), 9, self.y.as_mut_ptr());
-        }
-        let s = fmi2DoStep(self.c, self.t, self.h, 1);
+        let s = unsafe {
+            (self.set_real)(
+                self.c,
+                self.inputs.as_ptr(),
+                self.inputs.len(),
+                self.x.as_ptr(),
+            );
+            (self.get_real)(
+                self.c,
+                self.outputs.as_ptr(),
+                self.outputs.len(),
+                self.y.as_mut_ptr(),
+            );
+            (self.do_step)(self.c, self.t, self.h, 1)
+        };
         self.t += self.h;
         s
     }
@@ -73,6 +115,40 @@ impl Hot {
 impl Drop for Hot {
     fn drop(&mut self) {
         // SAFETY: created by fmi2Instantiate, freed once.
-        unsafe { fmi2FreeInstance(self.c) };
+        unsafe { (self.free_instance)(self.c) };
+    }
+}
+
+/// The no-allocation test of the `N`-joint controller behind `api`: 10,000 periods of every law
+/// make no allocation on this thread (the counting allocator of `alloc_counter` must be the
+/// test binary's global allocator).
+pub fn assert_no_allocation<const N: usize>(api: &Api) {
+    use super::alloc_counter::allocations;
+    // The counter itself works.
+    let a0 = allocations();
+    let v = std::hint::black_box(vec![1u8; 3]);
+    assert!(
+        allocations() > a0 && v.len() == 3,
+        "the counting allocator is not installed"
+    );
+    for law in [1, 2, 3] {
+        let sink = LogSink::default();
+        let mut hot = Hot::new::<N>(api, &sink, law);
+        hot.period(); // first period may touch lazily initialised state of the test harness
+        let before = allocations();
+        for _ in 0..10_000 {
+            assert_eq!(
+                hot.period(),
+                fmi2Status::fmi2OK,
+                "n = {N}, law {law}: {}",
+                sink.text()
+            );
+        }
+        let n = allocations() - before;
+        assert_eq!(n, 0, "n = {N}, law {law}: {n} allocations in 10000 periods");
+        assert!(
+            hot.y.iter().any(|&t| t != 0.0),
+            "n = {N}, law {law}: outputs all 0"
+        );
     }
 }

@@ -1,0 +1,13 @@
+//! ~1e5 random FMI calls on SyncController4 through its exported C functions, with the fuzz
+//! body every FMU shares (`fmi2::fuzz::check`). The seed is printed; `FUZZ_SEED=<seed>`
+//! reproduces a run.
+use SyncController4::*;
+
+#[test]
+fn random_api_calls_keep_every_promise() {
+    fmi2::fuzz::check::<sync_control::SyncControllerN<4>>(
+        &fmi2::fuzz_api!(),
+        "SyncController4",
+        "sync-controller-4",
+    );
+}
