@@ -10,9 +10,28 @@
 #![allow(non_snake_case)]
 
 use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
-use fmu_core::{Model, ModelInfo, Row, table};
-use sync_control::model::ROWS;
-use sync_control::{SyncController, SyncControllerN};
+use fmu_core::{Model, ModelInfo, Row};
+use sync_control::SyncControllerN;
+use sync_control::model::{MAX_JOINTS, ROWS};
+
+// The dispatch below lists every n of the controller.
+const _: () = assert!(MAX_JOINTS == 16);
+
+/// `$body` with `M` = `SyncControllerN<n>` for the runtime `n` in 2..=16 (monomorphized).
+macro_rules! dispatch {
+    ($n:expr, |$m:ident| $body:expr) => {
+        dispatch!(@ $n, $m, $body, 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
+    };
+    (@ $n:expr, $m:ident, $body:expr, $($k:literal)*) => {
+        match $n {
+            $($k => {
+                type $m = SyncControllerN<$k>;
+                $body
+            })*
+            _ => unreachable!("n is checked against [2, 16] when it is set"),
+        }
+    };
+}
 
 /// The FMI 3.0 SyncController FMU.
 pub struct SyncController3;
@@ -26,17 +45,13 @@ impl Fmu3 for SyncController3 {
     const AXES: Axes = Axes::Structural {
         start: 3,
         min: 2,
-        max: 16,
+        max: MAX_JOINTS,
     };
 
-    /// The FMI 2.0 n = 3 table (with its exact dependencies) for n = 3, the rows' flat
-    /// variables for any other n (dependencies undeclared: every output may depend on every
-    /// input, which is true of tau).
+    /// The table of `SyncControllerN<n>` (with its exact dependencies), the FMI 2.0 FMU's.
     fn info(n: usize) -> ModelInfo {
-        let mut info = SyncController::info();
-        if n != 3 {
-            info.variables = table::variables(ROWS, n);
-        }
+        let mut info = dispatch!(n, |M| M::info());
+        info.model_name = ID;
         info.description = "Synchronized (cross-coupled) control of an n-actuator parallel manipulator or dual-drive gantry (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), n = 2..16 set in configuration mode, with PID and adaptive (Slotine-Li) laws for comparison";
         info
     }
@@ -48,15 +63,7 @@ impl Fmu3 for SyncController3 {
         token: String,
         res: Option<std::path::PathBuf>,
     ) -> Box<dyn Engine> {
-        macro_rules! dispatch {
-            ($($k:literal)*) => {
-                match n {
-                    $($k => engine_of::<SyncControllerN<$k>>(logger, ID, info, token, res),)*
-                    _ => unreachable!("n is checked against [2, 16] when it is set"),
-                }
-            };
-        }
-        dispatch!(2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
+        dispatch!(n, |M| engine_of::<M>(logger, ID, info, token, res))
     }
 }
 
