@@ -829,13 +829,13 @@ macro_rules! export_fmu3 {
             $crate::__fmi3_unsupported!(F, fmi3GetDirectionalDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
             $crate::__fmi3_unsupported!(F, fmi3GetAdjointDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
             $crate::__fmi3_unsupported!(F, fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier));
-            $crate::__fmi3_unsupported!(F, fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier));
+            $crate::__fmi3_unsupported!(F, fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier));
             $crate::__fmi3_unsupported!(F, fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *mut fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64));
+            $crate::__fmi3_unsupported!(F, fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64));
             $crate::__fmi3_unsupported!(F, fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *const fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
+            $crate::__fmi3_unsupported!(F, fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64));
             $crate::__fmi3_unsupported!(F, fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *const fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64));
+            $crate::__fmi3_unsupported!(F, fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64));
             $crate::__fmi3_unsupported!(F, fmi3EvaluateDiscreteStates());
             $crate::__fmi3_unsupported!(F, fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _c2: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Float64));
             $crate::__fmi3_unsupported!(F, fmi3EnterContinuousTimeMode());

@@ -486,14 +486,7 @@ impl<F: Fmu3> Instance3<F> {
         }
         for vr in vrs {
             if *vr != N_VR || !F::AXES.is_structural() {
-                return self.lookup(func, *vr, Kind::Float64).err().map_or_else(
-                    || {
-                        self.error(&format!(
-                            "{func}: variable at value reference {vr} is not UInt64"
-                        ))
-                    },
-                    |s| s,
-                );
+                return self.no_such_type(func, "UInt64", std::slice::from_ref(vr));
             }
         }
         if vrs.len() != out.len() {
@@ -522,14 +515,7 @@ impl<F: Fmu3> Instance3<F> {
         }
         for vr in vrs {
             if *vr != N_VR || !F::AXES.is_structural() {
-                return self.lookup(func, *vr, Kind::Float64).err().map_or_else(
-                    || {
-                        self.error(&format!(
-                            "{func}: variable at value reference {vr} is not UInt64"
-                        ))
-                    },
-                    |s| s,
-                );
+                return self.no_such_type(func, "UInt64", std::slice::from_ref(vr));
             }
         }
         if vrs.len() != vals.len() {

@@ -362,16 +362,12 @@ fn integer_enumeration_and_boolean_families() {
 fn serialize(i: &Inst, s: fmi3FMUState) -> Vec<u8> {
     let mut size = 0;
     // SAFETY: a state of this instance; `size` writable.
-    assert_eq!(
-        unsafe { fmi3SerializedFMUStateSize(i.c, s, &mut size) },
-        fmi3OK
-    );
+    let st = unsafe { fmi3SerializedFMUStateSize(i.c, s, &mut size) };
+    assert_eq!(st, fmi3OK);
     let mut b = vec![0u8; size];
     // SAFETY: `b` has `size` bytes.
-    assert_eq!(
-        unsafe { fmi3SerializeFMUState(i.c, s, b.as_mut_ptr(), size) },
-        fmi3OK
-    );
+    let st = unsafe { fmi3SerializeFMUState(i.c, s, b.as_mut_ptr(), size) };
+    assert_eq!(st, fmi3OK);
     b
 }
 
