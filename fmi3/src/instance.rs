@@ -10,7 +10,7 @@ use fmu_core::{State, Status};
 
 use crate::Fmu3;
 use crate::engine::{Engine, Saved};
-use crate::layout::{Kind, Layout, Var};
+use crate::layout::{Kind, Layout, Run, Var};
 use crate::log::Logger;
 
 /// The fmi3 function names in the engine's messages.
@@ -320,19 +320,21 @@ impl<F: Fmu3> Instance3<F> {
         let Instance3 { engine, layout, .. } = self;
         let engine = engine.as_deref_mut().expect("the engine is present");
         let mut pos = 0;
-        for vr in vrs {
-            if *vr == layout.time_vr() {
-                out[pos] = engine.time();
-                pos += 1;
-                continue;
+        for run in layout.runs(vrs) {
+            match run {
+                Run::Time => {
+                    out[pos] = engine.time();
+                    pos += 1;
+                }
+                Run::Flat { first, len } => {
+                    let flat = layout.flat_range(first, len);
+                    let st = engine.get_real(func, flat, &mut out[pos..pos + len]);
+                    if st > Status::Warning {
+                        return st;
+                    }
+                    pos += len;
+                }
             }
-            let v = layout.var(*vr).expect("checked by count");
-            let len = v.len as usize;
-            let st = engine.get_real(func, layout.flat(v), &mut out[pos..pos + len]);
-            if st > Status::Warning {
-                return st;
-            }
-            pos += len;
         }
         Status::Ok
     }
@@ -347,21 +349,20 @@ impl<F: Fmu3> Instance3<F> {
         }
         let Instance3 { engine, layout, .. } = self;
         let engine = engine.as_deref_mut().expect("the engine is present");
-        let mut pos = 0;
-        for vr in vrs {
-            let v = layout.var(*vr).expect("checked by count");
-            let len = v.len as usize;
-            if let Err(s) = engine.check_reals(func, layout.flat(v), &vals[pos..pos + len]) {
-                return s;
+        for apply in [false, true] {
+            let mut pos = 0;
+            for run in layout.runs(vrs) {
+                let Run::Flat { first, len } = run else {
+                    unreachable!("time was refused above")
+                };
+                let (flat, v) = (layout.flat_range(first, len), &vals[pos..pos + len]);
+                if apply {
+                    engine.apply_reals(flat, v);
+                } else if let Err(s) = engine.check_reals(func, flat, v) {
+                    return s;
+                }
+                pos += len;
             }
-            pos += len;
-        }
-        pos = 0;
-        for vr in vrs {
-            let v = layout.var(*vr).expect("checked by count");
-            let len = v.len as usize;
-            engine.apply_reals(layout.flat(v), &vals[pos..pos + len]);
-            pos += len;
         }
         Status::Ok
     }

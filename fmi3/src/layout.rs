@@ -141,8 +141,110 @@ impl Layout {
         self.vars.len() as u32 + 1
     }
 
+    /// The elements of `vrs` (Float64 variables, checked) as runs of consecutive flat value
+    /// references, each as long as possible: `q_ref, v_ref, a_ref, q, v` of the controller is
+    /// one run of 5 n values, so a call costs the engine one check and one copy.
+    pub fn runs<'a>(&'a self, vrs: &'a [u32]) -> Runs<'a> {
+        Runs {
+            layout: self,
+            vrs,
+            k: 0,
+        }
+    }
+
+    /// The flat value references `first .. first + len`.
+    #[inline]
+    pub fn flat_range(&self, first: u32, len: usize) -> &[u32] {
+        &self.ident[first as usize..first as usize + len]
+    }
+
     /// The FMI 3.0 value reference of a flat one.
     pub fn of_flat(&self, flat: u32) -> Option<u32> {
         self.of_flat.get(flat as usize).copied()
+    }
+}
+
+/// A run of a get or set call (see [`Layout::runs`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Run {
+    /// `len` elements at flat value references `first ..`.
+    Flat {
+        /// The first flat value reference.
+        first: u32,
+        /// The number of elements.
+        len: usize,
+    },
+    /// The independent variable `time`.
+    Time,
+}
+
+/// The iterator of [`Layout::runs`].
+pub struct Runs<'a> {
+    layout: &'a Layout,
+    vrs: &'a [u32],
+    k: usize,
+}
+
+impl Iterator for Runs<'_> {
+    type Item = Run;
+    fn next(&mut self) -> Option<Run> {
+        let vr = *self.vrs.get(self.k)?;
+        self.k += 1;
+        let Some(v) = self.layout.var(vr) else {
+            return Some(Run::Time);
+        };
+        let (first, mut end) = (v.flat, v.flat + v.len);
+        while let Some(w) = self.vrs.get(self.k).and_then(|vr| self.layout.var(*vr)) {
+            if w.flat != end {
+                break;
+            }
+            end += w.len;
+            self.k += 1;
+        }
+        Some(Run::Flat {
+            first,
+            len: (end - first) as usize,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ROWS: &[Row] = &[
+        Row::real("u").axes().input(0.0),
+        Row::real("k").tunable(1.0),
+        Row::real("y").axes().output(),
+        Row::real("p").block(2),
+    ];
+
+    #[test]
+    fn variables_are_rows_and_runs_merge_consecutive_flat_ranges() {
+        let flat = fmu_core::table::variables(ROWS, 4);
+        let l = Layout::new(ROWS, 4, &flat);
+        let vrs: Vec<_> = l.vars.iter().map(|v| (v.vr, v.flat, v.len, v.array)).collect();
+        assert_eq!(
+            vrs,
+            [
+                (1, 0, 4, true),
+                (2, 4, 1, false),
+                (3, 5, 4, true),
+                (4, 9, 1, false),
+                (5, 10, 1, false)
+            ]
+        );
+        assert_eq!(l.time_vr(), 6);
+        assert_eq!(l.of_flat(7), Some(3));
+        let runs: Vec<_> = l.runs(&[1, 2, 3, 6, 1, 3]).collect();
+        assert_eq!(
+            runs,
+            [
+                Run::Flat { first: 0, len: 9 },
+                Run::Time,
+                Run::Flat { first: 0, len: 4 },
+                Run::Flat { first: 5, len: 4 }
+            ]
+        );
     }
 }
