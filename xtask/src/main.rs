@@ -420,7 +420,20 @@ fn check_binaries(bins: &portable::Binaries) -> Result<()> {
             xml,
         })
         .collect();
-    memcheck::run(&root(), &fmus)
+    memcheck::run(&root(), &fmus)?;
+    let xmls3 = FMUS3.iter().map(description3).collect::<Result<Vec<_>>>()?;
+    let sos3: Vec<PathBuf> = FMUS3.iter().map(|f| so3_in(&bins.dir, f)).collect();
+    let fmus3: Vec<memcheck::Fmu> = FMUS3
+        .iter()
+        .zip(&sos3)
+        .zip(&xmls3)
+        .map(|((f, so), xml)| memcheck::Fmu {
+            id: f.model_identifier,
+            so,
+            xml,
+        })
+        .collect();
+    memcheck::run3(&root(), &fmus3)
 }
 
 /// Pack target/ssp/PrrTriangle.ssp: systems/PrrTriangle.ssd as SystemStructure.ssd, the
@@ -641,7 +654,11 @@ fn test() -> Result<()> {
             "xtask: SKIPPED the fmi-crate importer test: libclang not found (Debian: sudo apt-get install libclang-dev, or set LIBCLANG_PATH; see cargo xtask doctor)"
         );
     }
-    eprintln!("xtask: all checks passed ({} FMUs)", fmus.len());
+    eprintln!(
+        "xtask: all checks passed ({} FMI 2.0 FMUs, {} FMI 3.0 FMUs)",
+        fmus.len(),
+        FMUS3.len()
+    );
     Ok(())
 }
 
