@@ -3,7 +3,9 @@
 //! 2. the C test FMUs from `tests/c-fmu/`: `Passthrough.fmu` and `PassthroughBroken.fmu` (built
 //!    with `-DOMIT_DOSTEP`, so `fmi2DoStep` is missing) under `OUT_DIR`, exported to the tests
 //!    and benchmarks as `env!("PASSTHROUGH_FMU")` and `env!("PASSTHROUGH_BROKEN_FMU")`; and
-//!    `Integrator.fmu` (`-DINTEGRATOR`, `integrator.xml`) as `env!("INTEGRATOR_FMU")`.
+//!    `Integrator.fmu` (`-DINTEGRATOR`, `integrator.xml`) as `env!("INTEGRATOR_FMU")`;
+//! 3. the FMI 3.0 test FMU `tests/c-fmu3/` (`Gain3.fmu`: a structural parameter, arrays, an
+//!    FMU that ends the run or returns early on request) as `env!("GAIN3_FMU")`.
 //!
 //! `cc::Build` only makes static libraries, so the shared objects are built by invoking the
 //! compiler it finds (`get_compiler`) with `-shared -fPIC`.
@@ -50,6 +52,21 @@ fn main() {
         &["-DINTEGRATOR"],
     );
     println!("cargo:rustc-env=INTEGRATOR_FMU={}", integrator.display());
+
+    // 3. The FMI 3.0 test FMU.
+    let c_fmu3 = manifest.join("tests/c-fmu3");
+    let (source3, xml3) = (c_fmu3.join("gain3.c"), c_fmu3.join("modelDescription.xml"));
+    println!("cargo:rerun-if-changed={}", source3.display());
+    println!("cargo:rerun-if-changed={}", xml3.display());
+    let gain3 = build_fmu_for(
+        &source3,
+        &xml3,
+        &out,
+        ("Gain3", "Gain3"),
+        &[],
+        "x86_64-linux",
+    );
+    println!("cargo:rustc-env=GAIN3_FMU={}", gain3.display());
     println!("cargo:rustc-env=PASSTHROUGH_FMU={}", good.display());
     println!(
         "cargo:rustc-env=PASSTHROUGH_BROKEN_FMU={}",
@@ -63,8 +80,20 @@ fn build_fmu(
     source: &Path,
     xml: &Path,
     out: &Path,
+    names: (&str, &str),
+    defines: &[&str],
+) -> PathBuf {
+    build_fmu_for(source, xml, out, names, defines, "linux64")
+}
+
+/// [`build_fmu`] with the binary under `binaries/<platform>/` (FMI 3.0: `x86_64-linux`).
+fn build_fmu_for(
+    source: &Path,
+    xml: &Path,
+    out: &Path,
     (fmu_name, model_identifier): (&str, &str),
     defines: &[&str],
+    platform: &str,
 ) -> PathBuf {
     let so = out.join(format!("{fmu_name}.so"));
     let compiler = cc::Build::new().get_compiler();
@@ -116,7 +145,7 @@ fn build_fmu(
     };
     put("modelDescription.xml", &xml_bytes, opts);
     put(
-        &format!("binaries/linux64/{model_identifier}.so"),
+        &format!("binaries/{platform}/{model_identifier}.so"),
         &so_bytes,
         opts.unix_permissions(0o755),
     );

@@ -81,13 +81,33 @@ pub enum ImportError {
 
     /// The FMU is not FMI 2.0 (its `fmiVersion` is given).
     #[error(
-        "{path} is an FMI {version} FMU; only FMI 2.0 Co-Simulation FMUs can be imported (export it as FMI 2.0)"
+        "{path} is an FMI {version} FMU; only FMI 2.0 and FMI 3.0 Co-Simulation FMUs can be imported (export it as FMI 2.0 or 3.0)"
     )]
     FmiVersion {
         /// The FMU file.
         path: PathBuf,
         /// The `fmiVersion` it declares.
         version: String,
+    },
+
+    /// `modelDescription.xml` is not a valid FMI 3.0 model description.
+    #[error("invalid FMI 3.0 modelDescription.xml in {path}: {message}")]
+    ModelDescription3 {
+        /// The FMU file.
+        path: PathBuf,
+        /// Why it could not be read.
+        message: String,
+    },
+
+    /// A version-specific instance type was asked of an FMU of the other version.
+    #[error("{path} is an FMI {version} FMU: {what}")]
+    WrongVersion {
+        /// The FMU file.
+        path: PathBuf,
+        /// Its FMI version.
+        version: &'static str,
+        /// What to use instead.
+        what: &'static str,
     },
 
     /// The FMU has no `<CoSimulation>` element (Model Exchange only).
@@ -132,7 +152,7 @@ pub enum ImportError {
 
     /// The shared library lacks an FMI 2.0 Co-Simulation function.
     #[error(
-        "{fmu}: its binary {so} does not export the FMI 2.0 function {symbol} ({source}); every Co-Simulation function must be exported: rebuild the FMU"
+        "{fmu}: its binary {so} does not export the FMI function {symbol} ({source}); every Co-Simulation function must be exported: rebuild the FMU"
     )]
     MissingSymbol {
         /// The missing function, e.g. `fmi2DoStep`.
@@ -184,9 +204,12 @@ pub enum ImportError {
         name: String,
     },
 
-    /// `fmi2Instantiate` returned NULL; the FMU's log messages are attached.
-    #[error("fmi2Instantiate of model '{model}' as instance '{instance}' failed (returned NULL){}", messages_suffix(.messages))]
+    /// `fmi2Instantiate` (or fmi3InstantiateCoSimulation) returned NULL; the FMU's log
+    /// messages are attached.
+    #[error("{function} of model '{model}' as instance '{instance}' failed (returned NULL){}", messages_suffix(.messages))]
     Instantiate {
+        /// The function that returned NULL.
+        function: &'static str,
         /// The model's `modelName`.
         model: String,
         /// The instance name that was requested.
@@ -226,12 +249,16 @@ impl fmt::Display for FmiCallError {
         match &self.detail {
             Some(d) if self.messages.is_empty() => write!(f, "failed: {d}")?,
             Some(d) => write!(f, "failed: {d}{}", messages_suffix(&self.messages))?,
-            None => write!(
-                f,
-                "returned {:?}{}",
-                self.status,
-                messages_suffix(&self.messages)
-            )?,
+            None => {
+                // FMI 3.0 calls report the status by its FMI 3.0 name (same numbering).
+                let status = format!("{:?}", self.status);
+                let status = if self.function.starts_with("fmi3") {
+                    status.replacen("fmi2", "fmi3", 1)
+                } else {
+                    status
+                };
+                write!(f, "returned {status}{}", messages_suffix(&self.messages))?
+            }
         }
         Ok(())
     }

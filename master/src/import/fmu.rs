@@ -5,13 +5,21 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
+use std::collections::HashMap;
+
 use fmi2::schema::{CoSimulation, FmiModelDescription, ScalarVariable};
 
 use super::ImportError;
-use super::functions::Binary;
+use super::functions::{Binary, FunctionTable};
+use super::instance3::Binary3;
+use super::layout::Layout;
+use super::md3::ModelDescription3;
 
 /// The binaries folder of this platform, as the FMI 2.0 standard names it.
 pub const PLATFORM: &str = "linux64";
+
+/// The binaries folder of this platform, as the FMI 3.0 standard names it.
+pub const PLATFORM3: &str = "x86_64-linux";
 
 /// A loaded FMU: unpacked into a temporary directory (removed when the last handle and the last
 /// instance are dropped), its modelDescription, and its binary with every fmi2 Co-Simulation
@@ -22,9 +30,19 @@ pub struct Fmu {
     pub(crate) inner: Arc<FmuInner>,
 }
 
+/// The loaded binary and what is specific to the FMU's FMI version.
+pub(crate) enum Version {
+    V2(Arc<Binary>),
+    V3 {
+        binary: Arc<Binary3>,
+        md: ModelDescription3,
+        layout: Arc<Layout>,
+    },
+}
+
 pub(crate) struct FmuInner {
     // Field order is drop order: unload the library before removing the directory.
-    pub(crate) binary: Arc<Binary>,
+    pub(crate) version: Version,
     pub(crate) path: PathBuf,
     pub(crate) description: FmiModelDescription,
     pub(crate) model_identifier: String,
@@ -32,6 +50,7 @@ pub(crate) struct FmuInner {
     pub(crate) resources_dir: PathBuf,
     pub(crate) resources_uri: CString,
     pub(crate) once_per_process: bool,
+    so: PathBuf,
     copies: AtomicU64,
     dir: tempfile::TempDir,
 }
@@ -86,19 +105,39 @@ impl Fmu {
                 }
             })?;
         // The version first: an FMI 1.0 or 3.0 description does not parse as FMI 2.0.
-        if let Some(version) = fmi_version(&xml).filter(|v| v.trim() != "2.0") {
-            return Err(ImportError::FmiVersion {
-                path: path.to_path_buf(),
-                version,
-            });
-        }
-        let description = FmiModelDescription::from_xml(&xml).map_err(|source| {
-            ImportError::ModelDescription {
-                path: path.to_path_buf(),
-                source,
+        let version = fmi_version(&xml);
+        let v3 = match version.as_deref().map(str::trim) {
+            Some("3.0") => Some(ModelDescription3::from_xml(&xml).map_err(|message| {
+                ImportError::ModelDescription3 {
+                    path: path.to_path_buf(),
+                    message,
+                }
+            })?),
+            Some("2.0") | None => None,
+            Some(_) => {
+                return Err(ImportError::FmiVersion {
+                    path: path.to_path_buf(),
+                    version: version.unwrap_or_default(),
+                });
             }
-        })?;
-        if description.fmi_version.trim() != "2.0" {
+        };
+        let description = match &v3 {
+            Some(md) => {
+                Layout::new(md, &HashMap::new())
+                    .map_err(|message| ImportError::ModelDescription3 {
+                        path: path.to_path_buf(),
+                        message,
+                    })?
+                    .description
+            }
+            None => FmiModelDescription::from_xml(&xml).map_err(|source| {
+                ImportError::ModelDescription {
+                    path: path.to_path_buf(),
+                    source,
+                }
+            })?,
+        };
+        if v3.is_none() && description.fmi_version.trim() != "2.0" {
             return Err(ImportError::FmiVersion {
                 path: path.to_path_buf(),
                 version: description.fmi_version.clone(),
@@ -113,7 +152,8 @@ impl Fmu {
         let model_identifier = cs.model_identifier.clone();
         let once_per_process = cs.can_be_instantiated_only_once_per_process == Some(true);
 
-        let rel = format!("binaries/{PLATFORM}/{model_identifier}.so");
+        let platform = if v3.is_some() { PLATFORM3 } else { PLATFORM };
+        let rel = format!("binaries/{platform}/{model_identifier}.so");
         let so = dir.path().join(&rel);
         if !so.is_file() {
             let found: Vec<&str> = archive
@@ -128,7 +168,7 @@ impl Fmu {
             return Err(ImportError::MissingBinary {
                 path: path.to_path_buf(),
                 expected: rel,
-                platform: PLATFORM,
+                platform,
                 found,
             });
         }
@@ -141,8 +181,18 @@ impl Fmu {
                 source,
             })?;
         }
-        let resources_uri =
-            CString::new(file_uri(&resources_dir)).expect("a percent-encoded URI has no NUL");
+        // FMI 2.0: a file:// URI; FMI 3.0: the absolute path with a trailing separator.
+        let location = match &v3 {
+            None => file_uri(&resources_dir),
+            Some(_) => {
+                let abs = std::path::absolute(&resources_dir).unwrap_or(resources_dir.clone());
+                format!("{}/", abs.display())
+            }
+        };
+        let resources_uri = CString::new(location).map_err(|_| ImportError::TempDir {
+            path: path.to_path_buf(),
+            source: std::io::Error::other("the resources path contains a NUL byte"),
+        })?;
         let guid =
             CString::new(description.guid.as_str()).map_err(|_| ImportError::ModelDescription {
                 path: path.to_path_buf(),
@@ -151,10 +201,20 @@ impl Fmu {
                 ),
             })?;
 
-        let binary = Arc::new(Binary::load(&so, path, false)?);
+        let version = match v3 {
+            None => Version::V2(Arc::new(Binary::load(&so, path, false)?)),
+            Some(md) => {
+                let layout = Arc::new(Layout::new(&md, &HashMap::new()).expect("made above"));
+                Version::V3 {
+                    binary: Arc::new(Binary::load(&so, path, false)?),
+                    md,
+                    layout,
+                }
+            }
+        };
         Ok(Fmu {
             inner: Arc::new(FmuInner {
-                binary,
+                version,
                 path: path.to_path_buf(),
                 description,
                 model_identifier,
@@ -162,10 +222,37 @@ impl Fmu {
                 resources_dir,
                 resources_uri,
                 once_per_process,
+                so,
                 copies: AtomicU64::new(0),
                 dir,
             }),
         })
+    }
+
+    /// The FMI version: `"2.0"` or `"3.0"`.
+    pub fn fmi_version(&self) -> &'static str {
+        match self.inner.version {
+            Version::V2(_) => "2.0",
+            Version::V3 { .. } => "3.0",
+        }
+    }
+
+    /// The FMI 3.0 model description as declared (arrays, structural parameters), for an
+    /// FMI 3.0 FMU.
+    pub fn model_description3(&self) -> Option<&ModelDescription3> {
+        match &self.inner.version {
+            Version::V3 { md, .. } => Some(md),
+            Version::V2(_) => None,
+        }
+    }
+
+    /// The scalar view of an FMI 3.0 FMU with its structural parameters at their start
+    /// values (None for FMI 2.0).
+    pub fn layout(&self) -> Option<&Layout> {
+        match &self.inner.version {
+            Version::V3 { layout, .. } => Some(layout),
+            Version::V2(_) => None,
+        }
     }
 
     /// The .fmu file this was loaded from.
@@ -213,7 +300,7 @@ impl Fmu {
 
     /// The shared object loaded for this FMU (instances of a once-per-process FMU use copies).
     pub fn library_path(&self) -> &Path {
-        &self.inner.binary.path
+        &self.inner.so
     }
 
     /// The variable called `name`.
@@ -235,11 +322,37 @@ impl Fmu {
     /// canBeInstantiatedOnlyOncePerProcess (the same path dlopen'ed twice is one library with
     /// one set of globals, so each instance needs a file of its own).
     pub(crate) fn binary_for_instance(&self) -> Result<Arc<Binary>, ImportError> {
+        match &self.inner.version {
+            Version::V2(b) => self.private_copy(b),
+            Version::V3 { .. } => Err(ImportError::WrongVersion {
+                path: self.inner.path.clone(),
+                version: "3.0",
+                what: "instantiate it as an Instance3 (or a Slave), not as an FMI 2.0 Instance",
+            }),
+        }
+    }
+
+    /// The binary and the default layout an FMI 3.0 instance starts from.
+    pub(crate) fn fmi3_for_instance(&self) -> Result<(Arc<Binary3>, Arc<Layout>), ImportError> {
+        match &self.inner.version {
+            Version::V3 { binary, layout, .. } => Ok((self.private_copy(binary)?, layout.clone())),
+            Version::V2(_) => Err(ImportError::WrongVersion {
+                path: self.inner.path.clone(),
+                version: "2.0",
+                what: "instantiate it as an Instance (or a Slave), not as an FMI 3.0 Instance3",
+            }),
+        }
+    }
+
+    fn private_copy<F: FunctionTable>(
+        &self,
+        shared: &Arc<Binary<F>>,
+    ) -> Result<Arc<Binary<F>>, ImportError> {
         if !self.inner.once_per_process {
-            return Ok(self.inner.binary.clone());
+            return Ok(shared.clone());
         }
         let n = self.inner.copies.fetch_add(1, Ordering::Relaxed);
-        let from = &self.inner.binary.path;
+        let from = &shared.path;
         let to_dir = self.inner.dir.path().join(format!("instances/{n}"));
         let to = to_dir.join(format!("{}.so", self.inner.model_identifier));
         std::fs::create_dir_all(&to_dir)

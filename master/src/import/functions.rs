@@ -18,28 +18,31 @@ use super::ImportError;
 type Status = c_int;
 type Vr = *const fmi2ValueReference;
 
+/// Defines a struct of fn pointers and the list of their symbols, resolved from a library.
 macro_rules! functions {
-    ($($field:ident: $symbol:literal => $ty:ty;)*) => {
-        /// Fn pointers of all fmi2 Co-Simulation functions of one binary.
+    ($(#[$doc:meta])* $name:ident, $(#[$sdoc:meta])* $symbols:ident; $($field:ident: $symbol:literal => $ty:ty;)*) => {
+        $(#[$doc])*
         #[derive(Clone, Copy)]
-        pub(crate) struct Functions {
+        pub(crate) struct $name {
             $(pub(crate) $field: $ty,)*
         }
 
-        /// The names of the 34 fmi2 Co-Simulation functions the importer resolves.
-        pub const SYMBOLS: &[&str] = &[$($symbol),*];
+        $(#[$sdoc])*
+        pub const $symbols: &[&str] = &[$($symbol),*];
 
-        impl Functions {
+        impl $name {
             /// Resolve every function; the first missing one is an error naming it.
             ///
             /// # Safety
             /// The types written in this macro invocation must be the C signatures of the FMI
-            /// 2.0 standard headers (fmi2FunctionTypes.h) for the symbols of those names.
-            unsafe fn resolve(lib: &Library, so: &Path, fmu: &Path) -> Result<Functions, ImportError> {
-                Ok(Functions {
+            /// standard headers (fmi2FunctionTypes.h, fmi3FunctionTypes.h) for the symbols of
+            /// those names.
+            pub(crate) unsafe fn resolve(lib: &Library, so: &Path, fmu: &Path) -> Result<$name, ImportError> {
+                Ok($name {
                     $($field: {
                         // SAFETY: the caller guarantees that `$ty` is the C type of `$symbol`
-                        // (fmi2FunctionTypes.h); libloading returns an error, never NULL.
+                        // (fmi2FunctionTypes.h / fmi3FunctionTypes.h); libloading returns an
+                        // error, never NULL.
                         let sym = unsafe { lib.get::<$ty>(concat!($symbol, "\0").as_bytes()) }
                             .map_err(|source| ImportError::MissingSymbol { symbol: $symbol, fmu: fmu.to_path_buf(), so: so.to_path_buf(), source })?;
                         *sym
@@ -49,8 +52,13 @@ macro_rules! functions {
         }
     };
 }
+pub(crate) use functions;
 
 functions! {
+    /// Fn pointers of all fmi2 Co-Simulation functions of one binary.
+    Functions,
+    /// The names of the 34 fmi2 Co-Simulation functions the importer resolves.
+    SYMBOLS;
     get_types_platform: "fmi2GetTypesPlatform" => unsafe extern "C" fn() -> *const c_char;
     get_version: "fmi2GetVersion" => unsafe extern "C" fn() -> *const c_char;
     set_debug_logging: "fmi2SetDebugLogging" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> Status;
@@ -87,21 +95,51 @@ functions! {
     get_string_status: "fmi2GetStringStatus" => unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2String) -> Status;
 }
 
+/// A table of FMI functions: resolved from a library, then checked (platform, version).
+pub(crate) trait FunctionTable: Copy + Sized {
+    /// Resolve every function.
+    ///
+    /// # Safety
+    /// The table's field types must be the C signatures of the symbols it resolves.
+    unsafe fn resolve_all(lib: &Library, so: &Path, fmu: &Path) -> Result<Self, ImportError>;
+    /// The version and platform checks of the loaded binary.
+    fn check(&self, so: &Path, fmu: &Path) -> Result<(), ImportError>;
+}
+
+impl FunctionTable for Functions {
+    unsafe fn resolve_all(lib: &Library, so: &Path, fmu: &Path) -> Result<Self, ImportError> {
+        // SAFETY: the signatures in `functions!` above are transcribed from fmi2FunctionTypes.h.
+        unsafe { Functions::resolve(lib, so, fmu) }
+    }
+
+    /// fmi2GetTypesPlatform must be "default" and fmi2GetVersion "2.0".
+    fn check(&self, so: &Path, fmu: &Path) -> Result<(), ImportError> {
+        check_strings(
+            &[
+                ("fmi2GetTypesPlatform", self.get_types_platform, "default"),
+                ("fmi2GetVersion", self.get_version, "2.0"),
+            ],
+            so,
+            fmu,
+        )
+    }
+}
+
 /// A loaded FMU binary with its resolved functions. The fn pointers are valid while the
 /// library is loaded, i.e. while this value lives; instances hold it through an `Arc`.
-pub(crate) struct Binary {
-    pub(crate) fns: Functions,
+pub(crate) struct Binary<F: FunctionTable = Functions> {
+    pub(crate) fns: F,
     pub(crate) path: PathBuf,
     /// Delete `path` after unloading (a private per-instance copy).
     remove_file: bool,
     lib: Option<Library>,
 }
 
-impl Binary {
+impl<F: FunctionTable> Binary<F> {
     /// dlopen `so` with RTLD_LOCAL | RTLD_NOW (every FMU exports the same names; unresolved
     /// symbols fail now, not in the middle of a simulation) and resolve all functions.
     /// `fmu` is the .fmu file it came from (for messages).
-    pub(crate) fn load(so: &Path, fmu: &Path, remove_file: bool) -> Result<Binary, ImportError> {
+    pub(crate) fn load(so: &Path, fmu: &Path, remove_file: bool) -> Result<Binary<F>, ImportError> {
         // SAFETY: loading a shared object runs its initializers; an FMU binary is foreign code
         // that the user chose to load, which is the premise of importing FMUs. RTLD_LOCAL keeps
         // its symbols out of the global namespace.
@@ -112,59 +150,57 @@ impl Binary {
                 source,
             }
         })?;
-        // SAFETY: the signatures in `functions!` are transcribed from fmi2FunctionTypes.h.
-        let fns = unsafe { Functions::resolve(&lib, so, fmu) }?;
+        // SAFETY: each table's signatures are transcribed from the standard's headers.
+        let fns = unsafe { F::resolve_all(&lib, so, fmu) }?;
         let binary = Binary {
             fns,
             path: so.to_path_buf(),
             remove_file,
             lib: Some(lib),
         };
-        binary.check_platform(fmu)?;
+        binary.fns.check(so, fmu)?;
         Ok(binary)
-    }
-
-    /// fmi2GetTypesPlatform must be "default" and fmi2GetVersion "2.0".
-    fn check_platform(&self, fmu: &Path) -> Result<(), ImportError> {
-        let checks: [(
-            &'static str,
-            unsafe extern "C" fn() -> *const c_char,
-            &'static str,
-        ); 2] = [
-            (
-                "fmi2GetTypesPlatform",
-                self.fns.get_types_platform,
-                "default",
-            ),
-            ("fmi2GetVersion", self.fns.get_version, "2.0"),
-        ];
-        for (function, f, expected) in checks {
-            // SAFETY: both functions take no arguments and return a static C string (or NULL,
-            // which is checked before reading).
-            let p = unsafe { f() };
-            let found = if p.is_null() {
-                "(NULL)".to_string()
-            } else {
-                // SAFETY: non-NULL, NUL-terminated per the standard, static in the library.
-                unsafe { std::ffi::CStr::from_ptr(p) }
-                    .to_string_lossy()
-                    .into_owned()
-            };
-            if found != expected {
-                return Err(ImportError::Platform {
-                    fmu: fmu.to_path_buf(),
-                    so: self.path.clone(),
-                    function,
-                    found,
-                    expected,
-                });
-            }
-        }
-        Ok(())
     }
 }
 
-impl Drop for Binary {
+/// Functions that take no argument and return a static string, with the string expected.
+type StringCheck = (
+    &'static str,
+    unsafe extern "C" fn() -> *const c_char,
+    &'static str,
+);
+
+/// Each function of `checks` must return its expected string.
+pub(crate) fn check_strings(
+    checks: &[StringCheck],
+    so: &Path,
+    fmu: &Path,
+) -> Result<(), ImportError> {
+    for &(function, f, expected) in checks {
+        // SAFETY: the function takes no arguments and returns a static C string (or NULL,
+        // which is checked before reading).
+        let p = unsafe { f() };
+        let found = if p.is_null() {
+            "(NULL)".to_string()
+        } else {
+            // SAFETY: non-NULL, NUL-terminated per the standard, static in the library.
+            unsafe { std::ffi::CStr::from_ptr(p) }
+                .to_string_lossy()
+                .into_owned()
+        };
+        if found != expected {
+            return Err(ImportError::Platform {
+                fmu: fmu.to_path_buf(),
+                so: so.to_path_buf(),
+                function,
+                found,
+                expected,
+            });
+        }
+    }
+    Ok(())
+}
+impl<F: FunctionTable> Drop for Binary<F> {
     fn drop(&mut self) {
         drop(self.lib.take());
         if self.remove_file {

@@ -186,6 +186,7 @@ impl Instance {
         };
         let Some(component) = NonNull::new(c) else {
             return Err(ImportError::Instantiate {
+                function: "fmi2Instantiate",
                 model: fmu.model_identifier().to_string(),
                 instance: instance_name.to_string(),
                 messages: sink.all(),

@@ -188,3 +188,21 @@ impl LogSink {
         }));
     }
 }
+
+/// The master's fmi3LogMessageCallback: FMI 3.0 passes the finished message (no format
+/// arguments), so no C is needed; it goes to the same sink as FMI 2.0 messages, under the
+/// instance's own name.
+pub(crate) unsafe extern "C" fn cosim_import_logger3(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    if env.is_null() {
+        return;
+    }
+    // SAFETY: a non-NULL instanceEnvironment is the `LogSink` the master passed to
+    // fmi3InstantiateCoSimulation, alive until after fmi3FreeInstance; the strings are NULL or
+    // NUL-terminated and alive for this call, as `sink` requires.
+    unsafe { LogSink::sink(env, std::ptr::null(), status, category, message) }
+}

@@ -104,7 +104,8 @@ fn expected_kind(causality: &str) -> Option<ConnectorKind> {
     Some(match causality {
         "input" => ConnectorKind::Input,
         "output" => ConnectorKind::Output,
-        "parameter" => ConnectorKind::Parameter,
+        // FMI 3.0: set in configuration mode, before the other parameters.
+        "parameter" | "structuralParameter" => ConnectorKind::Parameter,
         "calculatedParameter" => ConnectorKind::CalculatedParameter,
         _ => return None,
     })
@@ -189,7 +190,7 @@ pub fn check_binding(
     };
     let (causality, variability) = (v.causality(), v.variability());
     let settable = match causality {
-        "parameter" => {
+        "parameter" | "structuralParameter" => {
             matches!(variability, "fixed" | "tunable") && v.initial.as_deref() != Some("calculated")
         }
         "input" => true,

@@ -8,7 +8,7 @@ use fmi2::schema::{FmiModelDescription, ScalarVariable};
 
 use super::schedule::{self, Link};
 use super::{Comp, Method, Options, SimError, Simulation};
-use crate::import::{Fmu, Instance};
+use crate::import::{Fmu, Slave};
 use crate::ssp::{self, Connection, System};
 
 /// The FMI type a value travels as.
@@ -94,7 +94,10 @@ impl Simulation {
         opts: Options,
     ) -> Result<Simulation, SimError> {
         let grid = super::TimeGrid::new(opts.start, opts.stop, opts.step)?;
-        let (comps, descriptions) = instantiate(system, fmus, opts.fmu_logging)?;
+        let (comps, descriptions) = instantiate(system, fmus, &opts)?;
+        let structure = super::reuse::Structure::of(system);
+        let expanded = super::arrays::expand(system, &comps)?;
+        let system = &expanded;
         let warnings = ssp::validate(system, &descriptions)?;
         check_step_sizes(&comps, &grid)?;
         let edges = resolve(system, &comps)?;
@@ -114,7 +117,7 @@ impl Simulation {
                 boolean: vec![false; width],
                 row: vec![0.0; width],
             },
-            structure: super::reuse::Structure::of(system),
+            structure,
         };
         sim.apply_parameters(system)?;
         sim.bind_inputs()?;
@@ -134,11 +137,12 @@ impl Simulation {
     }
 }
 
-/// Instantiate every component; the model descriptions by component name (for validation).
+/// Instantiate every component (FMI 3.0: configured with its structural parameters); the
+/// model descriptions the master addresses, by component name (for validation).
 fn instantiate(
     system: &System,
     fmus: &HashMap<String, Fmu>,
-    logging: bool,
+    opts: &Options,
 ) -> Result<(Vec<Comp>, HashMap<String, FmiModelDescription>), SimError> {
     let mut descriptions = HashMap::new();
     let mut comps = Vec::new();
@@ -149,16 +153,25 @@ fn instantiate(
                 c.name, c.source
             ))
         })?;
-        descriptions.insert(c.name.clone(), fmu.model_description().clone());
-        let inst =
-            Instance::instantiate(fmu, &c.name, logging).map_err(|source| SimError::Import {
+        let structural = super::values::structural_values(system, &c.name, fmu, opts)?;
+        let mut inst = Slave::instantiate(fmu, &c.name, opts.fmu_logging).map_err(|source| {
+            SimError::Import {
                 component: c.name.clone(),
                 source: Box::new(source),
-            })?;
+            }
+        })?;
+        let values = super::values::structural_scalars(fmu, &structural);
+        inst.configure(&values).map_err(SimError::fmi(opts.start))?;
+        let md = match &inst {
+            Slave::V2(_) => fmu.model_description().clone(),
+            Slave::V3(_) => inst.description().clone(),
+        };
+        descriptions.insert(c.name.clone(), md.clone());
         comps.push(Comp {
             name: c.name.clone(),
             inst,
-            md: Arc::new(fmu.model_description().clone()),
+            md: Arc::new(md),
+            structural,
         });
     }
     Ok((comps, descriptions))

@@ -29,10 +29,11 @@ use std::sync::atomic::AtomicBool;
 
 use fmi2::schema::FmiModelDescription;
 
-use crate::import::{FmiCallError, Fmu, ImportError, Instance};
+use crate::import::{FmiCallError, Fmu, ImportError, Slave};
 use crate::input::InputTable;
 use crate::ssp::{SspArchive, SspError, System};
 
+mod arrays;
 mod build;
 mod request;
 mod reuse;
@@ -175,8 +176,11 @@ impl Default for Options {
 /// One instantiated component.
 struct Comp {
     name: String,
-    inst: Instance,
+    inst: Slave,
+    /// The variables the master addresses (FMI 3.0: the instance's flat view).
     md: Arc<FmiModelDescription>,
+    /// The structural parameters it was configured with (FMI 3.0), by variable name.
+    structural: Vec<(String, crate::ssp::ParameterValue)>,
 }
 
 /// A co-simulation ready to run.

@@ -44,11 +44,22 @@ impl Simulation {
                 system.name
             )));
         }
+        let mut opts = self.opts.clone();
+        opts.overrides = overrides;
+        for c in &self.comps {
+            let now = super::values::structural_values(system, &c.name, c.inst.fmu(), &opts)?;
+            if now != c.structural {
+                return Err(SimError::Setup(format!(
+                    "component '{}': the structural parameters change ({:?} instead of {:?}); they are set when an FMI 3.0 instance is configured: build a new simulation",
+                    c.name, now, c.structural
+                )));
+            }
+        }
         let t0 = self.grid.start;
         for c in &mut self.comps {
             c.inst.reset().map_err(SimError::fmi(t0))?;
         }
-        self.opts.overrides = overrides;
+        self.opts = opts;
         self.apply_parameters(system)
     }
 }

@@ -96,8 +96,8 @@ pub enum Outcome {
     /// At the stop time.
     Completed,
     /// An FMU ended the simulation (fmi2DoStep returned fmi2Discard with fmi2Terminated =
-    /// true); the last row is at its last successful time, as fmpy records it.
-    /// An FMU ended the simulation.
+    /// true, or fmi3DoStep set terminateSimulation); the last row is at its last successful
+    /// time.
     Terminated {
         /// The FMU that ended it.
         component: String,
@@ -112,7 +112,7 @@ impl std::fmt::Display for Outcome {
             Outcome::Completed => f.write_str("completed at the stop time"),
             Outcome::Terminated { component, time } => write!(
                 f,
-                "component '{component}' ended the simulation at t = {time} (it asked to terminate: fmi2DoStep returned fmi2Discard with fmi2Terminated = true)"
+                "component '{component}' ended the simulation at t = {time} (it asked to terminate: fmi2DoStep returned fmi2Discard with fmi2Terminated = true, or fmi3DoStep terminateSimulation = true)"
             ),
         }
     }

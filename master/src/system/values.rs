@@ -4,8 +4,80 @@
 use fmi2::schema::{FmiModelDescription, ScalarVariable};
 
 use super::build::{Kind, kind_of};
-use super::{SimError, Simulation};
+use super::{Options, SimError, Simulation};
+use crate::import::{Fmu, Scalar};
 use crate::ssp::{self, ParameterValue, System};
+
+const STRUCTURAL: &str = "structuralParameter";
+
+/// The structural parameters of component `comp` (FMI 3.0) to set in configuration mode:
+/// its SSP bindings (when applied), then `--set` (the later wins), checked as a binding is
+/// against the FMU's declared range.
+pub(super) fn structural_values(
+    system: &System,
+    comp: &str,
+    fmu: &Fmu,
+    opts: &Options,
+) -> Result<Vec<(String, ParameterValue)>, SimError> {
+    let md = fmu.model_description();
+    let is_structural = |var: &str| find(md, var).is_some_and(|v| v.causality() == STRUCTURAL);
+    let mut out: Vec<(String, ParameterValue, String)> = Vec::new();
+    let mut put = |var: String, value: ParameterValue, origin: String| {
+        out.retain(|(n, _, _)| *n != var);
+        out.push((var, value, origin));
+    };
+    if opts.apply_bindings {
+        for (var, value) in system.effective_parameters(comp) {
+            if is_structural(&var) {
+                put(var, value, "SSP parameter binding".into());
+            }
+        }
+    }
+    for (c, var, text) in &opts.overrides {
+        if c != comp || !is_structural(var) {
+            continue;
+        }
+        let v = find(md, var).expect("checked: structural");
+        let value = parse_override(&v, text).ok_or_else(|| {
+            SimError::Setup(format!(
+                "--set {c}.{var}={text}: '{text}' is not a value of its type (the structural parameter is {})",
+                v.kind().map(|k| k.type_name()).unwrap_or("unknown")
+            ))
+        })?;
+        put(var.clone(), value, format!("--set {c}.{var}={text}"));
+    }
+    out.into_iter()
+        .map(
+            |(var, value, origin)| match ssp::check_binding(md, (comp, &var), &value, &origin) {
+                Some(problem) => Err(SimError::Setup(problem)),
+                None => Ok((var, value)),
+            },
+        )
+        .collect()
+}
+
+/// The structural values as FMI 3.0 value references and values.
+pub(super) fn structural_scalars(
+    fmu: &Fmu,
+    values: &[(String, ParameterValue)],
+) -> Vec<(u32, Scalar)> {
+    let Some(md) = fmu.model_description3() else {
+        return Vec::new();
+    };
+    values
+        .iter()
+        .filter_map(|(var, value)| {
+            let vr = md.by_name(var)?.value_reference;
+            let x = match value {
+                ParameterValue::Real(x) => Scalar::Real(*x),
+                ParameterValue::Integer(i) => Scalar::Integer(*i),
+                ParameterValue::Boolean(b) => Scalar::Boolean(*b),
+                ParameterValue::String(_) | ParameterValue::Enumeration(_) => return None,
+            };
+            Some((vr, x))
+        })
+        .collect()
+}
 
 /// An input signal bound to a variable: column `col` of the input table.
 #[derive(Clone, Debug)]
@@ -63,6 +135,11 @@ impl Simulation {
     ) -> Result<(), SimError> {
         let time = self.opts.start;
         let c = &mut self.comps[ci];
+        if v.causality() == STRUCTURAL {
+            // Set in configuration mode when the instance was made (see `structural_values`;
+            // `reset_for` checks that a reuse keeps them).
+            return Ok(());
+        }
         let vr = [v.value_reference];
         let bad = |want: &str| {
             SimError::Setup(format!(
