@@ -3,7 +3,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::Result;
-use cosim::import::Fmu;
+use cosim::import::md3::{Dimension, ModelDescription3, Type3, Variable3};
+use cosim::import::{Fmu, Layout};
 use cosim::ssp::SspArchive;
 
 /// The description of `path` (an `.fmu`, or anything [`SspArchive::open`] reads).
@@ -48,6 +49,14 @@ fn fmu(f: &Fmu) -> Result<String> {
             "no"
         }
     )?;
+    if let Some(md3) = f.model_description3() {
+        fmi3_variables(
+            &mut s,
+            md3,
+            f.layout().expect("an FMI 3.0 FMU has a layout"),
+        )?;
+        return Ok(s);
+    }
     for causality in ["input", "output", "parameter", "calculatedParameter"] {
         let vars: Vec<String> = md
             .model_variables
@@ -67,6 +76,102 @@ fn fmu(f: &Fmu) -> Result<String> {
         }
     }
     Ok(s)
+}
+
+/// The variables of an FMI 3.0 FMU as declared: arrays with their sizes (at the structural
+/// parameters' start values) and what sizes them, then the CSV columns of the outputs.
+fn fmi3_variables(s: &mut String, md: &ModelDescription3, layout: &Layout) -> Result<()> {
+    let size_of = |v: &Variable3| -> String {
+        let dims: Vec<String> = v
+            .dimensions
+            .iter()
+            .zip(layout.sizes.get(&v.value_reference).into_iter().flatten())
+            .map(|(d, n)| match d {
+                Dimension::Fixed(_) => n.to_string(),
+                Dimension::Variable(vr) => md
+                    .by_vr(*vr)
+                    .map_or(format!("vr {vr} = {n}"), |p| format!("{} = {n}", p.name)),
+            })
+            .collect();
+        if dims.is_empty() {
+            String::new()
+        } else {
+            format!(", array [{}]", dims.join(", "))
+        }
+    };
+    for causality in [
+        "structuralParameter",
+        "input",
+        "output",
+        "parameter",
+        "calculatedParameter",
+    ] {
+        let vars: Vec<String> = md
+            .variables
+            .iter()
+            .filter(|v| v.causality == causality)
+            .map(|v| {
+                let extra = if causality == "structuralParameter" {
+                    format!(
+                        ", start {}{}",
+                        v.start.join(" "),
+                        match (&v.min, &v.max) {
+                            (None, None) => String::new(),
+                            (lo, hi) => format!(
+                                ", range [{}, {}]",
+                                lo.as_deref().unwrap_or("-"),
+                                hi.as_deref().unwrap_or("-")
+                            ),
+                        }
+                    )
+                } else {
+                    String::new()
+                };
+                format!("{} ({}{}{extra})", v.name, v.ty.name(), size_of(v))
+            })
+            .collect();
+        if !vars.is_empty() {
+            let label = if causality == "structuralParameter" {
+                "structural parameters (set with --set or a binding)"
+            } else {
+                causality
+            };
+            let label = if causality == "structuralParameter" {
+                label.to_string()
+            } else {
+                format!("{label}s")
+            };
+            writeln!(s, "{label} ({}): {}", vars.len(), vars.join(", "))?;
+        }
+    }
+    let left_out: Vec<String> = md
+        .variables
+        .iter()
+        .filter(|v| matches!(v.ty, Type3::Binary | Type3::Clock))
+        .map(|v| format!("{} ({})", v.name, v.ty.name()))
+        .collect();
+    if !left_out.is_empty() {
+        writeln!(
+            s,
+            "not supported by cosim (left out): {}",
+            left_out.join(", ")
+        )?;
+    }
+    let columns: Vec<&str> = layout
+        .description
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| v.causality() == "output" && v.string.is_none())
+        .map(|v| v.name.as_str())
+        .collect();
+    writeln!(
+        s,
+        "recorded columns ({}): {}",
+        columns.len(),
+        columns.join(", ")
+    )?;
+    Ok(())
 }
 
 fn ssp(a: &SspArchive) -> Result<String> {

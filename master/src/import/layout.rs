@@ -198,7 +198,14 @@ impl Layout {
             if !v.dimensions.is_empty() {
                 sizes.insert(v.value_reference, dims.clone());
             }
-            let flats = flat_of.entry(v.value_reference).or_default();
+            // An alias (the same value reference again) is not a dependency or output twice.
+            let alias = flat_of.contains_key(&v.value_reference);
+            let mut own = Vec::new();
+            let flats = if alias {
+                &mut own
+            } else {
+                flat_of.entry(v.value_reference).or_default()
+            };
             for e in 0..len {
                 let name = if v.dimensions.is_empty() {
                     v.name.clone()

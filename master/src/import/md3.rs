@@ -185,10 +185,12 @@ pub struct ModelDescription3 {
     pub variables: Vec<Variable3>,
     /// The ModelStructure's `<Output>`s.
     pub outputs: Vec<Unknown3>,
+    /// `<Alias>`es while parsing: (variable index, name, description).
+    aliases: Vec<(usize, String, Option<String>)>,
 }
 
 impl ModelDescription3 {
-    /// The variable with value reference `vr`.
+    /// The variable with value reference `vr` (the first: not an alias).
     pub fn by_vr(&self, vr: u32) -> Option<&Variable3> {
         self.variables.iter().find(|v| v.value_reference == vr)
     }
@@ -222,6 +224,16 @@ impl ModelDescription3 {
         }
         if md.fmi_version.is_empty() {
             return Err("no <fmiModelDescription fmiVersion=...> root element".into());
+        }
+        // Aliases are variables of their own (the same value reference), after all others,
+        // as fmpy lists them.
+        for (base, name, description) in std::mem::take(&mut md.aliases) {
+            let mut v = md.variables[base].clone();
+            v.name = name;
+            if description.is_some() {
+                v.description = description;
+            }
+            md.variables.push(v);
         }
         Ok(md)
     }
@@ -324,6 +336,15 @@ impl ModelDescription3 {
                     }
                 };
                 v.dimensions.push(dim);
+            }
+            (Some(p), "Alias") if Type3::from_element(p).is_some() => {
+                let base = self
+                    .variables
+                    .len()
+                    .checked_sub(1)
+                    .ok_or("<Alias> outside a variable")?;
+                let name = get("name").ok_or("an <Alias> without a name")?;
+                self.aliases.push((base, name, get("description")));
             }
             (Some("String" | "Binary"), "Start") => {
                 if let (Some(v), Some(value)) = (self.variables.last_mut(), get("value")) {
