@@ -238,20 +238,18 @@ fn an_unconnected_input_runs_from_its_start_value_with_one_warning() {
 }
 
 #[test]
-fn fmi3_and_model_exchange_only_fmus_are_refused_with_one_message() {
+fn fmi1_and_model_exchange_only_fmus_are_refused_with_one_message() {
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("x.csv");
-    if let Some(fmu3) = reference_fmu("3.0", "BouncingBall") {
-        let o = cosim(&[
-            "run",
-            fmu3.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+    if let Some(fmu2) = reference_fmu("2.0", "BouncingBall") {
+        // The same FMU claiming FMI 1.0: refused before its description is parsed.
+        let v1 = d.path().join("v1.fmu");
+        repack_with_version(&fmu2, &v1, "1.0");
+        let o = cosim(&["run", v1.to_str().unwrap(), "--out", out.to_str().unwrap()]);
         let t = text(&o);
         assert!(!o.status.success(), "{t}");
         assert_eq!(
-            t.matches("is an FMI 3.0 FMU; only FMI 2.0 Co-Simulation FMUs")
+            t.matches("is an FMI 1.0 FMU; only FMI 2.0 and FMI 3.0 Co-Simulation FMUs")
                 .count(),
             1,
             "{t}"
@@ -272,6 +270,34 @@ fn fmi3_and_model_exchange_only_fmus_are_refused_with_one_message() {
         1,
         "{t}"
     );
+}
+
+fn repack_with_version(from: &Path, to: &Path, version: &str) {
+    repack_xml(from, to, |xml| {
+        xml.replacen(
+            "fmiVersion=\"2.0\"",
+            &format!("fmiVersion=\"{version}\""),
+            1,
+        )
+    });
+}
+
+fn repack_xml(from: &Path, to: &Path, edit: impl Fn(&str) -> String) {
+    use std::io::{Read, Write};
+    let mut zin = zip::ZipArchive::new(std::fs::File::open(from).unwrap()).unwrap();
+    let mut zout = zip::ZipWriter::new(std::fs::File::create(to).unwrap());
+    for i in 0..zin.len() {
+        let mut f = zin.by_index(i).unwrap();
+        let mut bytes = Vec::new();
+        f.read_to_end(&mut bytes).unwrap();
+        if f.name() == "modelDescription.xml" {
+            bytes = edit(&String::from_utf8(bytes).unwrap()).into_bytes();
+        }
+        zout.start_file(f.name(), zip::write::SimpleFileOptions::default())
+            .unwrap();
+        zout.write_all(&bytes).unwrap();
+    }
+    zout.finish().unwrap();
 }
 
 fn repack_without_cosimulation(from: &Path, to: &Path) {

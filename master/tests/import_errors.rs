@@ -112,6 +112,17 @@ fn no_co_simulation_element() {
 #[test]
 fn wrong_fmi_version_and_unparsable_xml() {
     let tmp = tempfile::tempdir().unwrap();
+    let p = tmp.path().join("fmi1.fmu");
+    rezip_with_xml_edit(
+        &passthrough_fmu(),
+        &p,
+        "fmiVersion=\"2.0\"",
+        "fmiVersion=\"1.0\"",
+    );
+    let err = load_err(&p);
+    assert!(matches!(err, ImportError::FmiVersion { .. }), "{err:?}");
+    assert!(err.to_string().contains("FMI 1.0"), "{err}");
+    // An FMI 2.0 archive that claims 3.0: read as 3.0, its binary is looked for in 3.0's folder.
     let p = tmp.path().join("fmi3.fmu");
     rezip_with_xml_edit(
         &passthrough_fmu(),
@@ -120,8 +131,8 @@ fn wrong_fmi_version_and_unparsable_xml() {
         "fmiVersion=\"3.0\"",
     );
     let err = load_err(&p);
-    assert!(matches!(err, ImportError::FmiVersion { .. }), "{err:?}");
-    assert!(err.to_string().contains("FMI 3.0"), "{err}");
+    assert!(matches!(err, ImportError::MissingBinary { .. }), "{err:?}");
+    assert!(err.to_string().contains("binaries/x86_64-linux/"), "{err}");
 
     let p = tmp.path().join("badxml.fmu");
     let mut entries = read_zip(&passthrough_fmu());

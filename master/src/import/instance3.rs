@@ -545,16 +545,49 @@ impl Instance3 {
         // SAFETY: a live instance in configuration mode.
         let s = unsafe { (self.binary.fns.exit_configuration_mode)(self.c()) };
         self.check("fmi3ExitConfigurationMode", s, mark)?;
-        let layout = Layout::new(md, &sizes).map_err(|e| {
+        let mut layout = Layout::new(md, &sizes).map_err(|e| {
             self.refused(
                 "fmi3ExitConfigurationMode",
                 format!("the array sizes after configuration: {e}"),
             )
         })?;
         self.stores = Stores::new(&layout);
+        self.read_resized_starts(&mut layout);
         self.layout = Arc::new(layout);
         self.structural = values.to_vec();
         Ok(())
+    }
+
+    /// Float64 parameters and inputs whose declared start values no longer fit their size:
+    /// their values are read from the FMU and become the flat elements' start values (so they
+    /// can be bound and set element by element). Where the FMU does not answer, they stay
+    /// without one.
+    fn read_resized_starts(&mut self, layout: &mut Layout) {
+        let c = self.c();
+        let get = self.binary.fns.get_float64;
+        let store = &mut self.stores.f64;
+        for (ai, a) in store.arrays.iter().enumerate() {
+            if store.synced[ai] || a.len == 0 {
+                continue;
+            }
+            let dst = &mut store.shadow[a.offset..a.offset + a.len];
+            // SAFETY: a live instance; `dst` is writable for the array's `len` values.
+            let s = unsafe { get(c, &a.vr, 1, dst.as_mut_ptr(), a.len) };
+            if s != 0 && s != 1 {
+                continue;
+            }
+            store.synced[ai] = true;
+            for (f, slot) in layout.slots.iter().enumerate() {
+                if slot.store == 1 && slot.array as usize == ai {
+                    let v = &mut layout.description.model_variables.variables[f];
+                    if matches!(v.causality(), "parameter" | "input") {
+                        if let Some(r) = v.real.as_mut() {
+                            r.start = Some(dst[slot.elem as usize]);
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// One typed set of a scalar (configuration mode).
