@@ -35,7 +35,7 @@ pub(crate) enum Version {
     V2(Arc<Binary>),
     V3 {
         binary: Arc<Binary3>,
-        md: ModelDescription3,
+        md: Box<ModelDescription3>,
         layout: Arc<Layout>,
     },
 }
@@ -207,7 +207,7 @@ impl Fmu {
                 let layout = Arc::new(Layout::new(&md, &HashMap::new()).expect("made above"));
                 Version::V3 {
                     binary: Arc::new(Binary::load(&so, path, false)?),
-                    md,
+                    md: Box::new(md),
                     layout,
                 }
             }

@@ -409,7 +409,7 @@ mod tests {
         assert_eq!(md.instantiation_token, "{x}");
         let cs = md.co_simulation.as_ref().unwrap();
         assert!(cs.can_handle_variable_communication_step_size);
-        assert_eq!(md.default_experiment.unwrap().step_size, Some(0.5));
+        assert_eq!(md.default_experiment.as_ref().unwrap().step_size, Some(0.5));
         assert_eq!(md.variables.len(), 4);
         let u = md.by_name("u").unwrap();
         assert_eq!(u.dimensions, vec![Dimension::Variable(1)]);

@@ -15,8 +15,8 @@ use super::layout::Layout;
 pub enum Slave {
     /// FMI 2.0.
     V2(Instance),
-    /// FMI 3.0.
-    V3(Instance3),
+    /// FMI 3.0 (boxed: the 2.0 variant stays small).
+    V3(Box<Instance3>),
 }
 
 macro_rules! both {
@@ -32,7 +32,7 @@ impl Slave {
     /// Instantiate `fmu` as a Co-Simulation instance of its FMI version.
     pub fn instantiate(fmu: &Fmu, name: &str, logging_on: bool) -> Result<Slave, ImportError> {
         Ok(match fmu.fmi_version() {
-            "3.0" => Slave::V3(Instance3::instantiate(fmu, name, logging_on)?),
+            "3.0" => Slave::V3(Box::new(Instance3::instantiate(fmu, name, logging_on)?)),
             _ => Slave::V2(Instance::instantiate(fmu, name, logging_on)?),
         })
     }
