@@ -2,7 +2,10 @@
 `cosim run` and for the benchmark. It reads the SSP with fmpy's own reader (which validates
 against the SSP 1.0 XSDs), applies the parameter bindings (.ssv and inline), orders the
 connections by the FMUs' declared direct feedthrough (its own implementation of the
-ordering), and steps. Real, Integer, Enumeration and Boolean connections and outputs.
+ordering), and steps. Real, Integer, Enumeration and Boolean connections and outputs; FMI 3.0
+FMUs through FMU3Slave (Float64, the integer types, Boolean; arrays connected as a whole and
+recorded element by element as `name[i]`, 1-based; structural parameters set in configuration
+mode).
 
 Methods (the same names and meanings as `cosim run --method`):
 - ordered: at each communication point the outputs are propagated in feedthrough order, then
@@ -25,45 +28,105 @@ import zipfile
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 from fmpy.ssp.ssd import read_ssd, read_ssv
 
 # The FMI 2.0 type a value travels as (Enumeration as Integer), in the order of the columns.
 KINDS = ("Real", "Integer", "Boolean")
+# FMI 3.0: Enumerations travel as Int64.
+KINDS3 = ("Float64", "Float32", "Int64", "Int32", "UInt64", "UInt32", "Int16", "UInt16", "Int8", "UInt8", "Boolean")
 
 
-def kind(v):
-    return "Integer" if v.type == "Enumeration" else v.type
+def element(name):
+    """`x[2]` -> ("x", 1), `x` -> ("x", None): an FMI 3.0 array element, 1-based in the name."""
+    if name.endswith("]") and "[" in name:
+        base, i = name[:-1].split("[", 1)
+        return base, int(i) - 1
+    return name, None
 
 
 class Comp:
+    """One FMU of the system, FMI 2.0 (FMU2Slave) or FMI 3.0 (FMU3Slave). FMI 3.0 arrays are
+    recorded element by element as `name[i]` (1-based) and connected as a whole."""
+
     def __init__(self, name, source, root):
         self.name = name
         path = os.path.join(root, source)
         self.md = read_model_description(path, validate=False)
+        self.fmi3 = self.md.fmiVersion.startswith("3")
         self.dir = extract(path)
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.structural = {v.valueReference: int(v.start) for v in self.md.modelVariables
+                           if v.causality == "structuralParameter"}
+        args = dict(guid=self.md.guid, unzipDirectory=self.dir,
+                    modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu = FMU3Slave(**args) if self.fmi3 else FMU2Slave(**args)
         self.fmu.instantiate()
-        outs = [v for v in self.md.modelVariables if v.causality == "output" and v.type != "String"]
-        # Columns by kind (Real, Integer and Enumeration, Boolean), each in declaration order.
-        self.outputs = [v for k in KINDS for v in outs if kind(v) == k]
-        self.probes = [(getattr(self.fmu, "get" + k), [v.valueReference for v in outs if kind(v) == k])
-                       for k in KINDS if any(kind(v) == k for v in outs)]
+        self.kinds = KINDS3 if self.fmi3 else KINDS
+        outs = [v for v in self.md.modelVariables if v.causality == "output" and v.type not in ("String", "Binary")]
+        # Columns by kind, each in declaration order.
+        self.outputs = [v for k in self.kinds for v in outs if self.kind(v) == k]
+        self.probe()
+
+    def probe(self):
+        """The getters of the outputs by kind, with their element counts."""
+        outs = self.outputs
+        self.probes = [(self.getter(k), [v.valueReference for v in outs if self.kind(v) == k],
+                        sum(self.size(v) for v in outs if self.kind(v) == k))
+                       for k in self.kinds if any(self.kind(v) == k for v in outs)]
+
+    def kind(self, v):
+        if v.type == "Enumeration":
+            return "Int64" if self.fmi3 else "Integer"
+        return v.type
+
+    def getter(self, k):
+        return getattr(self.fmu, "get" + k)
+
+    def setter(self, k):
+        return getattr(self.fmu, "set" + k)
+
+    def size(self, v):
+        """The number of elements of v (1 for a scalar), structural parameters at their values."""
+        n = 1
+        for d in v.dimensions:
+            n *= int(d.start) if d.start is not None else self.structural[d.valueReference]
+        return n
+
+    def columns(self):
+        for v in self.outputs:
+            if v.dimensions:
+                yield from (f"{v.name}[{i + 1}]" for i in range(self.size(v)))
+            else:
+                yield v.name
 
     def set_parameter(self, name, text):
-        v = self.vars[name]
-        if v.type == "Real":
-            self.fmu.setReal([v.valueReference], [float(text)])
+        base, i = element(name)
+        v = self.vars[base]
+        k = self.kind(v)
+        if v.type in ("Real", "Float64", "Float32"):
+            x = float(text)
         elif v.type == "Enumeration":
-            items = {i.name: int(i.value) for i in v.declaredType.items}
-            self.fmu.setInteger([v.valueReference], [items[text] if text in items else int(text)])
-        elif v.type == "Integer":
-            self.fmu.setInteger([v.valueReference], [int(text)])
+            items = {it.name: int(it.value) for it in v.declaredType.items}
+            x = items[text] if text in items else int(text)
         elif v.type == "Boolean":
-            self.fmu.setBoolean([v.valueReference], [text in ("true", "1")])
+            x = text in ("true", "1")
+        elif v.type not in ("String", "Binary"):
+            x = int(text)
         else:
             raise ValueError(f"{self.name}.{name}: unsupported type {v.type}")
+        values = [x]
+        if i is not None:
+            values = self.getter(k)([v.valueReference], nValues=self.size(v))
+            values[i] = x
+        if v.causality == "structuralParameter":
+            self.fmu.enterConfigurationMode()
+            self.setter(k)([v.valueReference], values)
+            self.fmu.exitConfigurationMode()
+            self.structural[v.valueReference] = int(x)
+            self.probe()
+        else:
+            self.setter(k)([v.valueReference], values)
 
     def feedthrough(self, output):
         """Inputs (variable names) the output depends on directly."""
@@ -75,9 +138,16 @@ class Comp:
                 return [d.name for d in u.dependencies if d.causality == "input"]
         return inputs
 
+    def setup(self, start, stop):
+        if self.fmi3:
+            self.fmu.enterInitializationMode(startTime=start, stopTime=stop)
+        else:
+            self.fmu.setupExperiment(startTime=start, stopTime=stop)
+            self.fmu.enterInitializationMode()
+
     def record(self, row):
-        for getter, vrs in self.probes:
-            row.extend(float(x) for x in getter(vrs))
+        for getter, vrs, n in self.probes:
+            row.extend(float(x) for x in (getter(vrs, nValues=n) if self.fmi3 else getter(vrs)))
 
     def free(self):
         self.fmu.terminate()
@@ -135,12 +205,16 @@ class Transfer:
 
     def __init__(self, src, dst, k):
         self.src, self.dst = src, dst
-        self.get = getattr(src.fmu, "get" + k)
-        self.set = getattr(dst.fmu, "set" + k)
-        self.svr, self.dvr = [], []
+        self.get = src.getter(k)
+        self.set = dst.setter(k)
+        self.svr, self.dvr, self.n = [], [], 0
+        self.fmi3 = src.fmi3
 
     def __call__(self):
-        self.set(self.dvr, self.get(self.svr))
+        self.set(self.dvr, self.read())
+
+    def read(self):
+        return self.get(self.svr, nValues=self.n) if self.fmi3 else self.get(self.svr)
 
 
 class System:
@@ -179,16 +253,20 @@ class System:
             self.stages.append(self._transfers(conns[k] for k in st))
         self.into = {n: self._transfers(c for c in conns if c[2] == n) for n in self.order}
         self.sequence = stepping_order(self.order, conns)
-        self.names = ["time"] + [f"{n}.{v.name}" for n in self.order for v in self.comps[n].outputs]
+        self.names = ["time"] + [f"{n}.{col}" for n in self.order for col in self.comps[n].columns()]
 
     def _transfers(self, conns):
         batch = {}
         for sc, sv, dc, dv in conns:
             src, dst = self.comps[sc], self.comps[dc]
-            k = kind(src.vars[sv])
+            sv_, dv_ = src.vars[sv], dst.vars[dv]
+            k = src.kind(sv_)
+            if dst.kind(dv_) != k or src.size(sv_) != dst.size(dv_):
+                raise ValueError(f"{sc}.{sv} -> {dc}.{dv}: different types or sizes")
             t = batch.setdefault((sc, dc, k), Transfer(src, dst, k))
-            t.svr.append(src.vars[sv].valueReference)
-            t.dvr.append(dst.vars[dv].valueReference)
+            t.svr.append(sv_.valueReference)
+            t.dvr.append(dv_.valueReference)
+            t.n += src.size(sv_)
         return list(batch.values())
 
     def propagate(self):
@@ -197,7 +275,7 @@ class System:
                 t()
 
     def jacobi(self):
-        values = [(t, t.get(t.svr)) for st in self.stages for t in st]
+        values = [(t, t.read()) for st in self.stages for t in st]
         for t, v in values:
             t.set(t.dvr, v)
 
@@ -205,9 +283,7 @@ class System:
         comps = [self.comps[n] for n in self.order]
         exchange = self.jacobi if method == "jacobi" else self.propagate
         for c in comps:
-            c.fmu.setupExperiment(startTime=start, stopTime=stop)
-        for c in comps:
-            c.fmu.enterInitializationMode()
+            c.setup(start, stop)
         exchange()
         for c in comps:
             c.fmu.exitInitializationMode()

@@ -6,6 +6,9 @@
    `cosim run --method jacobi` at the same step;
 3. the container FMU that fmucontainer builds from the same SSP, run by fmpy, agrees with
    `cosim run --method jacobi`.
+4. the same loop on PrrTriangle3.ssp (the FMI 3.0 FMUs through FMU3Slave, arrays connected as a
+   whole) equals the loop on PrrTriangle.ssp bit for bit, and so does `cosim run` on it
+   (issue 11).
 fmpy's simulate_ssp and fmucontainer apply none of the SSP's parameter bindings, so those runs
 use `--ignore-bindings` (the FMUs' start values)."""
 import os
@@ -20,16 +23,17 @@ from conftest import ROOT
 import fmpy_master
 
 SSP = ROOT / "target" / "ssp" / "PrrTriangle.ssp"
+SSP3 = ROOT / "target" / "ssp" / "PrrTriangle3.ssp"
 COSIM = ROOT / "target" / "release" / "cosim"
 STOP, STEP = 0.7, 1e-3
 
 
-def cosim_run(out, *args):
+def cosim_run(out, *args, ssp=SSP):
     if not COSIM.exists():
         pytest.fail(f"{COSIM} not found: build it with `cargo build --release -p cosim`")
-    if not SSP.exists():
-        pytest.fail(f"{SSP} not found: run `cargo xtask ssp`")
-    r = subprocess.run([str(COSIM), "run", str(SSP), "--out", str(out), "--stop", str(STOP), "--step", str(STEP), *args],
+    if not ssp.exists():
+        pytest.fail(f"{ssp} not found: run `cargo xtask ssp`")
+    r = subprocess.run([str(COSIM), "run", str(ssp), "--out", str(out), "--stop", str(STOP), "--step", str(STEP), *args],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
@@ -145,3 +149,39 @@ def test_cosim_imports_the_foreign_container_fmu(tmp_path, container):
     assert len(ours) == len(theirs)
     for n in outs:
         np.testing.assert_array_equal(ours[f"container.{n}"], theirs[n], err_msg=n)
+
+
+def flat_name(name):
+    """The FMI 2.0 name of an FMI 3.0 column: `c.x[2]` -> `c.x_2`."""
+    base, i = fmpy_master.element(name)
+    return base if i is None else f"{base}_{i + 1}"
+
+
+def fmpy_loop(ssp, pset, method):
+    s = fmpy_master.System(str(ssp), pset)
+    try:
+        return s.names, s.run(STOP, STEP, method=method)
+    finally:
+        s.close()
+
+
+@pytest.mark.parametrize("pset,method", [("synchronous", "ordered"), ("pid", "ordered"), ("adaptive", "ordered"),
+                                         ("synchronous", "jacobi")])
+def test_fmi3_triangle_equals_fmi2_triangle_bit_for_bit_in_the_fmpy_loop(tmp_path, pset, method):
+    if not SSP3.exists():
+        pytest.fail(f"{SSP3} not found: run `cargo xtask ssp`")
+    names2, two = fmpy_loop(SSP, pset, method)
+    names3, three = fmpy_loop(SSP3, pset, method)
+    col2 = {n: j for j, n in enumerate(names2)}
+    assert {"plant.x", "controller.tau_1", "plant.q_3"} <= {flat_name(n) for n in names3}
+    for j, n in enumerate(names3):
+        a, b = three[:, j], two[:, col2[flat_name(n)]]
+        assert a.shape == b.shape
+        same = a.view(np.uint64) == b.view(np.uint64)
+        assert same.all(), f"{pset}, {method}: {n} differs first at row {np.argmin(same)}"
+    # cosim on the FMI 3.0 system: the same bits again.
+    ours = cosim_run(tmp_path / "cosim3.csv", "--parameter-set", pset, "--method", method, ssp=SSP3)
+    for n in ours.dtype.names:
+        a, b = ours[n], three[:, names3.index(n)]
+        assert (a.view(np.uint64) == b.view(np.uint64)).all(), f"cosim vs fmpy loop, {pset}: {n}"
+    print(f"{pset}, {method}: {len(names3)} columns x {len(three)} rows bit-identical (FMI 3.0 vs 2.0, fmpy loop and cosim)")

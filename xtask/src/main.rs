@@ -436,38 +436,120 @@ fn check_binaries(bins: &portable::Binaries) -> Result<()> {
     memcheck::run3(&root(), &fmus3)
 }
 
-/// Pack target/ssp/PrrTriangle.ssp: systems/PrrTriangle.ssd as SystemStructure.ssd, the
-/// parameter sets systems/*.ssv and the three FMUs under resources/.
+/// Pack the triangle systems: target/ssp/PrrTriangle.ssp (systems/PrrTriangle.ssd, the
+/// parameter sets systems/*.ssv and the three FMI 2.0 FMUs under resources/) and
+/// target/ssp/PrrTriangle3.ssp (systems/PrrTriangle3.ssd with the FMI 3.0 FMUs of
+/// target/fmu/3.0 and the same parameter sets, each family element `X_i` named `X[i]`, see
+/// [`fmi3_names`]). Returns the path of PrrTriangle.ssp.
 fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
     let sys = root().join("systems");
-    let out = root().join("target/ssp/PrrTriangle.ssp");
-    std::fs::create_dir_all(out.parent().unwrap())?;
-    let mut zip = zip::ZipWriter::new(
-        std::fs::File::create(&out).with_context(|| format!("cannot create {}", out.display()))?,
-    );
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    zip.start_file("SystemStructure.ssd", opts)?;
-    zip.write_all(&std::fs::read(sys.join("PrrTriangle.ssd")).context("systems/PrrTriangle.ssd")?)?;
     let mut ssvs: Vec<PathBuf> = std::fs::read_dir(&sys)?
         .flatten()
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|e| e == "ssv"))
         .collect();
     ssvs.sort();
-    let triangle = fmus.iter().filter(|p| {
-        FMUS.iter()
-            .any(|f| f.triangle && p.file_stem().is_some_and(|s| s == f.model_identifier))
-    });
-    for p in ssvs.iter().chain(triangle) {
-        let name = p.file_name().unwrap().to_string_lossy();
+    let triangle: Vec<PathBuf> = fmus
+        .iter()
+        .filter(|p| {
+            FMUS.iter()
+                .any(|f| f.triangle && p.file_stem().is_some_and(|s| s == f.model_identifier))
+        })
+        .cloned()
+        .collect();
+    let out = root().join("target/ssp/PrrTriangle.ssp");
+    let ssv_files = ssvs
+        .iter()
+        .map(|p| Ok((file_name(p), std::fs::read(p)?)))
+        .collect::<Result<Vec<_>>>()?;
+    pack_ssp(&out, &sys.join("PrrTriangle.ssd"), &ssv_files, &triangle)?;
+    // The FMI 3.0 system: the same parameter sets in the FMI 3.0 controller's names.
+    let fmu3_dir = root().join("target/fmu/3.0");
+    let fmus3: Vec<PathBuf> = ["PrrTrajectory", "SyncController", "PrrPlant"]
+        .iter()
+        .map(|id| fmu3_dir.join(format!("{id}.fmu")))
+        .collect();
+    let names3 = fmi3_variable_names(&root().join("modelDescription/3.0"))?;
+    let ssv3_files = ssv_files
+        .iter()
+        .map(|(name, bytes)| {
+            let text = String::from_utf8(bytes.clone()).with_context(|| format!("systems/{name}"))?;
+            Ok((name.clone(), fmi3_names(&text, &names3).into_bytes()))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let out3 = root().join("target/ssp/PrrTriangle3.ssp");
+    pack_ssp(&out3, &sys.join("PrrTriangle3.ssd"), &ssv3_files, &fmus3)?;
+    Ok(out)
+}
+
+fn file_name(p: &Path) -> String {
+    p.file_name().unwrap().to_string_lossy().into_owned()
+}
+
+/// Write an SSP: `ssd` as SystemStructure.ssd, the parameter sets and the FMUs under resources/.
+fn pack_ssp(out: &Path, ssd: &Path, ssvs: &[(String, Vec<u8>)], fmus: &[PathBuf]) -> Result<()> {
+    std::fs::create_dir_all(out.parent().unwrap())?;
+    let mut zip = zip::ZipWriter::new(
+        std::fs::File::create(out).with_context(|| format!("cannot create {}", out.display()))?,
+    );
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    zip.start_file("SystemStructure.ssd", opts)?;
+    zip.write_all(&std::fs::read(ssd).with_context(|| format!("{}", ssd.display()))?)?;
+    for (name, bytes) in ssvs {
         zip.start_file(format!("resources/{name}"), opts)?;
-        zip.write_all(&std::fs::read(p)?)?;
+        zip.write_all(bytes)?;
+    }
+    for p in fmus {
+        zip.start_file(format!("resources/{}", file_name(p)), opts)?;
+        zip.write_all(&std::fs::read(p).with_context(|| format!("{} (run cargo xtask fmu)", p.display()))?)?;
     }
     zip.finish()?;
     eprintln!("xtask: wrote {}", out.display());
-    Ok(out)
+    Ok(())
+}
+
+/// The variable names of the FMI 3.0 modelDescriptions in `dir` (every `name="..."` of a
+/// variable element under ModelVariables).
+fn fmi3_variable_names(dir: &Path) -> Result<std::collections::BTreeSet<String>> {
+    let mut names = std::collections::BTreeSet::new();
+    for e in std::fs::read_dir(dir).with_context(|| format!("{}", dir.display()))? {
+        let text = std::fs::read_to_string(e?.path())?;
+        let Some(vars) = text.split("<ModelVariables>").nth(1) else { continue };
+        let vars = vars.split("</ModelVariables>").next().unwrap_or("");
+        for elem in vars.split('<').skip(1) {
+            if let Some(rest) = elem.split_once(" name=\"").map(|(_, r)| r) {
+                if let Some((name, _)) = rest.split_once('"') {
+                    names.insert(name.to_string());
+                }
+            }
+        }
+    }
+    Ok(names)
+}
+
+/// A parameter set of the FMI 2.0 FMUs in the FMI 3.0 FMUs' names: `name="X_i"` becomes
+/// `name="X[i]"` where the FMI 3.0 FMUs have an (array) variable `X` and no variable `X_i`
+/// (FMI 2.0 expands a family `X` of the table into `X_1 .. X_n`, FMI 3.0 makes it the array
+/// `X[n]`, see fmu-core's `table`). Everything else is kept byte for byte.
+fn fmi3_names(ssv: &str, names3: &std::collections::BTreeSet<String>) -> String {
+    let mut out = String::with_capacity(ssv.len());
+    let mut rest = ssv;
+    while let Some(k) = rest.find("name=\"") {
+        let (head, tail) = rest.split_at(k + 6);
+        out.push_str(head);
+        let end = tail.find('"').unwrap_or(tail.len());
+        let name = &tail[..end];
+        let renamed = name.rsplit_once('_').and_then(|(base, i)| {
+            let i: usize = i.parse().ok()?;
+            (names3.contains(base) && !names3.contains(name)).then(|| format!("{base}[{i}]"))
+        });
+        out.push_str(renamed.as_deref().unwrap_or(name));
+        rest = &tail[end..];
+    }
+    out.push_str(rest);
+    out
 }
 
 fn venv() -> Result<PathBuf> {
@@ -686,5 +768,23 @@ fn main() -> Result<()> {
             );
             std::process::exit(2);
         }
+    }
+}
+
+#[cfg(test)]
+mod ssp_tests {
+    use super::fmi3_names;
+
+    #[test]
+    fn family_elements_get_fmi3_array_names_and_nothing_else_changes() {
+        let names3 = ["KH", "Lambda", "Lambda_a", "tau_max", "tau_max_1", "n"]
+            .map(String::from)
+            .into_iter()
+            .collect();
+        let ssv = r#"<ssv:ParameterSet name="synchronous"><ssv:Parameter name="KH_2"><ssv:Real value="1.5"/></ssv:Parameter><ssv:Parameter name="Lambda_a"/><ssv:Parameter name="tau_max_1"/><ssv:Parameter name="Kr_3"/></ssv:ParameterSet>"#;
+        assert_eq!(
+            fmi3_names(ssv, &names3),
+            r#"<ssv:ParameterSet name="synchronous"><ssv:Parameter name="KH[2]"><ssv:Real value="1.5"/></ssv:Parameter><ssv:Parameter name="Lambda_a"/><ssv:Parameter name="tau_max_1"/><ssv:Parameter name="Kr_3"/></ssv:ParameterSet>"#
+        );
     }
 }

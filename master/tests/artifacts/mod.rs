@@ -56,6 +56,11 @@ pub fn triangle_ssp() -> Option<PathBuf> {
     require(root().join("target/ssp/PrrTriangle.ssp"), "cargo xtask ssp")
 }
 
+/// `target/ssp/PrrTriangle3.ssp`: the triangle through the FMI 3.0 FMUs.
+pub fn triangle3_ssp() -> Option<PathBuf> {
+    require(root().join("target/ssp/PrrTriangle3.ssp"), "cargo xtask ssp")
+}
+
 /// `let x = require!(artifacts::fmu("SyncController"));` returns from the test when absent.
 macro_rules! require {
     ($e:expr) => {
