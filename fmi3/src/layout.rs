@@ -223,7 +223,11 @@ mod tests {
     fn variables_are_rows_and_runs_merge_consecutive_flat_ranges() {
         let flat = fmu_core::table::variables(ROWS, 4);
         let l = Layout::new(ROWS, 4, &flat);
-        let vrs: Vec<_> = l.vars.iter().map(|v| (v.vr, v.flat, v.len, v.array)).collect();
+        let vrs: Vec<_> = l
+            .vars
+            .iter()
+            .map(|v| (v.vr, v.flat, v.len, v.array))
+            .collect();
         assert_eq!(
             vrs,
             [
