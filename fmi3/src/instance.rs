@@ -56,8 +56,11 @@ pub mod mask {
     pub const ENTER_CONFIGURATION_MODE: u32 = m(&[Instantiated, StepComplete]);
     /// `fmi3Terminate`.
     pub const TERMINATE: u32 = m(&[StepComplete, StepFailed]);
-    /// The getters (the structural parameter is readable in every state but Fatal).
+    /// The getters (the structural parameter is readable in every state but Fatal). As in the
+    /// Reference FMUs, also in Instantiated (and so in configuration mode): parameters and
+    /// inputs give their start or set values there; outputs are refused until initialization.
     pub const GET: u32 = m(&[
+        Instantiated,
         InitializationMode,
         StepComplete,
         StepFailed,

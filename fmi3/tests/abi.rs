@@ -330,6 +330,27 @@ fn wrong_state_nan_and_wrong_n_values_are_errors_that_change_nothing() {
 }
 
 #[test]
+fn before_initialization_parameters_and_inputs_are_readable_and_outputs_are_not() {
+    // As in the Reference FMUs (an importer reads start values, or one element of an array to
+    // set another): getters work in Instantiated, on values, not on outputs.
+    let sink = LogSink::default();
+    let i = Inst::new(&sink);
+    assert_eq!(i.get(&[K, U], 4), (fmi3OK, vec![2.0, 0.0, 0.0, 0.0]));
+    assert_eq!(i.set(&[U, K], &[1.0, 2.0, 3.0, 4.0]), fmi3OK);
+    assert_eq!(i.get(&[U, K], 4), (fmi3OK, vec![1.0, 2.0, 3.0, 4.0]));
+    sink.clear();
+    assert_eq!(i.get(&[Y], 3).0, fmi3Error);
+    assert!(
+        sink.text()
+            .contains("has no value before initialization mode"),
+        "{}",
+        sink.text()
+    );
+    i.init();
+    assert_eq!(i.get(&[Y], 3), (fmi3OK, vec![4.0, 8.0, 12.0]));
+}
+
+#[test]
 fn integer_enumeration_and_boolean_families() {
     let sink = LogSink::default();
     let i = Inst::new(&sink);

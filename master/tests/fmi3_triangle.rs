@@ -42,7 +42,9 @@ fn run(ssp: &Path, out: &Path, args: &[&str]) -> BTreeMap<String, Vec<u64>> {
     let mut cols: BTreeMap<String, Vec<u64>> = names.iter().map(|n| (n.clone(), vec![])).collect();
     for line in lines {
         for (name, x) in names.iter().zip(line.split(',')) {
-            let v: f64 = x.parse().unwrap_or_else(|_| panic!("{name}: not a number: {x}"));
+            let v: f64 = x
+                .parse()
+                .unwrap_or_else(|_| panic!("{name}: not a number: {x}"));
             cols.get_mut(name).unwrap().push(v.to_bits());
         }
     }
@@ -68,13 +70,24 @@ fn the_fmi3_triangle_equals_the_fmi2_triangle_bit_for_bit() {
         assert!(rows > 700, "{set}, {method}: {rows} rows");
         // Every column of the FMI 3.0 run is a column of the FMI 2.0 run, the physics and the
         // control among them.
-        for key in ["plant.x", "plant.y", "plant.phi", "controller.tau_1", "plant.q_3"] {
-            assert!(three.contains_key(key), "{set}: no column {key} in the FMI 3.0 run");
+        for key in [
+            "plant.x",
+            "plant.y",
+            "plant.phi",
+            "controller.tau_1",
+            "plant.q_3",
+        ] {
+            assert!(
+                three.contains_key(key),
+                "{set}: no column {key} in the FMI 3.0 run"
+            );
         }
         let mut compared = 0;
         for (name, bits) in &three {
             let Some(theirs) = two.get(name) else {
-                panic!("{set}, {method}: column {name} of the FMI 3.0 run is not in the FMI 2.0 run")
+                panic!(
+                    "{set}, {method}: column {name} of the FMI 3.0 run is not in the FMI 2.0 run"
+                )
             };
             let first = bits.iter().zip(theirs).position(|(a, b)| a != b);
             assert!(

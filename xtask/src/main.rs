@@ -473,7 +473,8 @@ fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
     let ssv3_files = ssv_files
         .iter()
         .map(|(name, bytes)| {
-            let text = String::from_utf8(bytes.clone()).with_context(|| format!("systems/{name}"))?;
+            let text =
+                String::from_utf8(bytes.clone()).with_context(|| format!("systems/{name}"))?;
             Ok((name.clone(), fmi3_names(&text, &names3).into_bytes()))
         })
         .collect::<Result<Vec<_>>>()?;
@@ -503,7 +504,9 @@ fn pack_ssp(out: &Path, ssd: &Path, ssvs: &[(String, Vec<u8>)], fmus: &[PathBuf]
     }
     for p in fmus {
         zip.start_file(format!("resources/{}", file_name(p)), opts)?;
-        zip.write_all(&std::fs::read(p).with_context(|| format!("{} (run cargo xtask fmu)", p.display()))?)?;
+        zip.write_all(
+            &std::fs::read(p).with_context(|| format!("{} (run cargo xtask fmu)", p.display()))?,
+        )?;
     }
     zip.finish()?;
     eprintln!("xtask: wrote {}", out.display());
@@ -516,7 +519,9 @@ fn fmi3_variable_names(dir: &Path) -> Result<std::collections::BTreeSet<String>>
     let mut names = std::collections::BTreeSet::new();
     for e in std::fs::read_dir(dir).with_context(|| format!("{}", dir.display()))? {
         let text = std::fs::read_to_string(e?.path())?;
-        let Some(vars) = text.split("<ModelVariables>").nth(1) else { continue };
+        let Some(vars) = text.split("<ModelVariables>").nth(1) else {
+            continue;
+        };
         let vars = vars.split("</ModelVariables>").next().unwrap_or("");
         for elem in vars.split('<').skip(1) {
             if let Some(rest) = elem.split_once(" name=\"").map(|(_, r)| r) {

@@ -334,6 +334,32 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Status::Ok
     }
 
+    /// What a getter does first: from initialization mode on, compute what changed. Before it
+    /// (state Instantiated, where FMI 3.0 allows getters and FMI 2.0 does not: the adapter's
+    /// mask decides) nothing is calculated, and the values are the start values and what was set.
+    fn before_get(&mut self, func: &str) -> Status {
+        if self.cur.state == State::Instantiated {
+            return Status::Ok;
+        }
+        self.update(func)
+    }
+
+    /// [`Self::lookup`] for a getter: before initialization an output has no value yet.
+    fn lookup_value(&self, func: &str, vr: u32, acc: Accessor) -> Result<&Variable, Status> {
+        let v = self.lookup(func, vr, acc)?;
+        if self.cur.state == State::Instantiated && v.causality == Causality::Output {
+            self.logger.status(
+                Status::Error,
+                &format!(
+                    "{func}: output '{}' (value reference {vr}) of {} has no value before initialization mode; read it from {} on",
+                    v.name, self.id, self.names.setup_experiment
+                ),
+            );
+            return Err(Status::Error);
+        }
+        Ok(v)
+    }
+
     fn lookup(&self, func: &str, vr: u32, acc: Accessor) -> Result<&Variable, Status> {
         match self.vars.get(vr as usize) {
             Some(v) if v.vr == vr && v.ty.accessor() == acc => Ok(v),
@@ -391,12 +417,12 @@ impl<M: Model, S: Sink> Instance<M, S> {
     /// GetReal (`func` names it in messages): recomputes the outputs if inputs changed, then
     /// copies the values of `vrs` to `out`.
     pub fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
-        let st = self.update(func);
+        let st = self.before_get(func);
         if st > Status::Warning {
             return st;
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.lookup(func, *vr, Accessor::Real) {
+            if let Err(s) = self.lookup_value(func, *vr, Accessor::Real) {
                 return s;
             }
             *o = self.cur.values.reals[*vr as usize];
@@ -406,12 +432,12 @@ impl<M: Model, S: Sink> Instance<M, S> {
 
     /// GetInteger / GetBoolean (`acc`; Enumerations are Integer): like [`Self::get_real`].
     pub fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status {
-        let st = self.update(func);
+        let st = self.before_get(func);
         if st > Status::Warning {
             return st;
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.lookup(func, *vr, acc) {
+            if let Err(s) = self.lookup_value(func, *vr, acc) {
                 return s;
             }
             *o = self.cur.values.ints[*vr as usize];

@@ -58,7 +58,10 @@ pub fn triangle_ssp() -> Option<PathBuf> {
 
 /// `target/ssp/PrrTriangle3.ssp`: the triangle through the FMI 3.0 FMUs.
 pub fn triangle3_ssp() -> Option<PathBuf> {
-    require(root().join("target/ssp/PrrTriangle3.ssp"), "cargo xtask ssp")
+    require(
+        root().join("target/ssp/PrrTriangle3.ssp"),
+        "cargo xtask ssp",
+    )
 }
 
 /// `let x = require!(artifacts::fmu("SyncController"));` returns from the test when absent.
