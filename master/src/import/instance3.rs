@@ -513,6 +513,19 @@ impl Instance3 {
     pub fn configure(&mut self, values: &[(u32, Scalar)]) -> Result<(), FmiCallError> {
         const F: &str = "fmi3EnterConfigurationMode";
         if values.is_empty() {
+            // No structural parameter changes, but arrays sized by one may still declare
+            // fewer start values than elements (one `start` for all n): read them from the FMU.
+            let missing = self
+                .stores
+                .f64
+                .arrays
+                .iter()
+                .any(|a| a.start.is_none() && a.len > 0);
+            if missing {
+                let mut layout = (*self.layout).clone();
+                self.read_resized_starts(&mut layout);
+                self.layout = Arc::new(layout);
+            }
             return Ok(());
         }
         let fmu = self.fmu.clone();
@@ -566,8 +579,16 @@ impl Instance3 {
         let c = self.c();
         let get = self.binary.fns.get_float64;
         let store = &mut self.stores.f64;
+        // Only parameters and inputs have values to read before initialization.
+        let mut settable = vec![false; store.arrays.len()];
+        for (f, slot) in layout.slots.iter().enumerate() {
+            let v = &layout.description.model_variables.variables[f];
+            if slot.store == 1 && matches!(v.causality(), "parameter" | "input") {
+                settable[slot.array as usize] = true;
+            }
+        }
         for (ai, a) in store.arrays.iter().enumerate() {
-            if store.synced[ai] || a.len == 0 {
+            if store.synced[ai] || a.len == 0 || !settable[ai] {
                 continue;
             }
             let dst = &mut store.shadow[a.offset..a.offset + a.len];
