@@ -12,13 +12,20 @@
 //!   status getters;
 //! - no fmi2OK with a non-finite Real value;
 //! - fmi2Terminate (where the state machine allows it) and fmi2Reset answer fmi2OK, and
-//!   fmi2FreeInstance always returns, in every state the sequence reached.
+//!   fmi2FreeInstance always returns, in every state the sequence reached;
+//! - no hang: a call that does not return within 10 s aborts the test with the seed.
+//!
+//! The RNG, the values, the buffer edits and the bookkeeping are the version-neutral
+//! [`fmu_core::fuzz`], shared with the FMI 3.0 fuzzer `fmi3::fuzz`.
 //!
 //! The same seed gives the same sequence of calls: a failure is reproduced by its seed.
 #![allow(unsafe_code)] // calls the FMI boundary: every unsafe block has a `// SAFETY:` comment
 
-use std::collections::BTreeMap;
 use std::ffi::{CString, c_int};
+use std::time::Duration;
+
+pub use fmu_core::fuzz::{self, Report, announce, seed_from_env};
+use fmu_core::fuzz::{Outcome, Tally, Watchdog};
 
 use crate::model::Model;
 use crate::testing::{LogSink, callbacks};
@@ -109,119 +116,17 @@ macro_rules! fuzz_api {
     };
 }
 
-/// What a run did: calls per function and the statuses each returned.
-#[derive(Debug, Default)]
-pub struct Report {
-    /// The seed of the run.
-    pub seed: u64,
-    /// Calls made (every function of the API counts, fmi2FreeInstance included).
-    pub calls: usize,
-    /// Per function: the number of each status returned (`[OK, Warning, Discard, Error]`).
-    pub statuses: BTreeMap<&'static str, [usize; 4]>,
-    /// fmi2DoStep calls that returned fmi2OK.
-    pub steps_ok: usize,
-    /// Deserialized buffers that were edited (corrupted or crafted) and still accepted.
-    pub edited_states_accepted: usize,
-}
-
-impl Report {
-    /// Calls that returned each status, over all functions.
-    pub fn totals(&self) -> [usize; 4] {
-        let mut t = [0; 4];
-        for s in self.statuses.values() {
-            for k in 0..4 {
-                t[k] += s[k];
-            }
-        }
-        t
-    }
-}
-
-impl std::fmt::Display for Report {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let [ok, w, d, e] = self.totals();
-        writeln!(
-            f,
-            "fuzz seed {}: {} calls; statuses OK {ok}, Warning {w}, Discard {d}, Error {e}, Fatal 0, Pending 0; {} steps OK; {} edited states accepted",
-            self.seed, self.calls, self.steps_ok, self.edited_states_accepted
-        )?;
-        for (name, [ok, w, d, e]) in &self.statuses {
-            writeln!(
-                f,
-                "  {name:<30} OK {ok:>6}  Warning {w:>3}  Discard {d:>5}  Error {e:>6}"
-            )?;
-        }
-        Ok(())
-    }
-}
-
-/// The fuzz test of one FMU, shared by every FMU's `tests/fuzz.rs`: 100,000 calls with the
-/// seed from [`seed_from_env`], the seed and the report announced, and the run asserted to have
-/// got past initialization, stepped, restored states and been refused (so that a fuzzer stuck
-/// in one state cannot pass). `package` names the cargo package in the reproduce line.
+/// The fuzz test of one FMU, shared by every FMU's `tests/fuzz.rs`: 100,000 calls (see
+/// [`fmu_core::fuzz::check`] for the seed, the report and what is asserted of it).
 pub fn check<M: Model>(api: &Api, model: &str, package: &str) {
-    let seed = seed_from_env();
-    announce(&format!(
-        "{model} fuzz seed {seed} (reproduce: FUZZ_SEED={seed} cargo test -p {package} --release --test fuzz -- --nocapture)"
-    ));
-    let t0 = std::time::Instant::now();
-    let report = run::<M>(api, 100_000, seed);
-    announce(&format!("{report}in {:.1} s", t0.elapsed().as_secs_f64()));
-    assert!(report.calls >= 100_000);
-    let [ok, _, _, err] = report.totals();
-    assert!(
-        report.steps_ok > 1_000 && ok > 10_000 && err > 1_000,
-        "{report}"
-    );
-    assert!(
-        report.statuses.contains_key("fmi2DeSerializeFMUstate"),
-        "{report}"
-    );
+    fuzz::check(model, package, "fmi2DeSerializeFMUstate", 100_000, |seed| {
+        run::<M>(api, 100_000, seed)
+    });
 }
-
-/// Write `text` to the process's stderr directly, past the test harness's output capture, so
-/// that the seed and the report of a passing run show in CI logs too.
-pub fn announce(text: &str) {
-    use std::io::Write;
-    let _ = writeln!(std::io::stderr().lock(), "{text}");
-}
-
-/// The seed: `FUZZ_SEED` from the environment, else one drawn from the clock.
-pub fn seed_from_env() -> u64 {
-    std::env::var("FUZZ_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or_else(|| {
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map(|d| d.as_nanos() as u64)
-                .unwrap_or(1)
-        })
-}
-
-/// Values that break careless code.
-const SPECIAL: [f64; 16] = [
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    0.0,
-    -0.0,
-    5e-324,
-    1e-320,
-    1e-300,
-    1e-9,
-    -1.0,
-    1e6,
-    1e300,
-    -1e300,
-    f64::MAX,
-    f64::MIN,
-    2.5,
-];
 
 struct Fuzzer<'a> {
     api: &'a Api,
-    rng: fastrand::Rng,
+    tally: Tally,
     vars: Vec<Variable>,
     guid: CString,
     sink: &'a LogSink,
@@ -230,26 +135,13 @@ struct Fuzzer<'a> {
     t: f64,
     states: Vec<(fmi2FMUstate, f64)>,
     buffers: Vec<(Vec<u8>, f64)>,
-    report: Report,
-    call: usize,
     /// fmi2DoStep calls in a row that did not return fmi2OK.
     failed_steps: usize,
 }
 
 impl Fuzzer<'_> {
     fn fail(&self, what: &str) -> ! {
-        panic!(
-            "fuzz seed {} call {}: {what}\nlast log lines:\n{}",
-            self.report.seed,
-            self.call,
-            self.sink
-                .text()
-                .lines()
-                .rev()
-                .take(5)
-                .collect::<Vec<_>>()
-                .join("\n")
-        )
+        self.tally.fail(what, &self.sink.text())
     }
 
     /// Call a function that takes only the instance.
@@ -260,12 +152,11 @@ impl Fuzzer<'_> {
 
     /// Count and check one status.
     fn status(&mut self, func: &'static str, s: fmi2Status) -> fmi2Status {
-        self.report.calls += 1;
         let k = match s {
-            fmi2OK => 0,
-            fmi2Warning => 1,
-            fmi2Discard => 2,
-            fmi2Error => 3,
+            fmi2OK => Outcome::Ok,
+            fmi2Warning => Outcome::Warning,
+            fmi2Discard => Outcome::Discard,
+            fmi2Error => Outcome::Error,
             fmi2Fatal => self.fail(&format!("{func} returned fmi2Fatal (a contained panic?)")),
             fmi2Pending => self.fail(&format!(
                 "{func} returned fmi2Pending (no asynchronous steps)"
@@ -275,44 +166,24 @@ impl Fuzzer<'_> {
         if s == fmi2Discard && !discard_ok {
             self.fail(&format!("{func} returned fmi2Discard"));
         }
-        self.report.statuses.entry(func).or_default()[k] += 1;
+        self.tally.count(func, k);
         s
     }
 
     fn real_value(&mut self, v: Option<&Variable>) -> f64 {
-        let r = &mut self.rng;
-        let start = v.and_then(|v| v.start).unwrap_or(0.0);
-        match r.u32(0..100) {
-            0..=59 => {
-                let scale = if start == 0.0 { 1.0 } else { start.abs() };
-                start
-                    + scale * 0.05 * (r.f64() - 0.5)
-                    + if v.is_some_and(|v| v.causality == Causality::Input) {
-                        50.0 * (r.f64() - 0.5)
-                    } else {
-                        0.0
-                    }
-            }
-            60..=79 => match v.and_then(|v| v.min.zip(v.max)) {
-                Some((a, b)) => a + (b - a) * r.f64(),
-                None => start + 10f64.powi(r.i32(-6..6)) * (r.f64() - 0.5),
-            },
-            _ => SPECIAL[r.usize(..SPECIAL.len())],
-        }
+        let input = v.is_some_and(|v| v.causality == Causality::Input);
+        let range = v.and_then(|v| v.min.zip(v.max));
+        self.tally
+            .real_value(v.and_then(|v| v.start), range, input)
     }
 
     fn int_value(&mut self, v: Option<&Variable>) -> i32 {
-        let start = v.and_then(|v| v.start).unwrap_or(0.0) as i32;
-        match self.rng.u32(0..10) {
-            0..=5 => start + self.rng.i32(-1..=1),
-            6..=7 => self.rng.i32(-3..6),
-            _ => [i32::MIN, i32::MAX, -1, 1000][self.rng.usize(..4)],
-        }
+        self.tally.int_value(v.and_then(|v| v.start))
     }
 
     /// 1..=4 value references: mostly of variables of accessor `acc`, sometimes any or unknown.
     fn vrs(&mut self, acc: Accessor) -> Vec<u32> {
-        let n = self.rng.usize(1..=4);
+        let n = self.tally.rng.usize(1..=4);
         let of_type: Vec<u32> = self
             .vars
             .iter()
@@ -320,10 +191,10 @@ impl Fuzzer<'_> {
             .map(|v| v.vr)
             .collect();
         (0..n)
-            .map(|_| match self.rng.u32(0..20) {
-                0 => self.vars.len() as u32 + self.rng.u32(0..3),
-                1 => self.rng.u32(0..self.vars.len() as u32),
-                _ if !of_type.is_empty() => of_type[self.rng.usize(..of_type.len())],
+            .map(|_| match self.tally.rng.u32(0..20) {
+                0 => self.vars.len() as u32 + self.tally.rng.u32(0..3),
+                1 => self.tally.rng.u32(0..self.vars.len() as u32),
+                _ if !of_type.is_empty() => of_type[self.tally.rng.usize(..of_type.len())],
                 _ => 0,
             })
             .collect()
@@ -333,25 +204,15 @@ impl Fuzzer<'_> {
         self.vars.get(vr as usize).cloned()
     }
 
-    fn step_size(&mut self) -> f64 {
-        let r = &mut self.rng;
-        match r.u32(0..100) {
-            0..=69 => 1e-3,
-            70..=79 => 1e-2 * r.f64(),
-            80..=89 => 10f64.powf(-12.0 + 10.0 * r.f64()), // 1e-12 .. 0.01 s
-            _ => SPECIAL[r.usize(..SPECIAL.len())],
-        }
-    }
-
     fn instantiate(&mut self) {
         let cb = callbacks(self.sink);
-        let guid = if self.rng.u32(0..20) == 0 {
+        let guid = if self.tally.rng.u32(0..20) == 0 {
             c"{not-the-guid}".to_owned()
         } else {
             self.guid.clone()
         };
-        let kind = if self.rng.u32(0..20) == 0 { 0 } else { 1 };
-        let logging = self.rng.bool() as c_int;
+        let kind = if self.tally.rng.u32(0..20) == 0 { 0 } else { 1 };
+        let logging = self.tally.rng.bool() as c_int;
         // SAFETY: valid NUL-terminated strings and callbacks; the sink outlives the instance.
         let c = unsafe {
             (self.api.instantiate)(
@@ -364,7 +225,7 @@ impl Fuzzer<'_> {
                 logging,
             )
         };
-        self.report.calls += 1;
+        self.tally.count_plain();
         if !c.is_null() {
             self.c = c;
             self.t = 0.0;
@@ -375,7 +236,7 @@ impl Fuzzer<'_> {
         self.finish_instance();
         // SAFETY: an instance of this FMU, freed once; its states were freed first.
         unsafe { (self.api.free_instance)(self.c) };
-        self.report.calls += 1;
+        self.tally.count_plain();
         self.c = std::ptr::null_mut();
     }
 
@@ -444,7 +305,7 @@ impl Fuzzer<'_> {
                 self.real_value(v.as_ref())
             })
             .collect();
-        let null = self.rng.u32(0..50) == 0;
+        let null = self.tally.rng.u32(0..50) == 0;
         // SAFETY: arrays of vrs.len() elements, or NULL (which the FMU must refuse).
         let s = unsafe {
             (self.api.set_real)(
@@ -479,7 +340,7 @@ impl Fuzzer<'_> {
         let (c, n) = (self.c, vrs.len());
         // SAFETY: arrays of n elements.
         let s = unsafe {
-            match (boolean, self.rng.bool()) {
+            match (boolean, self.tally.rng.bool()) {
                 (false, true) => (self.api.set_integer)(c, vrs.as_ptr(), n, vals.as_ptr()),
                 (false, false) => (self.api.get_integer)(c, vrs.as_ptr(), n, out.as_mut_ptr()),
                 (true, true) => (self.api.set_boolean)(c, vrs.as_ptr(), n, vals.as_ptr()),
@@ -497,16 +358,12 @@ impl Fuzzer<'_> {
     }
 
     fn do_step(&mut self) {
-        let h = self.step_size();
-        let t = match self.rng.u32(0..20) {
-            0 => self.t + self.step_size(),
-            1 => SPECIAL[self.rng.usize(..SPECIAL.len())],
-            _ => self.t,
-        };
+        let h = self.tally.step_size();
+        let t = self.tally.communication_point(self.t);
         // SAFETY: a live instance.
-        let s = unsafe { (self.api.do_step)(self.c, t, h, self.rng.bool() as c_int) };
+        let s = unsafe { (self.api.do_step)(self.c, t, h, self.tally.rng.bool() as c_int) };
         if self.status("fmi2DoStep", s) == fmi2OK {
-            self.report.steps_ok += 1;
+            self.tally.report.steps_ok += 1;
             self.failed_steps = 0;
             self.t = t + h;
             self.check_outputs();
@@ -536,11 +393,11 @@ impl Fuzzer<'_> {
 
     fn lifecycle(&mut self) {
         let c = self.c;
-        let s = match self.rng.u32(0..7) {
+        let s = match self.tally.rng.u32(0..7) {
             0 => {
-                let start = [0.0, 0.0, 0.0, 0.1, -1.0, f64::NAN, 1e300][self.rng.usize(..7)];
-                let stop_on = self.rng.bool() as c_int;
-                let stop = start + [0.5, 1.0, 0.0, -1.0, f64::INFINITY][self.rng.usize(..5)];
+                let start = [0.0, 0.0, 0.0, 0.1, -1.0, f64::NAN, 1e300][self.tally.rng.usize(..7)];
+                let stop_on = self.tally.rng.bool() as c_int;
+                let stop = start + [0.5, 1.0, 0.0, -1.0, f64::INFINITY][self.tally.rng.usize(..5)];
                 // SAFETY: a live instance.
                 let s = unsafe { (self.api.setup_experiment)(c, 0, 0.0, start, stop_on, stop) };
                 if s == fmi2OK {
@@ -572,11 +429,11 @@ impl Fuzzer<'_> {
 
     fn status_queries(&mut self) {
         let c = self.c;
-        let kind = self.rng.i32(-1..5);
+        let kind = self.tally.rng.i32(-1..5);
         let (mut st, mut r, mut i, mut s) = (fmi2OK, 0.0, 0, std::ptr::null());
         // SAFETY: valid out pointers.
         let (name, status) = unsafe {
-            match self.rng.u32(0..5) {
+            match self.tally.rng.u32(0..5) {
                 0 => ("fmi2GetStatus", (self.api.get_status)(c, kind, &mut st)),
                 1 => (
                     "fmi2GetRealStatus",
@@ -610,10 +467,10 @@ impl Fuzzer<'_> {
             c"logAll".as_ptr(),
             c"noSuchCategory".as_ptr(),
         ];
-        let n = self.rng.usize(0..=3);
+        let n = self.tally.rng.usize(0..=3);
         // SAFETY: arrays of the given lengths (one element, or n categories).
         let (name, s) = unsafe {
-            match self.rng.u32(0..6) {
+            match self.tally.rng.u32(0..6) {
                 0 => (
                     "fmi2GetDirectionalDerivative",
                     (self.api.get_directional_derivative)(
@@ -656,7 +513,7 @@ impl Fuzzer<'_> {
                 ),
                 _ => (
                     "fmi2SetDebugLogging",
-                    (self.api.set_debug_logging)(c, self.rng.bool() as c_int, n, cats.as_ptr()),
+                    (self.api.set_debug_logging)(c, self.tally.rng.bool() as c_int, n, cats.as_ptr()),
                 ),
             }
         };
@@ -665,7 +522,7 @@ impl Fuzzer<'_> {
 
     fn fmu_states(&mut self) {
         let c = self.c;
-        match self.rng.u32(0..6) {
+        match self.tally.rng.u32(0..6) {
             0 if self.states.len() < 4 => {
                 let mut st: fmi2FMUstate = std::ptr::null_mut();
                 // SAFETY: a writable slot holding NULL.
@@ -675,7 +532,7 @@ impl Fuzzer<'_> {
                 }
             }
             1 if !self.states.is_empty() => {
-                let k = self.rng.usize(..self.states.len());
+                let k = self.tally.rng.usize(..self.states.len());
                 // SAFETY: a state of this instance, not freed.
                 let s = unsafe { (self.api.set_fmu_state)(c, self.states[k].0) };
                 if self.status("fmi2SetFMUstate", s) == fmi2OK {
@@ -684,21 +541,21 @@ impl Fuzzer<'_> {
                 }
             }
             2 if !self.states.is_empty() => {
-                let k = self.rng.usize(..self.states.len());
+                let k = self.tally.rng.usize(..self.states.len());
                 let (mut st, _) = self.states.swap_remove(k);
                 // SAFETY: a state of this instance, freed once.
                 let s = unsafe { (self.api.free_fmu_state)(c, &mut st) };
                 self.status("fmi2FreeFMUstate", s);
             }
             3 if !self.states.is_empty() => {
-                let k = self.rng.usize(..self.states.len());
+                let k = self.tally.rng.usize(..self.states.len());
                 let (st, t) = self.states[k];
                 let mut size = 0usize;
                 // SAFETY: a state of this instance; `size` writable.
                 let s = unsafe { (self.api.serialized_fmu_state_size)(c, st, &mut size) };
                 if self.status("fmi2SerializedFMUstateSize", s) == fmi2OK {
                     let mut b = vec![0 as fmi2Byte; size];
-                    let n = if self.rng.u32(0..20) == 0 {
+                    let n = if self.tally.rng.u32(0..20) == 0 {
                         size.saturating_sub(1)
                     } else {
                         size
@@ -720,9 +577,9 @@ impl Fuzzer<'_> {
 
     /// Deserialize a saved buffer, as it is or edited; if the FMU accepts it, apply it.
     fn deserialize(&mut self) {
-        let k = self.rng.usize(..self.buffers.len());
+        let k = self.tally.rng.usize(..self.buffers.len());
         let (mut b, t) = self.buffers[k].clone();
-        let edited = self.edit(&mut b);
+        let edited = self.tally.edit(&mut b, 0);
         let mut st: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: `b` is readable for its length; `st` a writable slot holding NULL.
         let s = unsafe {
@@ -737,7 +594,7 @@ impl Fuzzer<'_> {
             return;
         }
         if edited {
-            self.report.edited_states_accepted += 1;
+            self.tally.report.edited_states_accepted += 1;
         }
         // SAFETY: the state just made by this instance.
         let s = unsafe { (self.api.set_fmu_state)(self.c, st) };
@@ -750,41 +607,6 @@ impl Fuzzer<'_> {
         self.status("fmi2FreeFMUstate", s);
     }
 
-    /// Edit a serialized state: a bit flip, a truncation, or a field set to a special value
-    /// with the checksum recomputed. Returns whether it was edited.
-    fn edit(&mut self, b: &mut Vec<u8>) -> bool {
-        match self.rng.u32(0..4) {
-            0 => false,
-            1 => {
-                let i = self.rng.usize(..b.len());
-                b[i] ^= 1 << self.rng.u32(0..8);
-                true
-            }
-            2 => {
-                b.truncate(self.rng.usize(..b.len()));
-                true
-            }
-            _ => {
-                let Some(p) = crate::snapshot::payload_start(b) else {
-                    return false;
-                };
-                let end = b.len() - 8;
-                if end <= p + 8 {
-                    return false;
-                }
-                let at = p + self.rng.usize(..end - p - 8);
-                let x = SPECIAL[self.rng.usize(..SPECIAL.len())];
-                if self.rng.bool() {
-                    b[at..at + 8].copy_from_slice(&x.to_le_bytes());
-                } else {
-                    b[at] = self.rng.u8(..);
-                }
-                crate::snapshot::reseal(b);
-                true
-            }
-        }
-    }
-
     fn one_call(&mut self) {
         if self.c.is_null() {
             return self.instantiate();
@@ -792,13 +614,13 @@ impl Fuzzer<'_> {
         if self.failed_steps > 10 {
             return self.restart();
         }
-        match self.rng.u32(0..100) {
+        match self.tally.rng.u32(0..100) {
             0 => self.free(),
             1..=8 => self.lifecycle(),
             9..=30 => self.set_reals(),
             31..=45 => self.get_reals(),
             46..=51 => {
-                let boolean = self.rng.bool();
+                let boolean = self.tally.rng.bool();
                 self.ints(boolean)
             }
             52..=79 => self.do_step(),
@@ -815,9 +637,10 @@ pub fn run<M: Model>(api: &Api, calls: usize, seed: u64) -> Report {
     let md = crate::schema::FmiModelDescription::from_xml(&crate::description::generate::<M>())
         .expect("the generated modelDescription parses");
     let sink = LogSink::default();
+    let watchdog = Watchdog::start(seed, Duration::from_secs(10));
     let mut f = Fuzzer {
         api,
-        rng: fastrand::Rng::with_seed(seed),
+        tally: Tally::new(seed, &watchdog),
         vars: M::info().variables,
         guid: CString::new(md.guid).expect("no NUL in a GUID"),
         sink: &sink,
@@ -825,15 +648,10 @@ pub fn run<M: Model>(api: &Api, calls: usize, seed: u64) -> Report {
         t: 0.0,
         states: Vec::new(),
         buffers: Vec::new(),
-        report: Report {
-            seed,
-            ..Report::default()
-        },
-        call: 0,
         failed_steps: 0,
     };
-    while f.report.calls < calls {
-        f.call = f.report.calls;
+    while f.tally.report.calls < calls {
+        f.tally.call = f.tally.report.calls;
         f.one_call();
         if sink.lines.lock().map(|l| l.len() > 1000).unwrap_or(false) {
             sink.clear();
@@ -842,5 +660,5 @@ pub fn run<M: Model>(api: &Api, calls: usize, seed: u64) -> Report {
     if !f.c.is_null() {
         f.free();
     }
-    f.report
+    f.tally.report
 }

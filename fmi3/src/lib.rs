@@ -25,6 +25,8 @@
 pub mod description;
 pub mod engine;
 pub mod export;
+#[cfg(feature = "fuzz")]
+pub mod fuzz;
 pub mod instance;
 pub mod layout;
 pub mod log;

@@ -13,6 +13,8 @@
 #![forbid(unsafe_code)]
 
 pub mod engine;
+#[cfg(feature = "fuzz")]
+pub mod fuzz;
 pub mod model;
 pub mod table;
 pub mod units;

@@ -239,6 +239,12 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if !self.cur.dirty {
             return Status::Ok;
         }
+        if self.cur.state == State::Error {
+            // The model is not run after an error (its state may be the one the error left):
+            // the outputs stay uncomputed, and every getter answers as the failed one did.
+            self.logger.status(Status::Error, &format!("{func}: the outputs were not computed since the error at t = {}; they are not usable (call {} or {} to an earlier state)", self.cur.time, self.names.reset, self.names.set_fmu_state));
+            return Status::Error;
+        }
         if let Err(e) = self.ctx_run(|m, c| m.calculate(c)) {
             return self.fail(func, e);
         }
