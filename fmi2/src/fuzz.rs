@@ -173,8 +173,7 @@ impl Fuzzer<'_> {
     fn real_value(&mut self, v: Option<&Variable>) -> f64 {
         let input = v.is_some_and(|v| v.causality == Causality::Input);
         let range = v.and_then(|v| v.min.zip(v.max));
-        self.tally
-            .real_value(v.and_then(|v| v.start), range, input)
+        self.tally.real_value(v.and_then(|v| v.start), range, input)
     }
 
     fn int_value(&mut self, v: Option<&Variable>) -> i32 {
@@ -513,7 +512,12 @@ impl Fuzzer<'_> {
                 ),
                 _ => (
                     "fmi2SetDebugLogging",
-                    (self.api.set_debug_logging)(c, self.tally.rng.bool() as c_int, n, cats.as_ptr()),
+                    (self.api.set_debug_logging)(
+                        c,
+                        self.tally.rng.bool() as c_int,
+                        n,
+                        cats.as_ptr(),
+                    ),
                 ),
             }
         };

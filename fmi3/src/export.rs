@@ -520,14 +520,15 @@ pub unsafe fn serialized_fmu_state_size<F: Fmu3>(
             return null_arg(inst, func, "FMUState or size");
         }
         // SAFETY: a state of this FMU.
-        match inst.serialize(unsafe { &*(state as *const Fmu3State) }) {
+        let state = unsafe { &*(state as *const Fmu3State) };
+        match inst.serialize(state) {
             Some(b) => {
                 // SAFETY: `size` writable.
                 unsafe { *size = b.len() };
                 fmi3OK
             }
             None => {
-                inst.log_error(&format!("{func}: the state belongs to another model"));
+                inst.log_error(&format!("{func}: {}", inst.foreign_state(state)));
                 fmi3Error
             }
         }
@@ -548,8 +549,9 @@ pub unsafe fn serialize_fmu_state<F: Fmu3>(
             return null_arg(inst, func, "FMUState or serializedState");
         }
         // SAFETY: a state of this FMU.
-        let Some(data) = inst.serialize(unsafe { &*(state as *const Fmu3State) }) else {
-            inst.log_error(&format!("{func}: the state belongs to another model"));
+        let state = unsafe { &*(state as *const Fmu3State) };
+        let Some(data) = inst.serialize(state) else {
+            inst.log_error(&format!("{func}: {}", inst.foreign_state(state)));
             return fmi3Error;
         };
         if data.len() != size {

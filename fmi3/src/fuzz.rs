@@ -32,7 +32,7 @@ use std::ptr::{null, null_mut};
 use std::time::Duration;
 
 pub use fmu_core::fuzz::{self, Report, announce, seed_from_env};
-use fmu_core::fuzz::{Outcome, Tally, Watchdog, special};
+use fmu_core::fuzz::{Outcome, Tally, Watchdog, same_state, special};
 use fmu_core::{Causality, Variable};
 
 use crate::Fmu3;
@@ -132,7 +132,13 @@ pub fn check<F: Fmu3>(api: &Api, package: &str, calls: usize) -> Report {
         calls,
         |seed| run::<F>(api, calls, seed),
     );
-    assert!(r.unchanged_checks > calls / 200 && r.readback_checks > calls / 200, "{r}");
+    assert!(
+        r.unchanged_checks > calls / 200 && r.readback_checks > calls / 200,
+        "{r}"
+    );
+    if F::AXES.is_structural() {
+        assert!(r.stepped_with.len() >= 5, "{r}");
+    }
     r
 }
 
@@ -185,6 +191,7 @@ struct Seen {
 struct Saved {
     ptr: fmi3FMUState,
     t: f64,
+    n: usize,
     bytes: Option<Vec<u8>>,
 }
 
@@ -229,9 +236,7 @@ impl<F: Fmu3> Fuzzer<'_, F> {
             fmi3Warning => Outcome::Warning,
             fmi3Discard => Outcome::Discard,
             fmi3Error => Outcome::Error,
-            fmi3Fatal => self.fail(&format!(
-                "{func} returned fmi3Fatal (a contained panic?)"
-            )),
+            fmi3Fatal => self.fail(&format!("{func} returned fmi3Fatal (a contained panic?)")),
         };
         if s == fmi3Discard && func != "fmi3DoStep" {
             self.fail(&format!("{func} returned fmi3Discard"));
@@ -297,7 +302,10 @@ impl<F: Fmu3> Fuzzer<'_, F> {
         self.sink.clear();
         let s = self.call0(self.api.terminate);
         if self.status("fmi3Terminate", s) != fmi3OK
-            && !self.sink.text().contains("fmi3Terminate: illegal call sequence")
+            && !self
+                .sink
+                .text()
+                .contains("fmi3Terminate: illegal call sequence")
         {
             self.fail("fmi3Terminate failed in a state where it is allowed");
         }
@@ -421,7 +429,9 @@ impl<F: Fmu3> Fuzzer<'_, F> {
         let (s, out) = self.get(self.api.get_float64, &vrs, nv);
         if self.status("fmi3GetFloat64", s) == fmi3OK {
             if let Some(x) = out.iter().find(|x| !x.is_finite()) {
-                self.fail(&format!("fmi3GetFloat64 of {vrs:?} returned fmi3OK with {x}"));
+                self.fail(&format!(
+                    "fmi3GetFloat64 of {vrs:?} returned fmi3OK with {x}"
+                ));
             }
         }
     }
@@ -438,7 +448,9 @@ impl<F: Fmu3> Fuzzer<'_, F> {
         }
         let mut out = vec![0.0; nv];
         // SAFETY: arrays of their lengths.
-        let s = unsafe { (self.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), nv) };
+        let s = unsafe {
+            (self.api.get_float64)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), nv)
+        };
         if self.status("fmi3GetFloat64", s) == fmi3OK {
             if let Some(x) = out.iter().find(|x| !x.is_finite()) {
                 self.fail(&format!("fmi3OK with a non-finite output: {x}"));
@@ -459,7 +471,13 @@ impl<F: Fmu3> Fuzzer<'_, F> {
             .into_iter()
             .map(|(s, r, i)| self.tally.real_value(s, r, i))
             .collect();
-        self.setter("fmi3SetFloat64", self.api.set_float64, self.api.get_float64, &vrs, &vals);
+        self.setter(
+            "fmi3SetFloat64",
+            self.api.set_float64,
+            self.api.get_float64,
+            &vrs,
+            &vals,
+        );
     }
 
     fn set_ints(&mut self, kind: Kind) {
@@ -671,7 +689,14 @@ impl<F: Fmu3> Fuzzer<'_, F> {
         let (tol_defined, tol) = (r.bool(), special(r));
         // SAFETY: a live instance.
         let s = unsafe {
-            (self.api.enter_initialization_mode)(self.c, tol_defined, tol, start, stop_defined, stop)
+            (self.api.enter_initialization_mode)(
+                self.c,
+                tol_defined,
+                tol,
+                start,
+                stop_defined,
+                stop,
+            )
         };
         if s == fmi3OK {
             self.t = start;
@@ -692,7 +717,10 @@ impl<F: Fmu3> Fuzzer<'_, F> {
             3..=6 => ("fmi3SetUInt64", self.set_n()),
             7 => {
                 let (vrs, nv) = ([0, self.tally.rng.u32(0..3)], self.tally.rng.usize(0..3));
-                ("fmi3GetUInt64", self.get(self.api.get_uint64, &vrs[..nv.min(2)], nv).0)
+                (
+                    "fmi3GetUInt64",
+                    self.get(self.api.get_uint64, &vrs[..nv.min(2)], nv).0,
+                )
             }
             _ => ("fmi3ExitConfigurationMode", self.exit_configuration_mode()),
         };
@@ -763,7 +791,11 @@ impl<F: Fmu3> Fuzzer<'_, F> {
         let outs = self.tally.rng.u32(0..10) != 0;
         let p = |x: &mut bool| if outs { x as *mut bool } else { null_mut() };
         let (pe, pt, pr) = (p(&mut event), p(&mut term), p(&mut early));
-        let pl = if outs { &mut last as *mut f64 } else { null_mut() };
+        let pl = if outs {
+            &mut last as *mut f64
+        } else {
+            null_mut()
+        };
         let no_set = self.tally.rng.bool();
         // SAFETY: a live instance; the out-pointers are NULL or writable.
         let s = unsafe { (self.api.do_step)(self.c, t, h, no_set, pe, pt, pr, pl) };
@@ -774,6 +806,9 @@ impl<F: Fmu3> Fuzzer<'_, F> {
         match s {
             fmi3OK => {
                 self.tally.report.steps_ok += 1;
+                if F::AXES.is_structural() {
+                    self.tally.report.stepped_with.insert(self.n());
+                }
                 self.failed_steps = 0;
                 self.t = t + h;
                 if outs && (last != self.t || term) {
@@ -807,7 +842,8 @@ impl<F: Fmu3> Fuzzer<'_, F> {
             self.status("fmi3ExitConfigurationMode", s);
         }
         // SAFETY: a live instance.
-        let s = unsafe { (self.api.enter_initialization_mode)(self.c, false, 0.0, 0.0, false, 0.0) };
+        let s =
+            unsafe { (self.api.enter_initialization_mode)(self.c, false, 0.0, 0.0, false, 0.0) };
         if self.status("fmi3EnterInitializationMode", s) == fmi3OK {
             self.t = 0.0;
         }
@@ -816,7 +852,11 @@ impl<F: Fmu3> Fuzzer<'_, F> {
     }
 
     fn unsupported(&mut self) {
-        let cats = [c"logEvents".as_ptr(), c"logAll".as_ptr(), c"noSuchCategory".as_ptr()];
+        let cats = [
+            c"logEvents".as_ptr(),
+            c"logAll".as_ptr(),
+            c"noSuchCategory".as_ptr(),
+        ];
         let r = &mut self.tally.rng;
         let (n, on, vr) = (r.usize(0..=3), r.bool(), [r.u32(0..4)]);
         let (func, s) = match r.u32(0..3) {
@@ -824,7 +864,10 @@ impl<F: Fmu3> Fuzzer<'_, F> {
                 // SAFETY: n of the 3 category strings.
                 unsafe { (self.api.set_debug_logging)(self.c, on, n, cats.as_ptr()) }
             }),
-            1 => ("fmi3GetFloat32", self.get(self.api.get_float32, &vr[..n.min(1)], n).0),
+            1 => (
+                "fmi3GetFloat32",
+                self.get(self.api.get_float32, &vr[..n.min(1)], n).0,
+            ),
             _ => ("fmi3EnterEventMode", self.call0(self.api.enter_event_mode)),
         };
         self.status(func, s);
@@ -866,7 +909,12 @@ impl<F: Fmu3> Fuzzer<'_, F> {
         }
         let bytes = self.serialized(st);
         self.tally.restart_clock();
-        let saved = Saved { ptr: st, t: self.t, bytes };
+        let saved = Saved {
+            ptr: st,
+            t: self.t,
+            n: self.n(),
+            bytes,
+        };
         match into {
             Some(k) => self.states[k] = saved,
             None => self.states.push(saved),
@@ -944,7 +992,10 @@ impl<F: Fmu3> Fuzzer<'_, F> {
             return;
         }
         if n != self.n() {
-            self.fail(&format!("fmi3DeserializeFMUState accepted a state of n = {n} into an instance of n = {}", self.n()));
+            self.fail(&format!(
+                "fmi3DeserializeFMUState accepted a state of n = {n} into an instance of n = {}",
+                self.n()
+            ));
         }
         self.accepted(b, t, edited, st, into);
     }
@@ -952,20 +1003,38 @@ impl<F: Fmu3> Fuzzer<'_, F> {
     fn still_intact(&mut self, k: usize, st: fmi3FMUState) {
         let bytes = self.serialized(st);
         self.tally.restart_clock();
-        if st != self.states[k].ptr || bytes != self.states[k].bytes {
+        // A state of another n (or any, in configuration mode) cannot be serialized by this
+        // instance now: then the pointer only.
+        let comparable = self.states[k].n == self.n() && bytes.is_some();
+        if st != self.states[k].ptr || (comparable && bytes != self.states[k].bytes) {
             self.fail("a refused fmi3DeserializeFMUState changed the state it was given");
         }
     }
 
-    fn accepted(&mut self, b: Vec<u8>, t: f64, edited: bool, st: fmi3FMUState, into: Option<usize>) {
+    fn accepted(
+        &mut self,
+        b: Vec<u8>,
+        t: f64,
+        edited: bool,
+        st: fmi3FMUState,
+        into: Option<usize>,
+    ) {
         let bytes = self.serialized(st);
         self.tally.restart_clock();
         if edited {
             self.tally.report.edited_states_accepted += 1;
-        } else if bytes.as_ref() != Some(&b) {
-            self.fail("fmi3DeserializeFMUState of an unedited buffer gave another state");
+        } else if !bytes.as_ref().is_some_and(|x| same_state(x, &b, ENGINE_AT)) {
+            let at = bytes
+                .as_ref()
+                .map(|x| x.iter().zip(&b).position(|(x, y)| x != y));
+            self.fail(&format!("fmi3DeserializeFMUState of an unedited buffer of {} bytes gave another state (serialized again: {:?} bytes, first difference at {at:?})", b.len(), bytes.as_ref().map(|x| x.len())));
         }
-        let saved = Saved { ptr: st, t, bytes };
+        let saved = Saved {
+            ptr: st,
+            t,
+            n: self.n(),
+            bytes,
+        };
         let k = match into {
             Some(k) => {
                 self.states[k] = saved;
@@ -1000,7 +1069,8 @@ impl<F: Fmu3> Fuzzer<'_, F> {
             13..=30 => self.set_float64(),
             31..=42 => self.get_float64(),
             43..=51 => {
-                let kind = [Kind::Int32, Kind::Enumeration, Kind::Boolean][self.tally.rng.usize(..3)];
+                let kind =
+                    [Kind::Int32, Kind::Enumeration, Kind::Boolean][self.tally.rng.usize(..3)];
                 if self.tally.rng.bool() {
                     self.set_ints(kind)
                 } else {

@@ -615,6 +615,18 @@ impl<F: Fmu3> Instance3<F> {
         Status::Ok
     }
 
+    /// Why [`Self::serialize`] refused the state `s`.
+    pub fn foreign_state(&self, s: &Fmu3State) -> String {
+        if s.n != self.n() {
+            return format!(
+                "the state was saved with n = {}, this instance has n = {} now; serialize states before changing n",
+                s.n,
+                self.n()
+            );
+        }
+        "the state belongs to another model".into()
+    }
+
     /// `fmi3SerializeFMUState`: magic, `n`, then the engine's bytes.
     pub fn serialize(&self, s: &Fmu3State) -> Option<Vec<u8>> {
         let inner = self.engine_ref().serialize(&s.saved)?;

@@ -73,6 +73,8 @@ pub struct Report {
     pub readback_checks: usize,
     /// The longest single call (s).
     pub slowest_call: f64,
+    /// The values of a structural parameter the run stepped with.
+    pub stepped_with: std::collections::BTreeSet<usize>,
 }
 
 impl Report {
@@ -102,6 +104,9 @@ impl std::fmt::Display for Report {
             self.readback_checks,
             self.slowest_call * 1e3
         )?;
+        if !self.stepped_with.is_empty() {
+            writeln!(f, "  stepped with n = {:?}", self.stepped_with)?;
+        }
         for (name, [ok, w, d, e]) in &self.statuses {
             writeln!(
                 f,
@@ -175,7 +180,12 @@ impl Tally {
     /// A Real value for a variable with `start`, `range` ([min, max]) and causality input or
     /// not: mostly near the start (inputs within +-25), sometimes anywhere in the range, else
     /// a special value.
-    pub fn real_value(&mut self, start: Option<f64>, range: Option<(f64, f64)>, input: bool) -> f64 {
+    pub fn real_value(
+        &mut self,
+        start: Option<f64>,
+        range: Option<(f64, f64)>,
+        input: bool,
+    ) -> f64 {
         let r = &mut self.rng;
         let start = start.unwrap_or(0.0);
         match r.u32(0..100) {
@@ -262,6 +272,21 @@ impl Tally {
             }
         }
     }
+}
+
+/// Whether two serialized states whose engine bytes start at `engine_at` hold the same state:
+/// equal but for the flag "outputs need recomputing" (a deserialized state always has it set:
+/// its outputs are recomputed, never taken from the buffer) and the checksum that covers it.
+pub fn same_state(a: &[u8], b: &[u8], engine_at: usize) -> bool {
+    let dirty = a
+        .get(engine_at..)
+        .and_then(payload_start)
+        .map(|p| engine_at + p + crate::engine::snapshot::layout::DIRTY);
+    let (Some(dirty), true) = (dirty, a.len() == b.len() && a.len() >= 8) else {
+        return a == b;
+    };
+    let end = a.len() - 8;
+    (0..end).all(|i| i == dirty || a[i] == b[i])
 }
 
 /// Turns a hang into a failure: a thread that, when the run makes no call for `limit`,

@@ -34,19 +34,33 @@ fn getters_after_a_model_error_do_not_run_the_model_again() {
         )
     };
     assert!(!c.is_null(), "{}", sink.text());
-    assert_eq!(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), fmi3OK);
+    assert_eq!(
+        fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+        fmi3OK
+    );
     let mut q = [f64::NAN; 3];
     // SAFETY: one value reference, 3 values.
     let get = |q: &mut [f64; 3]| unsafe { fmi3GetFloat64(c, &Q, 1, q.as_mut_ptr(), 3) };
     assert_eq!(get(&mut q), fmi3OK, "{}", sink.text());
     // SAFETY: one value reference, one value.
     assert_eq!(unsafe { fmi3SetFloat64(c, &L_1, 1, &0.001, 1) }, fmi3OK);
-    assert_eq!(get(&mut q), fmi3Error, "the pose is unreachable with l_1 = 1 mm");
+    assert_eq!(
+        get(&mut q),
+        fmi3Error,
+        "the pose is unreachable with l_1 = 1 mm"
+    );
     assert!(sink.text().contains("cannot reach"), "{}", sink.text());
     assert_eq!(get(&mut q), fmi3Error, "{}", sink.text());
-    assert!(sink.text().contains("not computed since the error"), "{}", sink.text());
+    assert!(
+        sink.text().contains("not computed since the error"),
+        "{}",
+        sink.text()
+    );
     assert_eq!(fmi3Reset(c), fmi3OK);
-    assert_eq!(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), fmi3OK);
+    assert_eq!(
+        fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+        fmi3OK
+    );
     assert_eq!(get(&mut q), fmi3OK, "{}", sink.text());
     // SAFETY: freed once.
     unsafe { fmi3FreeInstance(c) };
