@@ -153,20 +153,16 @@ impl Fuzzer<'_> {
     /// Count and check one status.
     fn status(&mut self, func: &'static str, s: fmi2Status) -> fmi2Status {
         let k = match s {
-            fmi2OK => Outcome::Ok,
-            fmi2Warning => Outcome::Warning,
-            fmi2Discard => Outcome::Discard,
-            fmi2Error => Outcome::Error,
-            fmi2Fatal => self.fail(&format!("{func} returned fmi2Fatal (a contained panic?)")),
-            fmi2Pending => self.fail(&format!(
-                "{func} returned fmi2Pending (no asynchronous steps)"
-            )),
+            fmi2OK => Ok(Outcome::Ok),
+            fmi2Warning => Ok(Outcome::Warning),
+            fmi2Discard => Ok(Outcome::Discard),
+            fmi2Error => Ok(Outcome::Error),
+            fmi2Fatal => Err("fmi2Fatal (a contained panic?)"),
+            fmi2Pending => Err("fmi2Pending (no asynchronous steps)"),
         };
         let discard_ok = func == "fmi2DoStep" || func.ends_with("Status");
-        if s == fmi2Discard && !discard_ok {
-            self.fail(&format!("{func} returned fmi2Discard"));
-        }
-        self.tally.count(func, k);
+        let sink = self.sink;
+        (self.tally).status(func, k, discard_ok, || sink.text());
         s
     }
 

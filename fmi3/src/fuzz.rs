@@ -232,16 +232,14 @@ impl<F: Fmu3> Fuzzer<'_, F> {
     /// Count and check one status.
     fn status(&mut self, func: &'static str, s: fmi3Status) -> fmi3Status {
         let k = match s {
-            fmi3OK => Outcome::Ok,
-            fmi3Warning => Outcome::Warning,
-            fmi3Discard => Outcome::Discard,
-            fmi3Error => Outcome::Error,
-            fmi3Fatal => self.fail(&format!("{func} returned fmi3Fatal (a contained panic?)")),
+            fmi3OK => Ok(Outcome::Ok),
+            fmi3Warning => Ok(Outcome::Warning),
+            fmi3Discard => Ok(Outcome::Discard),
+            fmi3Error => Ok(Outcome::Error),
+            fmi3Fatal => Err("fmi3Fatal (a contained panic?)"),
         };
-        if s == fmi3Discard && func != "fmi3DoStep" {
-            self.fail(&format!("{func} returned fmi3Discard"));
-        }
-        self.tally.count(func, k);
+        let sink = self.sink;
+        (self.tally).status(func, k, func == "fmi3DoStep", || sink.text());
         s
     }
 

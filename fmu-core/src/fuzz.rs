@@ -157,6 +157,26 @@ impl Tally {
         )
     }
 
+    /// Count and check the status of one call of `func`: `outcome` is the status, or `Err`
+    /// with the name of a status no call may return (Fatal, which a contained panic gives;
+    /// Pending); Discard fails the run unless `discard_allowed`. `log` gives the recent log
+    /// lines for the failure message.
+    pub fn status(
+        &mut self,
+        func: &'static str,
+        outcome: Result<Outcome, &str>,
+        discard_allowed: bool,
+        log: impl Fn() -> String,
+    ) {
+        match outcome {
+            Err(status) => self.fail(&format!("{func} returned {status}"), &log()),
+            Ok(Outcome::Discard) if !discard_allowed => {
+                self.fail(&format!("{func} returned Discard"), &log())
+            }
+            Ok(k) => self.count(func, k),
+        }
+    }
+
     /// Count one call of `func` that returned `outcome`.
     pub fn count(&mut self, func: &'static str, outcome: Outcome) {
         self.count_plain();
