@@ -95,15 +95,20 @@ impl std::fmt::Display for Report {
         let [ok, w, d, e] = self.totals();
         writeln!(
             f,
-            "fuzz seed {}: {} calls; statuses OK {ok}, Warning {w}, Discard {d}, Error {e}, Fatal 0; {} steps OK; {} edited states accepted; {} refused calls checked to change nothing; {} setters read back; slowest call {:.1} ms",
+            "fuzz seed {}: {} calls; statuses OK {ok}, Warning {w}, Discard {d}, Error {e}, Fatal 0; {} steps OK; {} edited states accepted; slowest call {:.1} ms",
             self.seed,
             self.calls,
             self.steps_ok,
             self.edited_states_accepted,
-            self.unchanged_checks,
-            self.readback_checks,
             self.slowest_call * 1e3
         )?;
+        if self.unchanged_checks + self.readback_checks > 0 {
+            writeln!(
+                f,
+                "  {} refused calls checked to change nothing; {} setters read back",
+                self.unchanged_checks, self.readback_checks
+            )?;
+        }
         if !self.stepped_with.is_empty() {
             writeln!(f, "  stepped with n = {:?}", self.stepped_with)?;
         }
