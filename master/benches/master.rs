@@ -43,7 +43,7 @@ fn streaming(ssp: &Path, stop: f64, step: f64, out: &Path) -> f64 {
     };
     let mut sim = load(ssp, None, opts).expect("system loads");
     let t0 = Instant::now();
-    let mut csv = CsvWriter::create(out, sim.column_names()).unwrap();
+    let mut csv = CsvWriter::create_typed(out, sim.column_names(), &sim.column_types()).unwrap();
     sim.run(&mut csv, &mut |_| {}).expect("runs");
     csv.finish().unwrap();
     t0.elapsed().as_secs_f64()

@@ -222,7 +222,7 @@ fn run(system: &Path, set: Option<&str>, args: &RunArgs, out: &Path) -> Result<E
     for w in sim.warnings() {
         eprintln!("warning: {w}");
     }
-    let mut csv = CsvWriter::create(out, sim.column_names())?;
+    let mut csv = CsvWriter::create_typed(out, sim.column_names(), &sim.column_types())?;
     let t0 = std::time::Instant::now();
     let outcome = with_progress(&mut sim, &mut csv);
     let rows = csv.rows();

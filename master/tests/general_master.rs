@@ -53,6 +53,15 @@ fn every_output_type_is_a_column_and_set_values_reach_them() {
     assert_eq!(last[col("Boolean_output")], 1.0);
     assert_eq!(last[col("Enumeration_output")], 2.0);
     assert_eq!(last[col("Float64_continuous_output")], 2.5);
+    // As fmpy writes them: Integer and Enumeration columns as integers, Reals in shortest
+    // round-trip form (Booleans as 1.0 / 0.0, where fmpy writes True / False).
+    let text = std::fs::read_to_string(&out).unwrap();
+    let cells: Vec<&str> = text.lines().last().unwrap().split(',').collect();
+    assert_eq!(cells[col("Int32_output")], "7", "{text}");
+    assert_eq!(cells[col("Enumeration_output")], "2", "{text}");
+    assert_eq!(cells[col("Float64_continuous_output")], "2.5", "{text}");
+    assert_eq!(cells[col("Boolean_output")], "1.0", "{text}");
+    assert_eq!(cells[0], "0.2", "{text}");
 }
 
 #[test]

@@ -9,6 +9,17 @@ mod csv;
 pub use compare::{Comparison, Deviation, Tolerance, compare};
 pub use csv::{CsvWriter, FLUSH_INTERVAL};
 
+/// The FMI type of a recorded column, which decides how a CSV writes it (see [`CsvWriter`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColumnType {
+    /// Real (FMI 3.0: Float64, Float32), and `time`.
+    Real,
+    /// Integer or Enumeration (FMI 3.0: every integer type).
+    Integer,
+    /// Boolean.
+    Boolean,
+}
+
 use std::io::BufRead;
 use std::path::Path;
 

@@ -213,6 +213,19 @@ impl Simulation {
         &self.names
     }
 
+    /// The FMI type of each recorded column ([`Simulation::column_names`] order): how a CSV
+    /// writes it ([`crate::results::CsvWriter::create_typed`]).
+    pub fn column_types(&self) -> Vec<crate::results::ColumnType> {
+        use crate::results::ColumnType;
+        let mut types = vec![ColumnType::Real];
+        for p in &self.plan.probes {
+            types.extend(std::iter::repeat_n(ColumnType::Real, p.real.len()));
+            types.extend(std::iter::repeat_n(ColumnType::Integer, p.integer.len()));
+            types.extend(std::iter::repeat_n(ColumnType::Boolean, p.boolean.len()));
+        }
+        types
+    }
+
     /// What validation accepted with a remark (e.g. unconnected inputs), one line each.
     pub fn warnings(&self) -> &[String] {
         &self.warnings
