@@ -4,7 +4,11 @@
 2. errors are `cosim.CosimError` with the master's and the FMU's message (a bad path, a bad
    parameter set, a bad override, an FMU that fails mid-run: its rows are kept);
 3. the GIL is released while co-simulating: a Python thread keeps running during a run;
-4. `cosim.sweep` writes the CSV of `prr-study sweep`, byte for byte; failed runs are rows."""
+4. `cosim.sweep` writes the CSV of `prr-study sweep`, byte for byte; failed runs are rows;
+5. the same for FMI 3.0 (target/ssp/PrrTriangle3.ssp, the FMI 3.0 FMUs): `cosim.run` equals the
+   CLI's CSV bit for bit (arrays as `comp.var[i]` columns, an element set with `var[i]`, the
+   structural parameter `n` set on a bare FMU, a size mismatch raised), and equals the FMI 2.0
+   triangle's values bit for bit."""
 import os
 import subprocess
 import threading
@@ -24,6 +28,8 @@ except ImportError:
     pytest.skip("the cosim package is not installed (cargo xtask test builds and installs it)", allow_module_level=True)
 
 SSP = ROOT / "target" / "ssp" / "PrrTriangle.ssp"
+SSP3 = ROOT / "target" / "ssp" / "PrrTriangle3.ssp"
+FMU3_DIR = FMU_DIR / "3.0"
 COSIM = ROOT / "target" / "release" / "cosim"
 STUDY = ROOT / "target" / "release" / "prr-study"
 # A reference of joint 2 comes within 0.0203 m of zero at t = 0.256 s: the synchronous
@@ -186,3 +192,48 @@ def test_sweep_writes_the_csv_of_prr_study_sweep(tmp_path):
     # The plan does not depend on the threads: one thread, the same rows.
     assert cosim.sweep(SSP, grid={"plant.dist_force": [0, 2000], "plant.dist_start": [0.1]},
                        plants=3, seed=7, stop=0.3, threads=1).rows == s.rows
+
+
+@pytest.mark.parametrize("set_name", ["synchronous", "pid", "adaptive"])
+def test_fmi3_run_equals_the_cli_csv_and_the_fmi2_triangle_bit_for_bit(tmp_path, set_name):
+    need(SSP3, "run `cargo xtask ssp`")
+    names, rows, _ = cli(tmp_path, SSP3, "--parameter-set", set_name)
+    res = cosim.run(SSP3, parameter_set=set_name)
+    assert res.status == "completed" and "stop time" in res.message
+    assert rows.shape[0] == 701
+    assert_bit_equal(res, names, rows)
+    assert "controller.tau[3]" in res.names and "controller.tau_3" not in res.names
+    assert np.array_equal(res["plant.q[2]"], rows[:, names.index("plant.q[2]")])
+    # The FMI 2.0 triangle's values, column by column (FMI 2.0 names `var_i` for `var[i]`).
+    res2 = cosim.run(SSP, parameter_set=set_name)
+    flat = [n.replace("[", "_").rstrip("]") for n in res.names]
+    assert sorted(flat) == sorted(res2.names)
+    for n, f in zip(res.names, flat):
+        assert np.array_equal(res[n].view(np.uint64), res2[f].view(np.uint64)), n
+
+
+def test_fmi3_overrides_of_elements_methods_and_times_equal_the_cli(tmp_path):
+    need(SSP3, "run `cargo xtask ssp`")
+    names, rows, _ = cli(tmp_path, SSP3, "--parameter-set", "pid", "--method", "gauss-seidel", "--step", "0.002",
+                         "--start", "0.1", "--stop", "0.5", "--set", "plant.dist_force=150.5",
+                         "--set", "controller.Kp[1]=12345.0")
+    res = cosim.run(SSP3, parameter_set="pid", set={"plant.dist_force": 150.5, "controller.Kp[1]": 12345.0},
+                    step=0.002, start=0.1, stop=0.5, method="gauss-seidel")
+    assert_bit_equal(res, names, rows)
+    plain = cosim.run(SSP3, parameter_set="pid", set={"plant.dist_force": 150.5},
+                      step=0.002, start=0.1, stop=0.5, method="gauss-seidel")
+    assert not np.array_equal(plain["controller.tau[1]"], res["controller.tau[1]"])  # the set reached Kp[1]
+    names, rows, _ = cli(tmp_path, SSP3, "--method", "jacobi", "--stop", "0.2")
+    assert_bit_equal(cosim.run(SSP3, method="jacobi", stop=0.2), names, rows)
+
+
+def test_fmi3_structural_parameter_on_a_bare_fmu_and_a_size_mismatch(tmp_path):
+    fmu = FMU3_DIR / "SyncController.fmu"
+    need(fmu, "run `cargo xtask fmu`")
+    names, rows, _ = cli(tmp_path, fmu, "--stop", "0.05", "--set", "n=5")
+    res = cosim.run(fmu, stop=0.05, set={"n": 5})
+    assert_bit_equal(res, names, rows)
+    assert [n for n in res.names if n.startswith("tau[")] == [f"tau[{i}]" for i in range(1, 6)]
+    need(SSP3, "run `cargo xtask ssp`")
+    with pytest.raises(cosim.CosimError, match="the arrays differ in size"):
+        cosim.run(SSP3, set={"controller.n": 4}, stop=0.01)
