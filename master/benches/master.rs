@@ -7,6 +7,13 @@
 //! - the fmpy FMU2Slave loop on the same system (needs target/venv, made by `cargo xtask
 //!   test`; skipped with a message without it).
 //!
+//! - the importer's hot calls on one Passthrough instance (set_real, get_real, do_step)
+//!   through `Instance` directly and through `Slave` (the master's FMI 2.0 / 3.0 dispatch);
+//! - the triangle through the FMI 2.0 FMUs (target/ssp/PrrTriangle.ssp) against the FMI 3.0
+//!   FMUs (target/ssp/PrrTriangle3.ssp), both streaming to a CSV, and the fmpy loop on each
+//!   (FMU2Slave / FMU3Slave; it does not record, see tests/python/fmpy_master.py, so the
+//!   fmpy / cosim ratios are on the low side);
+//!
 //! - the peak RSS of `cosim run` on the triangle (target/ssp/PrrTriangle.ssp, made by `cargo
 //!   xtask ssp`) with `--stop 200` against `--stop 1` (target <= 2; each measured with
 //!   getrusage(RUSAGE_CHILDREN) in its own child process, tests/common_rss.rs).
@@ -23,7 +30,7 @@ mod common_passthrough;
 #[path = "../tests/common_rss.rs"]
 mod common_rss;
 
-use cosim::import::{Fmu, Instance};
+use cosim::import::{Fmu, Instance, Slave};
 use cosim::results::CsvWriter;
 use cosim::system::{Options, load};
 
@@ -35,13 +42,13 @@ fn root() -> PathBuf {
 }
 
 /// Today's master: `cosim run` streaming to a CSV (FMUs instantiated outside the timing).
-fn streaming(ssp: &Path, stop: f64, step: f64, out: &Path) -> f64 {
+fn streaming(ssp: &Path, set: Option<&str>, stop: f64, step: f64, out: &Path) -> f64 {
     let opts = Options {
         stop,
         step,
         ..Options::default()
     };
-    let mut sim = load(ssp, None, opts).expect("system loads");
+    let mut sim = load(ssp, set, opts).expect("system loads");
     let t0 = Instant::now();
     let mut csv = CsvWriter::create_typed(out, sim.column_names(), &sim.column_types()).unwrap();
     sim.run(&mut csv, &mut |_| {}).expect("runs");
@@ -124,7 +131,7 @@ fn previous(stop: f64, step: f64, out: &Path) -> f64 {
 }
 
 /// Best wall time of the fmpy loop, as it prints it; None without the venv.
-fn fmpy_best(ssp: &Path, stop: f64, step: f64, reps: usize) -> Option<f64> {
+fn fmpy_best(ssp: &Path, set: Option<&str>, stop: f64, step: f64, reps: usize) -> Option<f64> {
     let py = root().join("target/venv/bin/python");
     if !py.exists() {
         println!(
@@ -133,8 +140,8 @@ fn fmpy_best(ssp: &Path, stop: f64, step: f64, reps: usize) -> Option<f64> {
         );
         return None;
     }
-    let out = Command::new(py)
-        .arg(root().join("tests/python/fmpy_master.py"))
+    let mut c = Command::new(py);
+    c.arg(root().join("tests/python/fmpy_master.py"))
         .arg(ssp)
         .args([
             "--stop",
@@ -143,9 +150,11 @@ fn fmpy_best(ssp: &Path, stop: f64, step: f64, reps: usize) -> Option<f64> {
             &step.to_string(),
             "--repeat",
             &reps.to_string(),
-        ])
-        .output()
-        .expect("python runs");
+        ]);
+    if let Some(s) = set {
+        c.args(["--parameter-set", s]);
+    }
+    let out = c.output().expect("python runs");
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(
         out.status.success(),
@@ -161,6 +170,114 @@ fn fmpy_best(ssp: &Path, stop: f64, step: f64, reps: usize) -> Option<f64> {
         .trim()
         .parse()
         .ok()
+}
+
+/// The same hot calls as the master makes per macro step on one Passthrough instance
+/// (set 3 inputs, get 3 outputs, doStep), steps `first..first + steps`, through `call`;
+/// seconds.
+fn hot_calls<I>(
+    inst: &mut I,
+    first: usize,
+    steps: usize,
+    mut call: impl FnMut(&mut I, &[f64; 3], &mut [f64; 3], f64),
+) -> f64 {
+    let (mut u, mut y) = ([0.5; 3], [0.0; 3]);
+    let t0 = Instant::now();
+    for k in first..first + steps {
+        u[0] = y[1] + 1e-3;
+        call(inst, &u, &mut y, k as f64 * 1e-3);
+    }
+    std::hint::black_box(y);
+    t0.elapsed().as_secs_f64()
+}
+
+/// `Instance` directly against `Slave::V2`: what the version dispatch costs per call.
+fn dispatch(reps: usize) {
+    let fmu = Fmu::load(Path::new(env!("PASSTHROUGH_FMU"))).unwrap();
+    let mut direct = Instance::instantiate(&fmu, "direct", false).unwrap();
+    direct.setup_experiment(0.0, None).unwrap();
+    direct.enter_initialization_mode().unwrap();
+    direct.exit_initialization_mode().unwrap();
+    let mut slave = Slave::instantiate(&fmu, "slave", false).unwrap();
+    assert!(matches!(slave, Slave::V2(_)), "Passthrough is FMI 2.0");
+    slave.setup_experiment(0.0, None).unwrap();
+    slave.enter_initialization_mode().unwrap();
+    slave.exit_initialization_mode().unwrap();
+    let steps = 200_000;
+    let (mut t_direct, mut t_slave) = (f64::INFINITY, f64::INFINITY);
+    for r in 0..reps {
+        t_direct = t_direct.min(hot_calls(&mut direct, r * steps, steps, |i, u, y, t| {
+            i.set_real(&[0, 1, 2], u).unwrap();
+            i.get_real(&[3, 4, 5], y).unwrap();
+            i.do_step(t, 1e-3).unwrap();
+        }));
+        t_slave = t_slave.min(hot_calls(&mut slave, r * steps, steps, |i, u, y, t| {
+            i.set_real(&[0, 1, 2], u).unwrap();
+            i.get_real(&[3, 4, 5], y).unwrap();
+            i.do_step(t, 1e-3).unwrap();
+        }));
+    }
+    let us = |t: f64| t / steps as f64 * 1e6;
+    println!("one C Passthrough instance, {steps} x (set 3, get 3, doStep), best of {reps}:");
+    println!(
+        "  through Instance (FMI 2.0 only): {:.4} us per step",
+        us(t_direct)
+    );
+    println!(
+        "  through Slave (FMI 2.0 / 3.0):   {:.4} us per step",
+        us(t_slave)
+    );
+    println!(
+        "  ratio Slave / Instance = {:.3} ({:+.1} %)",
+        t_slave / t_direct,
+        (t_slave / t_direct - 1.0) * 100.0
+    );
+}
+
+/// The triangle through the FMI 2.0 FMUs against the FMI 3.0 FMUs, cosim and the fmpy loop.
+fn triangles(dir: &Path, reps: usize) {
+    let ssp2 = root().join("target/ssp/PrrTriangle.ssp");
+    let ssp3 = root().join("target/ssp/PrrTriangle3.ssp");
+    if let Some(missing) = [&ssp2, &ssp3].into_iter().find(|p| !p.exists()) {
+        println!(
+            "  (triangles skipped: {} missing; run `cargo xtask ssp`)",
+            missing.display()
+        );
+        return;
+    }
+    let (stop, step, set): (f64, f64, _) = (0.7, 1e-3, Some("synchronous"));
+    let steps = (stop / step).round();
+    let out = dir.join("triangle.csv");
+    let (mut t2, mut t3) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..reps {
+        t2 = t2.min(streaming(&ssp2, set, stop, step, &out));
+        t3 = t3.min(streaming(&ssp3, set, stop, step, &out));
+    }
+    let ms = |t: f64| format!("{:8.3} ms ({:.2} us per step)", t * 1e3, t / steps * 1e6);
+    println!(
+        "triangle, synchronous set, {steps} steps of 1 ms, streaming to CSV (best of {reps}):"
+    );
+    println!("  cosim, FMI 2.0 FMUs (PrrTriangle.ssp):  {}", ms(t2));
+    println!("  cosim, FMI 3.0 FMUs (PrrTriangle3.ssp): {}", ms(t3));
+    println!(
+        "  ratio cosim FMI 3.0 / FMI 2.0 = {:.3} ({:+.1} %)",
+        t3 / t2,
+        (t3 / t2 - 1.0) * 100.0
+    );
+    let (Some(f2), Some(f3)) = (
+        fmpy_best(&ssp2, set, stop, step, reps),
+        fmpy_best(&ssp3, set, stop, step, reps),
+    ) else {
+        return;
+    };
+    println!("  fmpy FMU2Slave loop (FMI 2.0):          {}", ms(f2));
+    println!("  fmpy FMU3Slave loop (FMI 3.0):          {}", ms(f3));
+    println!("  ratio fmpy FMI 3.0 / FMI 2.0 = {:.3}", f3 / f2);
+    println!(
+        "  ratio fmpy / cosim: FMI 2.0 {:.2}, FMI 3.0 {:.2}",
+        f2 / t2,
+        f3 / t3
+    );
 }
 
 /// Peak RSS of the triangle run for 200 s against 1 s.
@@ -217,7 +334,7 @@ fn main() {
     let (mut t_new, mut t_old) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..reps {
         t_old = t_old.min(previous(stop, step, &out_old));
-        t_new = t_new.min(streaming(&chain, stop, step, &out_new));
+        t_new = t_new.min(streaming(&chain, None, stop, step, &out_new));
     }
     let rows = |p: &Path| std::fs::read_to_string(p).unwrap().lines().count() - 1;
     assert_eq!(rows(&out_new), rows(&out_old), "the same rows");
@@ -239,7 +356,7 @@ fn main() {
         t_new / t_old,
         (t_new / t_old - 1.0) * 100.0
     );
-    if let Some(t_fmpy) = fmpy_best(&chain, stop, step, 2) {
+    if let Some(t_fmpy) = fmpy_best(&chain, None, stop, step, 2) {
         println!(
             "  fmpy FMU2Slave loop:         {:9.3} ms  ({:.3} us per macro step)",
             t_fmpy * 1e3,
@@ -250,5 +367,7 @@ fn main() {
             t_fmpy / t_new
         );
     }
+    dispatch(reps);
+    triangles(dir.path(), reps);
     peak_rss(dir.path());
 }

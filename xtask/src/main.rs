@@ -524,10 +524,11 @@ fn fmi3_variable_names(dir: &Path) -> Result<std::collections::BTreeSet<String>>
         };
         let vars = vars.split("</ModelVariables>").next().unwrap_or("");
         for elem in vars.split('<').skip(1) {
-            if let Some(rest) = elem.split_once(" name=\"").map(|(_, r)| r) {
-                if let Some((name, _)) = rest.split_once('"') {
-                    names.insert(name.to_string());
-                }
+            let name = elem
+                .split_once(" name=\"")
+                .and_then(|(_, r)| r.split_once('"'));
+            if let Some((name, _)) = name {
+                names.insert(name.to_string());
             }
         }
     }
