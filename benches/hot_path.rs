@@ -2,7 +2,8 @@
 //! fmi2GetReal of 9 outputs, fmi2DoStep; FMI 3.0: fmi3SetFloat64 of the 5 input arrays,
 //! fmi3GetFloat64 of the 3 output arrays, fmi3DoStep, n = 3) vs the same law called directly
 //! in Rust. Prints both ratios, measured in the same run, and checks that neither FMI path
-//! allocates.
+//! allocates. The three are timed in alternating rounds; each figure is the mean over all
+//! rounds.
 use criterion::{Criterion, criterion_group};
 use std::hint::black_box;
 use std::time::Instant;
@@ -72,34 +73,43 @@ fn benches(c: &mut Criterion) {
     g.finish();
 }
 
+/// Seconds per call of `f` over `n` calls.
+fn per_call(n: usize, mut f: impl FnMut()) -> f64 {
+    let t0 = Instant::now();
+    for _ in 0..n {
+        f();
+    }
+    t0.elapsed().as_secs_f64() / n as f64
+}
+
 fn ratio_report() {
-    let n = 200_000;
+    // 20 rounds of 10,000 periods, FMI 2.0, FMI 3.0 and the pure law in turn, so that a
+    // change of the machine's load during the run falls on all three alike.
+    let (rounds, per_round) = (20, 10_000);
+    let n = rounds * per_round;
     let sink = fmi2::testing::LogSink::default();
     let mut hot = hot_path::Hot::new::<3>(&fmi2::fuzz_api!(), &sink, 1);
     hot.period();
-    let a0 = alloc_counter::allocations();
-    let t0 = Instant::now();
-    for _ in 0..n {
-        black_box(hot.period());
-    }
-    let fmi = t0.elapsed().as_secs_f64() / n as f64;
-    let allocs = alloc_counter::allocations() - a0;
     let sink3 = fmi3::testing::LogSink::default();
     let mut hot3 = hot3::Hot3::new(&sink3, 1, 3);
     hot3.period();
-    let a0 = alloc_counter::allocations();
-    let t0 = Instant::now();
-    for _ in 0..n {
-        black_box(hot3.period());
-    }
-    let fmi3 = t0.elapsed().as_secs_f64() / n as f64;
-    let allocs3 = alloc_counter::allocations() - a0;
     let (p, mut st, x) = pure_setup();
-    let t0 = Instant::now();
-    for _ in 0..n {
-        black_box(pure_period(&p, &mut st, black_box(&x)));
+    let (mut fmi, mut fmi3, mut pure, mut allocs, mut allocs3) = (0.0, 0.0, 0.0, 0, 0);
+    for _ in 0..rounds {
+        let a0 = alloc_counter::allocations();
+        fmi += per_call(per_round, || {
+            black_box(hot.period());
+        }) / rounds as f64;
+        allocs += alloc_counter::allocations() - a0;
+        let a0 = alloc_counter::allocations();
+        fmi3 += per_call(per_round, || {
+            black_box(hot3.period());
+        }) / rounds as f64;
+        allocs3 += alloc_counter::allocations() - a0;
+        pure += per_call(per_round, || {
+            black_box(pure_period(&p, &mut st, black_box(&x)));
+        }) / rounds as f64;
     }
-    let pure = t0.elapsed().as_secs_f64() / n as f64;
     println!(
         "controller period through the FMI boundary: {:.1} ns; pure law: {:.1} ns; ratio FMI/pure = {:.2}; allocations in {n} FMI periods: {allocs}",
         fmi * 1e9,

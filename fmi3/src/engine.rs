@@ -26,10 +26,10 @@ pub trait Engine: Send {
     fn exit_initialization_mode(&mut self) -> Status;
     fn terminate(&mut self) -> Status;
     fn reset(&mut self) -> Status;
-    fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status;
+    fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status;
     fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status;
-    fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status>;
-    fn apply_reals(&mut self, vrs: &[u32], vals: &[f64]);
+    fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status>;
+    fn apply_reals_run(&mut self, vrs: &[u32], vals: &[f64]);
     fn check_ints(
         &self,
         func: &str,
@@ -102,17 +102,17 @@ impl<M: Model> Engine for Instance<M, Callback> {
     fn reset(&mut self) -> Status {
         Instance::reset(self)
     }
-    fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
-        Instance::get_real(self, func, vrs, out)
+    fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        Instance::get_real_run(self, func, vrs, out)
     }
     fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status {
         Instance::get_ints(self, func, acc, vrs, out)
     }
-    fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
-        Instance::check_reals(self, func, vrs, vals)
+    fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
+        Instance::check_reals_run(self, func, vrs, vals)
     }
-    fn apply_reals(&mut self, vrs: &[u32], vals: &[f64]) {
-        Instance::apply_reals(self, vrs, vals)
+    fn apply_reals_run(&mut self, vrs: &[u32], vals: &[f64]) {
+        Instance::apply_reals_run(self, vrs, vals)
     }
     fn check_ints(
         &self,

@@ -10,7 +10,7 @@ use fmu_core::{State, Status};
 
 use crate::Fmu3;
 use crate::engine::{Engine, Saved};
-use crate::layout::{Kind, Layout, Run, Var};
+use crate::layout::{Kind, Layout, Plan, Run, Var};
 use crate::log::Logger;
 
 /// The fmi3 function names in the engine's messages.
@@ -102,6 +102,9 @@ const MAGIC: &[u8; 8] = b"RSFMI3ST";
 pub struct Instance3<F: Fmu3> {
     engine: Option<Box<dyn Engine>>,
     layout: Layout,
+    /// The runs of the last fmi3GetFloat64 / fmi3SetFloat64 list (for `layout`).
+    get_plan: Plan,
+    set_plan: Plan,
     mode: Mode,
     /// `n` as set in configuration mode (applied when it ends).
     pending_n: usize,
@@ -141,6 +144,8 @@ impl<F: Fmu3> Instance3<F> {
         Ok(Instance3 {
             engine: Some(engine),
             layout,
+            get_plan: Plan::default(),
+            set_plan: Plan::default(),
             mode: Mode::Engine,
             pending_n: n,
             token,
@@ -246,6 +251,8 @@ impl<F: Fmu3> Instance3<F> {
                     .into_logger();
                 let info = F::info(n);
                 self.layout = Layout::new(F::ROWS, n, &info.variables);
+                self.get_plan = Plan::default();
+                self.set_plan = Plan::default();
                 self.engine = Some(F::engine(
                     n,
                     logger,
@@ -315,59 +322,55 @@ impl<F: Fmu3> Instance3<F> {
         Ok(())
     }
 
-    /// `fmi3GetFloat64`: the elements of each variable in turn.
+    /// `fmi3GetFloat64`: the elements of each variable in turn (a list checked at the last
+    /// call is not checked again: its [`Plan`]).
     pub fn get_float64(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
-        if let Err(s) = self.count(func, vrs, Kind::Float64, out.len()) {
-            return s;
-        }
-        let Instance3 { engine, layout, .. } = self;
-        let engine = engine.as_deref_mut().expect("the engine is present");
-        let mut pos = 0;
-        for run in layout.runs(vrs) {
-            match run {
-                Run::Time => {
-                    out[pos] = engine.time();
-                    pos += 1;
-                }
-                Run::Flat { first, len } => {
-                    let flat = layout.flat_range(first, len);
-                    let st = engine.get_real(func, flat, &mut out[pos..pos + len]);
-                    if st > Status::Warning {
-                        return st;
-                    }
-                    pos += len;
-                }
+        let hit = self.get_plan.matches(vrs, out.len());
+        if !hit {
+            if let Err(s) = self.count(func, vrs, Kind::Float64, out.len()) {
+                return s;
             }
         }
-        Status::Ok
+        let planned = hit || self.get_plan.record(&self.layout, vrs, out.len());
+        let Instance3 {
+            engine,
+            layout,
+            get_plan,
+            ..
+        } = self;
+        let engine = engine.as_deref_mut().expect("the engine is present");
+        if planned {
+            get_runs(engine, layout, func, get_plan.runs().iter().copied(), out)
+        } else {
+            get_runs(engine, layout, func, layout.runs(vrs), out)
+        }
     }
 
-    /// `fmi3SetFloat64`: every element checked first, then all applied or none.
+    /// `fmi3SetFloat64`: every element checked first, then all applied or none (a list
+    /// checked at the last call is not looked up again: its [`Plan`]).
     pub fn set_float64(&mut self, func: &str, vrs: &[u32], vals: &[f64]) -> Status {
-        if vrs.contains(&self.layout.time_vr()) {
-            return self.error(&format!("{func}: 'time' (value reference {}) is the independent variable; it cannot be set (fmi3DoStep advances it)", self.layout.time_vr()));
-        }
-        if let Err(s) = self.count(func, vrs, Kind::Float64, vals.len()) {
-            return s;
-        }
-        let Instance3 { engine, layout, .. } = self;
-        let engine = engine.as_deref_mut().expect("the engine is present");
-        for apply in [false, true] {
-            let mut pos = 0;
-            for run in layout.runs(vrs) {
-                let Run::Flat { first, len } = run else {
-                    unreachable!("time was refused above")
-                };
-                let (flat, v) = (layout.flat_range(first, len), &vals[pos..pos + len]);
-                if apply {
-                    engine.apply_reals(flat, v);
-                } else if let Err(s) = engine.check_reals(func, flat, v) {
-                    return s;
-                }
-                pos += len;
+        let hit = self.set_plan.matches(vrs, vals.len());
+        if !hit {
+            if vrs.contains(&self.layout.time_vr()) {
+                return self.error(&format!("{func}: 'time' (value reference {}) is the independent variable; it cannot be set (fmi3DoStep advances it)", self.layout.time_vr()));
+            }
+            if let Err(s) = self.count(func, vrs, Kind::Float64, vals.len()) {
+                return s;
             }
         }
-        Status::Ok
+        let planned = hit || self.set_plan.record(&self.layout, vrs, vals.len());
+        let Instance3 {
+            engine,
+            layout,
+            set_plan,
+            ..
+        } = self;
+        let engine = engine.as_deref_mut().expect("the engine is present");
+        if planned {
+            set_runs(engine, layout, func, set_plan.runs().iter().copied(), vals)
+        } else {
+            set_runs(engine, layout, func, layout.runs(vrs), vals)
+        }
     }
 
     /// The getters of integer-valued families (Int32, Int64 for Enumerations, Boolean), one
@@ -650,6 +653,61 @@ impl<F: Fmu3> Instance3<F> {
             saved,
         })
     }
+}
+
+/// fmi3GetFloat64 of checked `runs` into `out`.
+fn get_runs(
+    engine: &mut dyn Engine,
+    layout: &Layout,
+    func: &str,
+    runs: impl Iterator<Item = Run>,
+    out: &mut [f64],
+) -> Status {
+    let mut pos = 0;
+    for run in runs {
+        match run {
+            Run::Time => {
+                out[pos] = engine.time();
+                pos += 1;
+            }
+            Run::Flat { first, len } => {
+                let flat = layout.flat_range(first, len);
+                let st = engine.get_real_run(func, flat, &mut out[pos..pos + len]);
+                if st > Status::Warning {
+                    return st;
+                }
+                pos += len;
+            }
+        }
+    }
+    Status::Ok
+}
+
+/// fmi3SetFloat64 of checked `runs` (without `time`) from `vals`: all checked, then all
+/// applied.
+fn set_runs(
+    engine: &mut dyn Engine,
+    layout: &Layout,
+    func: &str,
+    runs: impl Iterator<Item = Run> + Clone,
+    vals: &[f64],
+) -> Status {
+    for apply in [false, true] {
+        let mut pos = 0;
+        for run in runs.clone() {
+            let Run::Flat { first, len } = run else {
+                unreachable!("time was refused before")
+            };
+            let (flat, v) = (layout.flat_range(first, len), &vals[pos..pos + len]);
+            if apply {
+                engine.apply_reals_run(flat, v);
+            } else if let Err(s) = engine.check_reals_run(func, flat, v) {
+                return s;
+            }
+            pos += len;
+        }
+    }
+    Status::Ok
 }
 
 fn accessor(kind: Kind) -> Accessor {

@@ -179,6 +179,7 @@ pub enum Run {
 }
 
 /// The iterator of [`Layout::runs`].
+#[derive(Clone)]
 pub struct Runs<'a> {
     layout: &'a Layout,
     vrs: &'a [u32],
@@ -205,6 +206,69 @@ impl Iterator for Runs<'_> {
             first,
             len: (end - first) as usize,
         })
+    }
+}
+
+/// The most value references a [`Plan`] keeps (longer lists are looked up at every call).
+pub const PLAN_VRS: usize = 16;
+
+/// The runs of the last checked Get/SetFloat64 value-reference list of one direction. A
+/// master sends the same list every period; for it the call then neither looks up, counts
+/// nor merges again. It depends on the layout only: the instance starts a new one with each
+/// new layout.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    vrs: [u32; PLAN_VRS],
+    runs: [Run; PLAN_VRS],
+    nvr: usize,
+    nruns: usize,
+    n_values: usize,
+    valid: bool,
+}
+
+impl Default for Plan {
+    fn default() -> Plan {
+        Plan {
+            vrs: [0; PLAN_VRS],
+            runs: [Run::Time; PLAN_VRS],
+            nvr: 0,
+            nruns: 0,
+            n_values: 0,
+            valid: false,
+        }
+    }
+}
+
+impl Plan {
+    /// True if `vrs` with `n_values` values is the recorded list.
+    #[inline]
+    pub fn matches(&self, vrs: &[u32], n_values: usize) -> bool {
+        self.valid && self.n_values == n_values && self.vrs[..self.nvr] == *vrs
+    }
+
+    /// Record `vrs` with `n_values` values, already checked against `layout` (variables of
+    /// the call's type, `n_values` elements); false (nothing kept) if it is too long.
+    pub fn record(&mut self, layout: &Layout, vrs: &[u32], n_values: usize) -> bool {
+        self.valid = false;
+        if vrs.len() > PLAN_VRS {
+            return false;
+        }
+        self.nruns = 0;
+        for run in layout.runs(vrs) {
+            self.runs[self.nruns] = run;
+            self.nruns += 1;
+        }
+        self.vrs[..vrs.len()].copy_from_slice(vrs);
+        self.nvr = vrs.len();
+        self.n_values = n_values;
+        self.valid = true;
+        true
+    }
+
+    /// The recorded runs.
+    #[inline]
+    pub fn runs(&self) -> &[Run] {
+        &self.runs[..self.nruns]
     }
 }
 
@@ -249,6 +313,25 @@ mod tests {
                 Run::Flat { first: 0, len: 4 },
                 Run::Flat { first: 5, len: 4 }
             ]
+        );
+    }
+
+    #[test]
+    fn a_plan_keeps_the_runs_of_one_list_and_nothing_else() {
+        let flat = fmu_core::table::variables(ROWS, 4);
+        let l = Layout::new(ROWS, 4, &flat);
+        let mut p = Plan::default();
+        assert!(!p.matches(&[], 0), "an empty plan matches nothing");
+        assert!(p.record(&l, &[1, 2, 6], 6));
+        assert!(p.matches(&[1, 2, 6], 6));
+        assert!(!p.matches(&[1, 2, 6], 7), "another nValues");
+        assert!(!p.matches(&[1, 2], 6), "a prefix");
+        assert!(!p.matches(&[1, 3, 6], 6), "another list");
+        assert_eq!(p.runs(), [Run::Flat { first: 0, len: 5 }, Run::Time]);
+        assert!(!p.record(&l, &[1; PLAN_VRS + 1], 4 * (PLAN_VRS + 1)));
+        assert!(
+            !p.matches(&[1, 2, 6], 6),
+            "a failed record forgets the old list"
         );
     }
 }

@@ -330,6 +330,50 @@ fn wrong_state_nan_and_wrong_n_values_are_errors_that_change_nothing() {
 }
 
 #[test]
+fn a_list_repeated_from_the_last_call_is_checked_as_the_first_time() {
+    // The instance keeps the runs of the last Get/SetFloat64 list; the values, the state
+    // and a new n are checked again all the same.
+    let sink = LogSink::default();
+    let i = Inst::new(&sink);
+    assert_eq!(i.set(&[U], &[1.0, 2.0, 3.0]), fmi3OK);
+    assert_eq!(
+        i.get(&[Y], 3).0,
+        fmi3Error,
+        "an output before initialization"
+    );
+    assert_eq!(i.get(&[Y], 3).0, fmi3Error, "again, from the kept list");
+    i.configure(4);
+    sink.clear();
+    assert_eq!(i.set(&[U], &[1.0, 2.0, 3.0]), fmi3Error, "n = 4 now");
+    assert!(sink.text().contains("nValues = 3"), "{}", sink.text());
+    i.init();
+    let (u, k) = ([1.0, 2.0, 3.0, 4.0], 3.0);
+    for _ in 0..2 {
+        assert_eq!(i.set(&[U, K], &[u[0], u[1], u[2], u[3], k]), fmi3OK);
+        assert_eq!(
+            i.get(&[Y, TIME], 5),
+            (fmi3OK, vec![3.0, 6.0, 9.0, 12.0, 0.0])
+        );
+    }
+    sink.clear();
+    assert_eq!(i.set(&[U, K], &[5.0, 5.0, 5.0, 5.0, 11.0]), fmi3Error);
+    assert!(sink.text().contains("outside [0, 10]"), "{}", sink.text());
+    assert_eq!(i.set(&[U, K], &[5.0, f64::NAN, 5.0, 5.0, 1.0]), fmi3Error);
+    assert!(
+        sink.text().contains("not a finite number"),
+        "{}",
+        sink.text()
+    );
+    assert_eq!(i.set(&[U, K], &[5.0; 4]), fmi3Error, "nValues = 4");
+    // Nothing was applied.
+    assert_eq!(
+        i.get(&[Y, TIME], 5),
+        (fmi3OK, vec![3.0, 6.0, 9.0, 12.0, 0.0])
+    );
+    assert_eq!(i.get(&[Y, TIME], 4).0, fmi3Error, "nValues = 4");
+}
+
+#[test]
 fn before_initialization_parameters_and_inputs_are_readable_and_outputs_are_not() {
     // As in the Reference FMUs (an importer reads start values, or one element of an array to
     // set another): getters work in Instantiated, on values, not on outputs.

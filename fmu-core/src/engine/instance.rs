@@ -430,6 +430,44 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Status::Ok
     }
 
+    /// [`Self::get_real`] of a run of consecutive value references (an FMI 3.0 array, or
+    /// several arrays in a row): the same values, checks and messages, but when every
+    /// variable of the run is a readable Real, one slice copy instead of a lookup per
+    /// element; otherwise [`Self::get_real`] itself finds and reports the first bad one.
+    pub fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        let st = self.before_get(func);
+        if st > Status::Warning {
+            return st;
+        }
+        if let Some(r) = self.run(vrs, out.len()) {
+            let before_init = self.cur.state == State::Instantiated;
+            let readable = self.vars[r.clone()].iter().all(|v| {
+                v.ty.accessor() == Accessor::Real
+                    && !(before_init && v.causality == Causality::Output)
+            });
+            if readable {
+                out.copy_from_slice(&self.cur.values.reals[r]);
+                return Status::Ok;
+            }
+        }
+        self.get_real(func, vrs, out)
+    }
+
+    /// `vrs` as the index range of a run of consecutive value references of this table with
+    /// `len` values and slots in the store (`None`: not such a run, or empty).
+    fn run(&self, vrs: &[u32], len: usize) -> Option<std::ops::Range<usize>> {
+        let start = *vrs.first()? as usize;
+        let r = start..start.checked_add(len)?;
+        let consecutive =
+            vrs.len() == len && vrs.iter().zip(r.clone()).all(|(&a, b)| a as usize == b);
+        let in_table = self
+            .vars
+            .get(r.clone())
+            .is_some_and(|vs| vs.iter().zip(r.clone()).all(|(v, vr)| v.vr as usize == vr))
+            && r.end <= self.cur.values.reals.len();
+        (consecutive && in_table).then_some(r)
+    }
+
     /// GetInteger / GetBoolean (`acc`; Enumerations are Integer): like [`Self::get_real`].
     pub fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status {
         let st = self.before_get(func);
@@ -469,6 +507,43 @@ impl<M: Model, S: Sink> Instance<M, S> {
             }
         }
         Ok(())
+    }
+
+    /// [`Self::check_reals`] of a run of consecutive value references (see
+    /// [`Self::get_real_run`]): when every variable of the run is a Real settable in this
+    /// state and every value is finite and within its [min, max], no lookup per element;
+    /// otherwise [`Self::check_reals`] itself finds and reports the first bad one.
+    pub fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
+        if let Some(r) = self.run(vrs, vals.len()) {
+            let settable: fn(&Variable) -> bool = match self.cur.state {
+                State::Instantiated => Variable::settable_before_init,
+                State::InitializationMode => Variable::settable_in_init,
+                State::StepComplete => Variable::settable_after_init,
+                _ => |_| false,
+            };
+            let ok = self.vars[r].iter().zip(vals).all(|(v, x)| {
+                v.ty.accessor() == Accessor::Real
+                    && settable(v)
+                    && x.is_finite()
+                    && !v.min.is_some_and(|m| *x < m)
+                    && !v.max.is_some_and(|m| *x > m)
+            });
+            if ok {
+                return Ok(());
+            }
+        }
+        self.check_reals(func, vrs, vals)
+    }
+
+    /// [`Self::apply_reals`] of a run checked by [`Self::check_reals_run`]: one slice copy.
+    pub fn apply_reals_run(&mut self, vrs: &[u32], vals: &[f64]) {
+        match self.run(vrs, vals.len()) {
+            Some(r) => {
+                self.cur.values.reals[r].copy_from_slice(vals);
+                self.cur.dirty = true;
+            }
+            None => self.apply_reals(vrs, vals),
+        }
     }
 
     /// Apply Real values checked by [`Self::check_reals`].
