@@ -96,6 +96,57 @@ pub struct Instance<M: Model, S: Sink> {
     outputs_after_step: bool,
     /// Directory of the unpacked `resources/`, if the master gave a usable URI.
     pub resource_dir: Option<std::path::PathBuf>,
+    /// What the run getters and setters check of each variable, by value reference (empty
+    /// when the table is not indexed by value reference: then they check one by one).
+    guards: Vec<Guard>,
+}
+
+/// A variable's checks for a run of Reals ([`Instance::get_real_run`],
+/// [`Instance::check_reals_run`]): the flags of [`Guard::of`], and [min, max] with the
+/// infinities for no bound.
+#[derive(Clone, Copy, Debug)]
+struct Guard {
+    flags: u8,
+    min: f64,
+    max: f64,
+}
+
+impl Guard {
+    /// A Real.
+    const REAL: u8 = 1;
+    /// Readable in Instantiated (not an output).
+    const READ_BEFORE_INIT: u8 = 2;
+    /// Settable in Instantiated, in initialization mode, in StepComplete.
+    const SET_BEFORE_INIT: u8 = 4;
+    const SET_IN_INIT: u8 = 8;
+    const SET_AFTER_INIT: u8 = 16;
+    /// No variable has it: what a setter in any other state needs.
+    const NEVER: u8 = 128;
+
+    fn of(v: &Variable) -> Guard {
+        let flag = |on: bool, f: u8| if on { f } else { 0 };
+        Guard {
+            flags: flag(v.ty.accessor() == Accessor::Real, Self::REAL)
+                | flag(v.causality != Causality::Output, Self::READ_BEFORE_INIT)
+                | flag(v.settable_before_init(), Self::SET_BEFORE_INIT)
+                | flag(v.settable_in_init(), Self::SET_IN_INIT)
+                | flag(v.settable_after_init(), Self::SET_AFTER_INIT),
+            // As in the one-by-one check, a NaN bound rejects nothing.
+            min: v.min.filter(|m| !m.is_nan()).unwrap_or(f64::NEG_INFINITY),
+            max: v.max.filter(|m| !m.is_nan()).unwrap_or(f64::INFINITY),
+        }
+    }
+
+    /// The flags a setter needs in `state`.
+    fn settable_in(state: State) -> u8 {
+        Self::REAL
+            | match state {
+                State::Instantiated => Self::SET_BEFORE_INIT,
+                State::InitializationMode => Self::SET_IN_INIT,
+                State::StepComplete => Self::SET_AFTER_INIT,
+                _ => Self::NEVER,
+            }
+    }
 }
 
 impl<M: Model, S: Sink> Instance<M, S> {
@@ -121,6 +172,15 @@ impl<M: Model, S: Sink> Instance<M, S> {
             .map(|v| v.vr)
             .collect();
         let outputs_after_step = outputs().all(|v| v.dependencies == Dependencies::On(vec![]));
+        let indexed = info
+            .variables
+            .iter()
+            .enumerate()
+            .all(|(i, v)| v.vr as usize == i);
+        let guards = match indexed {
+            true => info.variables.iter().map(Guard::of).collect(),
+            false => Vec::new(),
+        };
         Instance {
             logger,
             names,
@@ -134,6 +194,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             real_outputs,
             outputs_after_step,
             resource_dir,
+            guards,
         }
     }
 
@@ -440,12 +501,14 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return st;
         }
         if let Some(r) = self.run(vrs, out.len()) {
-            let before_init = self.cur.state == State::Instantiated;
-            let readable = self.vars[r.clone()].iter().all(|v| {
-                v.ty.accessor() == Accessor::Real
-                    && !(before_init && v.causality == Causality::Output)
-            });
-            if readable {
+            let need = match self.cur.state {
+                State::Instantiated => Guard::REAL | Guard::READ_BEFORE_INIT,
+                _ => Guard::REAL,
+            };
+            if self.guards[r.clone()]
+                .iter()
+                .all(|g| g.flags & need == need)
+            {
                 out.copy_from_slice(&self.cur.values.reals[r]);
                 return Status::Ok;
             }
@@ -453,19 +516,16 @@ impl<M: Model, S: Sink> Instance<M, S> {
         self.get_real(func, vrs, out)
     }
 
-    /// `vrs` as the index range of a run of consecutive value references of this table with
-    /// `len` values and slots in the store (`None`: not such a run, or empty).
+    /// `vrs` as the index range of a run of `len` consecutive value references of this table
+    /// (`None`: not such a run, or empty, or a table not indexed by value reference).
+    #[inline]
     fn run(&self, vrs: &[u32], len: usize) -> Option<std::ops::Range<usize>> {
         let start = *vrs.first()? as usize;
         let r = start..start.checked_add(len)?;
         let consecutive =
             vrs.len() == len && vrs.iter().zip(r.clone()).all(|(&a, b)| a as usize == b);
-        let in_table = self
-            .vars
-            .get(r.clone())
-            .is_some_and(|vs| vs.iter().zip(r.clone()).all(|(v, vr)| v.vr as usize == vr))
-            && r.end <= self.cur.values.reals.len();
-        (consecutive && in_table).then_some(r)
+        (consecutive && r.end <= self.guards.len() && r.end <= self.cur.values.reals.len())
+            .then_some(r)
     }
 
     /// GetInteger / GetBoolean (`acc`; Enumerations are Integer): like [`Self::get_real`].
@@ -515,18 +575,9 @@ impl<M: Model, S: Sink> Instance<M, S> {
     /// otherwise [`Self::check_reals`] itself finds and reports the first bad one.
     pub fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
         if let Some(r) = self.run(vrs, vals.len()) {
-            let settable: fn(&Variable) -> bool = match self.cur.state {
-                State::Instantiated => Variable::settable_before_init,
-                State::InitializationMode => Variable::settable_in_init,
-                State::StepComplete => Variable::settable_after_init,
-                _ => |_| false,
-            };
-            let ok = self.vars[r].iter().zip(vals).all(|(v, x)| {
-                v.ty.accessor() == Accessor::Real
-                    && settable(v)
-                    && x.is_finite()
-                    && !v.min.is_some_and(|m| *x < m)
-                    && !v.max.is_some_and(|m| *x > m)
+            let need = Guard::settable_in(self.cur.state);
+            let ok = self.guards[r].iter().zip(vals).all(|(g, x)| {
+                g.flags & need == need && x.is_finite() && *x >= g.min && *x <= g.max
             });
             if ok {
                 return Ok(());
