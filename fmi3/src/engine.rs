@@ -38,7 +38,8 @@ pub trait Engine: Send {
         vals: &[i32],
     ) -> Result<(), Status>;
     fn apply_ints(&mut self, acc: Accessor, vrs: &[u32], vals: &[i32]);
-    fn do_step(&mut self, t: f64, h: f64) -> Status;
+    /// DoStep, with what fmi3DoStep reports after it: terminated, the last successful time.
+    fn do_step(&mut self, t: f64, h: f64) -> (Status, bool, f64);
     fn last_successful_time(&self) -> f64;
     fn time(&self) -> f64;
     fn terminated(&self) -> bool;
@@ -126,8 +127,9 @@ impl<M: Model> Engine for Instance<M, Callback> {
     fn apply_ints(&mut self, acc: Accessor, vrs: &[u32], vals: &[i32]) {
         Instance::apply_ints(self, acc, vrs, vals)
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Status {
-        Instance::do_step(self, t, h)
+    fn do_step(&mut self, t: f64, h: f64) -> (Status, bool, f64) {
+        let st = Instance::do_step(self, t, h);
+        (st, self.terminated(), self.last_successful_time())
     }
     fn last_successful_time(&self) -> f64 {
         Instance::last_successful_time(self)

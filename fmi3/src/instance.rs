@@ -187,15 +187,21 @@ impl<F: Fmu3> Instance3<F> {
 
     /// Check the state mask of `func`; outside [`Mode::Engine`] only functions with
     /// `in_config` are allowed.
+    #[inline]
     pub fn allowed(&self, func: &str, mask: u32, in_config: bool) -> Result<(), Status> {
         if self.mode != Mode::Engine && !in_config {
-            let mode = match self.mode {
-                Mode::Configuration => "ConfigurationMode",
-                _ => "ReconfigurationMode",
-            };
-            return Err(self.error(&format!("{func}: illegal call sequence: not allowed in {mode}; call fmi3ExitConfigurationMode first")));
+            return Err(self.not_in_configuration(func));
         }
         self.engine_ref().allowed(func, mask)
+    }
+
+    #[cold]
+    fn not_in_configuration(&self, func: &str) -> Status {
+        let mode = match self.mode {
+            Mode::Configuration => "ConfigurationMode",
+            _ => "ReconfigurationMode",
+        };
+        self.error(&format!("{func}: illegal call sequence: not allowed in {mode}; call fmi3ExitConfigurationMode first"))
     }
 
     /// Log an error message.
@@ -581,9 +587,7 @@ impl<F: Fmu3> Instance3<F> {
     /// `fmi3DoStep`; the out-arguments: no event handling, `terminateSimulation` after a
     /// discarded step, no early return, the last successful time.
     pub fn do_step(&mut self, t: f64, h: f64) -> (Status, bool, f64) {
-        let st = self.engine().do_step(t, h);
-        let e = self.engine_ref();
-        (st, e.terminated(), e.last_successful_time())
+        self.engine().do_step(t, h)
     }
 
     /// `fmi3GetFMUState`: a new state, or into `old` (reused when it has the same `n`).
