@@ -96,6 +96,57 @@ pub struct Instance<M: Model, S: Sink> {
     outputs_after_step: bool,
     /// Directory of the unpacked `resources/`, if the master gave a usable URI.
     pub resource_dir: Option<std::path::PathBuf>,
+    /// What the run getters and setters check of each variable, by value reference (empty
+    /// when the table is not indexed by value reference: then they check one by one).
+    guards: Vec<Guard>,
+}
+
+/// A variable's checks for a run of Reals ([`Instance::get_real_run`],
+/// [`Instance::check_reals_run`]): the flags of [`Guard::of`], and [min, max] with the
+/// infinities for no bound.
+#[derive(Clone, Copy, Debug)]
+struct Guard {
+    flags: u8,
+    min: f64,
+    max: f64,
+}
+
+impl Guard {
+    /// A Real.
+    const REAL: u8 = 1;
+    /// Readable in Instantiated (not an output).
+    const READ_BEFORE_INIT: u8 = 2;
+    /// Settable in Instantiated, in initialization mode, in StepComplete.
+    const SET_BEFORE_INIT: u8 = 4;
+    const SET_IN_INIT: u8 = 8;
+    const SET_AFTER_INIT: u8 = 16;
+    /// No variable has it: what a setter in any other state needs.
+    const NEVER: u8 = 128;
+
+    fn of(v: &Variable) -> Guard {
+        let flag = |on: bool, f: u8| if on { f } else { 0 };
+        Guard {
+            flags: flag(v.ty.accessor() == Accessor::Real, Self::REAL)
+                | flag(v.causality != Causality::Output, Self::READ_BEFORE_INIT)
+                | flag(v.settable_before_init(), Self::SET_BEFORE_INIT)
+                | flag(v.settable_in_init(), Self::SET_IN_INIT)
+                | flag(v.settable_after_init(), Self::SET_AFTER_INIT),
+            // As in the one-by-one check, a NaN bound rejects nothing.
+            min: v.min.filter(|m| !m.is_nan()).unwrap_or(f64::NEG_INFINITY),
+            max: v.max.filter(|m| !m.is_nan()).unwrap_or(f64::INFINITY),
+        }
+    }
+
+    /// The flags a setter needs in `state`.
+    fn settable_in(state: State) -> u8 {
+        Self::REAL
+            | match state {
+                State::Instantiated => Self::SET_BEFORE_INIT,
+                State::InitializationMode => Self::SET_IN_INIT,
+                State::StepComplete => Self::SET_AFTER_INIT,
+                _ => Self::NEVER,
+            }
+    }
 }
 
 impl<M: Model, S: Sink> Instance<M, S> {
@@ -121,6 +172,15 @@ impl<M: Model, S: Sink> Instance<M, S> {
             .map(|v| v.vr)
             .collect();
         let outputs_after_step = outputs().all(|v| v.dependencies == Dependencies::On(vec![]));
+        let indexed = info
+            .variables
+            .iter()
+            .enumerate()
+            .all(|(i, v)| v.vr as usize == i);
+        let guards = match indexed {
+            true => info.variables.iter().map(Guard::of).collect(),
+            false => Vec::new(),
+        };
         Instance {
             logger,
             names,
@@ -134,6 +194,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             real_outputs,
             outputs_after_step,
             resource_dir,
+            guards,
         }
     }
 
@@ -436,6 +497,43 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Status::Ok
     }
 
+    /// [`Self::get_real`] of a run of consecutive value references (an FMI 3.0 array, or
+    /// several arrays in a row): the same values, checks and messages, but when every
+    /// variable of the run is a readable Real, one slice copy instead of a lookup per
+    /// element; otherwise [`Self::get_real`] itself finds and reports the first bad one.
+    pub fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        let st = self.before_get(func);
+        if st > Status::Warning {
+            return st;
+        }
+        if let Some(r) = self.run(vrs, out.len()) {
+            let need = match self.cur.state {
+                State::Instantiated => Guard::REAL | Guard::READ_BEFORE_INIT,
+                _ => Guard::REAL,
+            };
+            if self.guards[r.clone()]
+                .iter()
+                .all(|g| g.flags & need == need)
+            {
+                out.copy_from_slice(&self.cur.values.reals[r]);
+                return Status::Ok;
+            }
+        }
+        self.get_real(func, vrs, out)
+    }
+
+    /// `vrs` as the index range of a run of `len` consecutive value references of this table
+    /// (`None`: not such a run, or empty, or a table not indexed by value reference).
+    #[inline]
+    fn run(&self, vrs: &[u32], len: usize) -> Option<std::ops::Range<usize>> {
+        let start = *vrs.first()? as usize;
+        let r = start..start.checked_add(len)?;
+        let consecutive =
+            vrs.len() == len && vrs.iter().zip(r.clone()).all(|(&a, b)| a as usize == b);
+        (consecutive && r.end <= self.guards.len() && r.end <= self.cur.values.reals.len())
+            .then_some(r)
+    }
+
     /// GetInteger / GetBoolean (`acc`; Enumerations are Integer): like [`Self::get_real`].
     pub fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status {
         let st = self.before_get(func);
@@ -475,6 +573,34 @@ impl<M: Model, S: Sink> Instance<M, S> {
             }
         }
         Ok(())
+    }
+
+    /// [`Self::check_reals`] of a run of consecutive value references (see
+    /// [`Self::get_real_run`]): when every variable of the run is a Real settable in this
+    /// state and every value is finite and within its [min, max], no lookup per element;
+    /// otherwise [`Self::check_reals`] itself finds and reports the first bad one.
+    pub fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
+        if let Some(r) = self.run(vrs, vals.len()) {
+            let need = Guard::settable_in(self.cur.state);
+            let ok = self.guards[r].iter().zip(vals).all(|(g, x)| {
+                g.flags & need == need && x.is_finite() && *x >= g.min && *x <= g.max
+            });
+            if ok {
+                return Ok(());
+            }
+        }
+        self.check_reals(func, vrs, vals)
+    }
+
+    /// [`Self::apply_reals`] of a run checked by [`Self::check_reals_run`]: one slice copy.
+    pub fn apply_reals_run(&mut self, vrs: &[u32], vals: &[f64]) {
+        match self.run(vrs, vals.len()) {
+            Some(r) => {
+                self.cur.values.reals[r].copy_from_slice(vals);
+                self.cur.dirty = true;
+            }
+            None => self.apply_reals(vrs, vals),
+        }
     }
 
     /// Apply Real values checked by [`Self::check_reals`].
