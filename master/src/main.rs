@@ -1,4 +1,4 @@
-//! `cosim`: run FMI 2.0 Co-Simulation FMUs, alone or as SSP systems, and compare results:
+//! `cosim`: run FMI 2.0 and FMI 3.0 Co-Simulation FMUs, alone or as SSP systems, and compare results:
 //! a general master for regressions. It knows nothing about the systems it runs.
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -24,7 +24,7 @@ const EXIT_INTERRUPTED: u8 = 130;
 #[command(
     name = "cosim",
     version,
-    about = "Co-simulation master for FMI 2.0 Co-Simulation FMUs, alone or described by SSP 1.0"
+    about = "Co-simulation master for FMI 2.0 and 3.0 Co-Simulation FMUs, alone or described by SSP 1.0"
 )]
 struct Cli {
     /// Log level of the master and the FMUs' messages.
