@@ -235,27 +235,67 @@ fn pack(f: &FmuCrate, dir: &Path) -> Result<PathBuf> {
     }
     let xml = description(f, "xml")?;
     let html = description(f, "html")?;
-    let out_dir = root().join("target/fmu");
-    std::fs::create_dir_all(&out_dir)?;
-    let fmu = out_dir.join(format!("{}.fmu", f.model_identifier));
+    let fmu = root()
+        .join("target/fmu")
+        .join(format!("{}.fmu", f.model_identifier));
+    write_zip(
+        &fmu,
+        vec![
+            Entry::file("modelDescription.xml", xml.into_bytes()),
+            Entry::executable(
+                format!("binaries/linux64/{}.so", f.model_identifier),
+                std::fs::read(&so)?,
+            ),
+            Entry::file("documentation/index.html", html.into_bytes()),
+        ],
+    )?;
+    Ok(fmu)
+}
+
+/// One file of a zip archive the xtask writes (an FMU or an SSP).
+struct Entry {
+    name: String,
+    bytes: Vec<u8>,
+    executable: bool,
+}
+
+impl Entry {
+    fn file(name: impl Into<String>, bytes: Vec<u8>) -> Entry {
+        Entry {
+            name: name.into(),
+            bytes,
+            executable: false,
+        }
+    }
+    fn executable(name: impl Into<String>, bytes: Vec<u8>) -> Entry {
+        Entry {
+            executable: true,
+            ..Entry::file(name, bytes)
+        }
+    }
+}
+
+/// Write the archive `out` (deflated, fixed timestamps, so that equal inputs give equal bytes).
+fn write_zip(out: &Path, entries: Vec<Entry>) -> Result<()> {
+    std::fs::create_dir_all(out.parent().unwrap())?;
     let file =
-        std::fs::File::create(&fmu).with_context(|| format!("cannot create {}", fmu.display()))?;
+        std::fs::File::create(out).with_context(|| format!("cannot create {}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
-    zip.start_file("modelDescription.xml", opts)?;
-    zip.write_all(xml.as_bytes())?;
-    zip.start_file(
-        format!("binaries/linux64/{}.so", f.model_identifier),
-        opts.unix_permissions(0o755),
-    )?;
-    zip.write_all(&std::fs::read(&so)?)?;
-    zip.start_file("documentation/index.html", opts)?;
-    zip.write_all(html.as_bytes())?;
+    for e in entries {
+        let opts = if e.executable {
+            opts.unix_permissions(0o755)
+        } else {
+            opts
+        };
+        zip.start_file(e.name, opts)?;
+        zip.write_all(&e.bytes)?;
+    }
     zip.finish()?;
-    eprintln!("xtask: wrote {}", fmu.display());
-    Ok(fmu)
+    eprintln!("xtask: wrote {}", out.display());
+    Ok(())
 }
 
 /// The FMI 3.0 FMU's shared library in the build directory `dir`.
@@ -274,24 +314,19 @@ fn pack3(f: &Fmu3Crate, dir: &Path) -> Result<PathBuf> {
         );
     }
     let xml = description3(f)?;
-    let out_dir = root().join("target/fmu/3.0");
-    std::fs::create_dir_all(&out_dir)?;
-    let fmu = out_dir.join(format!("{}.fmu", f.model_identifier));
-    let file =
-        std::fs::File::create(&fmu).with_context(|| format!("cannot create {}", fmu.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    zip.start_file("modelDescription.xml", opts)?;
-    zip.write_all(xml.as_bytes())?;
-    zip.start_file(
-        format!("binaries/x86_64-linux/{}.so", f.model_identifier),
-        opts.unix_permissions(0o755),
+    let fmu = root()
+        .join("target/fmu/3.0")
+        .join(format!("{}.fmu", f.model_identifier));
+    write_zip(
+        &fmu,
+        vec![
+            Entry::file("modelDescription.xml", xml.into_bytes()),
+            Entry::executable(
+                format!("binaries/x86_64-linux/{}.so", f.model_identifier),
+                std::fs::read(&so)?,
+            ),
+        ],
     )?;
-    zip.write_all(&std::fs::read(&so)?)?;
-    zip.finish()?;
-    eprintln!("xtask: wrote {}", fmu.display());
     Ok(fmu)
 }
 
@@ -489,28 +524,19 @@ fn file_name(p: &Path) -> String {
 
 /// Write an SSP: `ssd` as SystemStructure.ssd, the parameter sets and the FMUs under resources/.
 fn pack_ssp(out: &Path, ssd: &Path, ssvs: &[(String, Vec<u8>)], fmus: &[PathBuf]) -> Result<()> {
-    std::fs::create_dir_all(out.parent().unwrap())?;
-    let mut zip = zip::ZipWriter::new(
-        std::fs::File::create(out).with_context(|| format!("cannot create {}", out.display()))?,
-    );
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    zip.start_file("SystemStructure.ssd", opts)?;
-    zip.write_all(&std::fs::read(ssd).with_context(|| format!("{}", ssd.display()))?)?;
+    let mut entries = vec![Entry::file(
+        "SystemStructure.ssd",
+        std::fs::read(ssd).with_context(|| format!("{}", ssd.display()))?,
+    )];
     for (name, bytes) in ssvs {
-        zip.start_file(format!("resources/{name}"), opts)?;
-        zip.write_all(bytes)?;
+        entries.push(Entry::file(format!("resources/{name}"), bytes.clone()));
     }
     for p in fmus {
-        zip.start_file(format!("resources/{}", file_name(p)), opts)?;
-        zip.write_all(
-            &std::fs::read(p).with_context(|| format!("{} (run cargo xtask fmu)", p.display()))?,
-        )?;
+        let bytes =
+            std::fs::read(p).with_context(|| format!("{} (run cargo xtask fmu)", p.display()))?;
+        entries.push(Entry::file(format!("resources/{}", file_name(p)), bytes));
     }
-    zip.finish()?;
-    eprintln!("xtask: wrote {}", out.display());
-    Ok(())
+    write_zip(out, entries)
 }
 
 /// The variable names of the FMI 3.0 modelDescriptions in `dir` (every `name="..."` of a
