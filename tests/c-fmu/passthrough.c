@@ -10,7 +10,7 @@
  * standard's table (one bit mask of allowed states per function, as in the Reference FMUs); a
  * call in the wrong state logs "illegal call sequence" and returns fmi2Error.
  *
- * Compiled by master/build.rs into binaries/linux64/Passthrough.so of Passthrough.fmu, and with
+ * Compiled by tools/cosim/build.rs into binaries/linux64/Passthrough.so of Passthrough.fmu, and with
  * -DOMIT_DOSTEP into PassthroughBroken.fmu (fmi2DoStep missing, for the import error tests).
  *
  * With -DINTEGRATOR it is Integrator.fmu (integrator.xml): y_i = x_i with dx_i/dt = gain * u_i,

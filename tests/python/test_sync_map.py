@@ -30,7 +30,7 @@ def position_error_mm(res):
 def test_the_smoke_study_runs_on_dask_and_its_numbers_hold(tmp_path):
     if not SSP.exists():
         pytest.fail(f"{SSP} not found: run `cargo xtask ssp`")
-    r = subprocess.run([sys.executable, str(ROOT / "study" / "sync_map.py"), "--smoke", "--workers", "2",
+    r = subprocess.run([sys.executable, str(ROOT / "tools" / "prr-study" / "sync_map.py"), "--smoke", "--workers", "2",
                         "--out-dir", str(tmp_path)], capture_output=True, text=True, timeout=180)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "48 co-simulations (16 conditions x 3 controllers)" in r.stdout and "on Dask" in r.stdout

@@ -700,7 +700,7 @@ fn python_package(venv: &Path) -> Result<()> {
         std::fs::remove_dir_all(&wheels)?;
     }
     run(Command::new(venv.join("bin/maturin"))
-        .current_dir(root().join("python"))
+        .current_dir(root().join("tools/cosim-py"))
         .args(["build", "--release", "--quiet", "--interpreter"])
         .arg(venv.join("bin/python"))
         .arg("--out")

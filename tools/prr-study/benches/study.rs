@@ -1,0 +1,216 @@
+//! Benchmarks of the study on the triangle, printed as ratios measured in one run:
+//! (a) `cosim` vs the fmpy FMU2Slave loop (tests/python/fmpy_master.py) and vs the same Rust
+//!     models stepped in-process without FMI;
+//! (c) sweep throughput on 1 and 2 threads: today's sweep against reused instances and the
+//!     SSP's integration substep.
+//! The fmpy part needs target/venv (made by `cargo xtask test`); without it it is skipped with
+//! a message. Run: `cargo bench -p prr-study --bench study`.
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+#[path = "../tests/common_inprocess.rs"]
+mod common_inprocess;
+
+use cosim::ssp::SspArchive;
+use cosim::system::{Options, load};
+use prr_study::triangle::{CONTROLLERS, Roles};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .and_then(Path::parent)
+        .unwrap()
+        .to_path_buf()
+}
+
+/// Best wall time of `reps` runs of cosim on `ssp` (the run only: FMUs already instantiated).
+fn cosim_best(ssp: &Path, set: Option<&str>, stop: f64, step: f64, reps: usize) -> f64 {
+    let mut best = f64::INFINITY;
+    for _ in 0..reps {
+        let opts = Options {
+            stop,
+            step,
+            ..Options::default()
+        };
+        let mut sim = load(ssp, set, opts).expect("system loads");
+        let t0 = Instant::now();
+        let (r, outcome) = sim.run_to_results();
+        best = best.min(t0.elapsed().as_secs_f64());
+        assert!(outcome.is_ok(), "{outcome:?}");
+        std::hint::black_box(r);
+    }
+    best
+}
+
+/// Best wall time of the fmpy loop, as it prints it; None without the venv.
+fn fmpy_best(ssp: &Path, set: Option<&str>, stop: f64, step: f64, reps: usize) -> Option<f64> {
+    let py = root().join("target/venv/bin/python");
+    if !py.exists() {
+        println!(
+            "  (fmpy loop skipped: {} missing; `cargo xtask test` creates it)",
+            py.display()
+        );
+        return None;
+    }
+    let mut c = Command::new(py);
+    c.arg(root().join("tests/python/fmpy_master.py"))
+        .arg(ssp)
+        .args([
+            "--stop",
+            &stop.to_string(),
+            "--step",
+            &step.to_string(),
+            "--repeat",
+            &reps.to_string(),
+        ]);
+    if let Some(s) = set {
+        c.args(["--parameter-set", s]);
+    }
+    let out = c.output().expect("python runs");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    text.split("best of")
+        .nth(1)?
+        .split(':')
+        .nth(1)?
+        .trim()
+        .trim_end_matches(" s")
+        .trim()
+        .parse()
+        .ok()
+}
+
+/// Today's integration substep of PrrPlant (its default), the sweep's before this change.
+const TODAY_H_INT: &str = "5e-5";
+
+/// (c) Sweep throughput on 1 and 2 threads, measured in one run: today's sweep (instances
+/// made anew for every run, h_int = 0.05 ms) against instances reused (fmi2Reset), alone and
+/// with the SSP's h_int (1/12 ms: halving it changes the positions by < 1e-6 m, tests/accuracy.rs).
+/// The variants alternate, best of `reps` each.
+fn sweep_throughput(ssp: &Path) {
+    use prr_study::sweep::{Instances, PlantBase, Task, random_plant, run_with};
+    let p = cosim::system::Prepared::open(ssp).expect("ssp opens");
+    let roles = Roles::find(&p).unwrap();
+    let base = PlantBase::from_system(&p, &roles).unwrap();
+    let tasks = |today_h_int: bool| -> Vec<Task> {
+        (0..40)
+            .flat_map(|k| {
+                let mut point = random_plant(&base, &roles.plant, 1, k as u64);
+                if today_h_int {
+                    point.push((roles.plant.clone(), "h_int".into(), TODAY_H_INT.into()));
+                }
+                CONTROLLERS.map(|s| Task {
+                    sample: Some(k),
+                    set: s.into(),
+                    point: point.clone(),
+                })
+            })
+            .collect()
+    };
+    let (today_tasks, new_tasks) = (tasks(true), tasks(false));
+    let n = today_tasks.len();
+    let variants: [(&str, &[Task], Instances); 3] = [
+        (
+            "today: new instances, h_int 0.05 ms",
+            &today_tasks,
+            Instances::New,
+        ),
+        (
+            "instances reused, h_int 0.05 ms",
+            &today_tasks,
+            Instances::Reused,
+        ),
+        (
+            "instances reused, h_int 1/12 ms (the SSP's)",
+            &new_tasks,
+            Instances::Reused,
+        ),
+    ];
+    let pools: Vec<rayon::ThreadPool> = [1, 2]
+        .map(|t| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .unwrap()
+        })
+        .into();
+    let mut best = [[f64::INFINITY; 2]; 3];
+    for _ in 0..3 {
+        for (v, (_, t, inst)) in variants.iter().enumerate() {
+            for (k, pool) in pools.iter().enumerate() {
+                let t0 = Instant::now();
+                let rows =
+                    pool.install(|| run_with(&p, &roles, t.to_vec(), (0.7, 1e-3), *inst, &|| {}));
+                best[v][k] = best[v][k].min(t0.elapsed().as_secs_f64());
+                assert!(rows.iter().all(|r| r.metrics.is_some()));
+            }
+        }
+    }
+    println!(
+        "(c) sweep of {n} co-simulations of the triangle (0.7 s each, incl. instantiation), runs per second (best of 3, variants interleaved):"
+    );
+    println!(
+        "  {:<46} {:>9} {:>9} {:>8}",
+        "", "1 thread", "2 threads", "2 / 1"
+    );
+    for (v, (label, _, _)) in variants.iter().enumerate() {
+        let (r1, r2) = (n as f64 / best[v][0], n as f64 / best[v][1]);
+        println!("  {label:<46} {r1:>9.1} {r2:>9.1} {:>8.2}", r2 / r1);
+    }
+    for (v, (label, _, _)) in variants.iter().enumerate().skip(1) {
+        println!(
+            "  ratio vs today, {label}: {:.2} on 1 thread, {:.2} on 2 threads",
+            best[0][0] / best[v][0],
+            best[0][1] / best[v][1]
+        );
+    }
+}
+
+fn main() {
+    let ssp = root().join("target/ssp/PrrTriangle.ssp");
+    if !ssp.exists() {
+        println!(
+            "{} missing: run `cargo xtask ssp` (benchmark skipped)",
+            ssp.display()
+        );
+        return;
+    }
+    let (stop, step, reps): (f64, f64, usize) = (0.7, 1e-3, 7);
+    let steps = (stop / step).round();
+
+    println!("(a) PrrTriangle.ssp, synchronous set, {steps} steps of 1 ms (best of {reps}):");
+    let t_cosim = cosim_best(&ssp, Some("synchronous"), stop, step, reps);
+    let archive = SspArchive::open(&ssp).unwrap();
+    let (cset, pset) = (
+        archive.parameter_set("synchronous").unwrap(),
+        archive.parameter_set("plant").unwrap(),
+    );
+    let mut t_direct = f64::INFINITY;
+    for _ in 0..reps {
+        let mut m = common_inprocess::InProcess::new(&cset, &pset);
+        let t0 = Instant::now();
+        std::hint::black_box(m.run(stop, step, true));
+        t_direct = t_direct.min(t0.elapsed().as_secs_f64());
+    }
+    println!(
+        "  cosim (FMI + master):        {:9.3} ms  ({:.2} us per macro step)",
+        t_cosim * 1e3,
+        t_cosim / steps * 1e6
+    );
+    println!("  same models in-process:      {:9.3} ms", t_direct * 1e3);
+    println!(
+        "  ratio cosim / in-process = {:.3} (FMI + master overhead {:+.1} %, target <= 25 %)",
+        t_cosim / t_direct,
+        (t_cosim / t_direct - 1.0) * 100.0
+    );
+    if let Some(t_fmpy) = fmpy_best(&ssp, Some("synchronous"), stop, step, reps) {
+        println!("  fmpy FMU2Slave loop:         {:9.3} ms", t_fmpy * 1e3);
+        println!("  ratio fmpy / cosim = {:.2}", t_fmpy / t_cosim);
+    }
+    sweep_throughput(&ssp);
+}
