@@ -5,8 +5,7 @@ use criterion::{Criterion, criterion_group};
 use std::hint::black_box;
 use std::time::Instant;
 
-#[path = "../../tests/common/alloc_counter.rs"]
-mod alloc_counter;
+use test_support::alloc_counter;
 #[path = "../tests/common_plant.rs"]
 mod common_plant;
 

@@ -2,7 +2,7 @@
 //! `prr`'s flat parameter list (one source of names, units, defaults and ranges) onto value
 //! references; the equations are `prr::Plant`'s.
 //!
-//! Bad input and what the FMU answers (besides the layer's guards, see `fmi2::instance`):
+//! Bad input and what the FMU answers (besides the layer's guards, see `fmu_core::instance`):
 //! - a parameter outside its range (declared min/max) is fmi2Error at fmi2SetReal/Integer;
 //! - a step longer than `prr::MAX_SUBSTEPS` substeps of `h_int` is fmi2Error naming the
 //!   limit, refused before anything changes (the work of one fmi2DoStep is bounded);
@@ -13,7 +13,7 @@
 //!   not what the plant would have measured (encoder reading of the pose) is rejected.
 #![allow(non_snake_case)]
 
-use fmi2::{
+use fmu_core::{
     Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Restored, Row, Store, Variability,
     Variable, real_parameter,
 };
@@ -41,7 +41,7 @@ pub const ROWS: &[Row] = &[
 /// Value references, allocated by [`ROWS`].
 pub mod vr {
     use super::{AXES, ROWS};
-    use fmi2::table::{family, scalar};
+    use fmu_core::table::{family, scalar};
     pub const TAU: u32 = family(ROWS, AXES, "tau").first;
     pub const Q: u32 = family(ROWS, AXES, "q").first;
     pub const V: u32 = family(ROWS, AXES, "v").first;
@@ -106,7 +106,7 @@ impl Model for PrrPlant {
 
     fn info() -> ModelInfo {
         use PlantParam::{EncRes, Phi0, X0, Y0};
-        let mut v = fmi2::table::variables(ROWS, AXES);
+        let mut v = fmu_core::table::variables(ROWS, AXES);
         let none: [u32; 0] = [];
         let initial = |vr: u32| match vr {
             _ if (vr::Q..vr::Q + 3).contains(&vr) => geometry_and(&[X0, Y0, Phi0, EncRes]),
@@ -161,7 +161,7 @@ impl Model for PrrPlant {
             version: env!("CARGO_PKG_VERSION"),
             license: Some(env!("CARGO_PKG_LICENSE")),
             copyright: None,
-            capabilities: fmi2::Capabilities::ALL,
+            capabilities: fmu_core::Capabilities::ALL,
             start_time: 0.0,
             stop_time: Some(0.8),
             step_size: 1e-3,
@@ -247,7 +247,7 @@ impl Model for PrrPlant {
             .ok_or_else(|| format!("{} numbers, expected {}", d.len(), prr::STATE_LEN))?;
         // The plant's own time is the instance's (up to the master's rounding of t + h).
         let off = (state.t - at.time).abs();
-        if off.is_nan() || off > fmi2::instance::time_tolerance(at.time) {
+        if off.is_nan() || off > fmu_core::engine::time_tolerance(at.time) {
             return Err(format!(
                 "plant state time {} differs from the instance time {}",
                 state.t, at.time
@@ -297,5 +297,38 @@ fn check_measurements(plant: &Plant, saved: &PlantState) -> Result<(), String> {
     Ok(())
 }
 
-#[cfg(feature = "export")]
-fmi2::export_fmu!(crate::PrrPlant);
+/// The FMI 3.0 FMU (`target/fmu/3.0/PrrPlant.fmu`): the FMI 2.0 FMU's model and table, with every
+/// family over the joints one array variable (`<Dimension start="3"/>`) and no structural
+/// parameter.
+pub mod fmu3 {
+    use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
+    use fmu_core::{Model, ModelInfo, Row};
+
+    /// The FMI 3.0 PrrPlant FMU.
+    pub struct PrrPlant3;
+
+    impl Fmu3 for PrrPlant3 {
+        const MODEL_IDENTIFIER: &'static str = "PrrPlant";
+        const ROWS: &'static [Row] = crate::ROWS;
+        const AXES: Axes = Axes::Fixed(3);
+
+        fn info(_n: usize) -> ModelInfo {
+            crate::PrrPlant::info()
+        }
+
+        fn engine(
+            _n: usize,
+            logger: Logger,
+            info: ModelInfo,
+            token: String,
+            res: Option<std::path::PathBuf>,
+        ) -> Box<dyn Engine> {
+            engine_of::<crate::PrrPlant>(logger, "PrrPlant", info, token, res)
+        }
+    }
+}
+
+// The C functions of both FMI versions: the fmi2 ones are the binary's symbols with the feature
+// `fmi2` (the default), the fmi3 ones with `fmi3`; `cargo xtask fmu` builds each on its own.
+fmi2::export_fmu!(crate::PrrPlant, exported_if(feature = "fmi2"));
+fmi3::export_fmu3!(crate::fmu3::PrrPlant3, exported_if(feature = "fmi3"));

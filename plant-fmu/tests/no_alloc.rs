@@ -1,7 +1,6 @@
 //! The plant's hot path (fmi2SetReal + fmi2DoStep with 20 RK4 substeps + fmi2GetReal) does
 //! not allocate.
-#[path = "../../tests/common/alloc_counter.rs"]
-mod alloc_counter;
+use test_support::alloc_counter;
 mod common_plant;
 
 #[global_allocator]

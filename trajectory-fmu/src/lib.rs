@@ -8,7 +8,7 @@
 //! with model numbers is rejected.
 #![allow(non_snake_case)]
 
-use fmi2::{
+use fmu_core::{
     Context, Model, ModelError, ModelInfo, Restored, Row, Store, Variability, real_parameter,
 };
 use prr::{Trajectory, TrajectoryParam, TrajectoryParams};
@@ -32,7 +32,7 @@ pub const ROWS: &[Row] = &[
 /// Value references, allocated by [`ROWS`].
 pub mod vr {
     use super::{AXES, ROWS};
-    use fmi2::table::{family, scalar};
+    use fmu_core::table::{family, scalar};
     pub const Q_REF: u32 = family(ROWS, AXES, "q_ref").first;
     pub const V_REF: u32 = family(ROWS, AXES, "v_ref").first;
     pub const A_REF: u32 = family(ROWS, AXES, "a_ref").first;
@@ -69,7 +69,7 @@ impl Model for PrrTrajectory {
             .map(|i| vr::PARAMS + i)
             .collect();
         let path = &all[prr::params::GEOMETRY_PARAM_COUNT..];
-        let mut v = fmi2::table::variables(ROWS, AXES);
+        let mut v = fmu_core::table::variables(ROWS, AXES);
         for var in v.iter_mut() {
             let knowns = if var.vr < vr::X_REF { &all[..] } else { path };
             *var = var
@@ -100,7 +100,7 @@ impl Model for PrrTrajectory {
             version: env!("CARGO_PKG_VERSION"),
             license: Some(env!("CARGO_PKG_LICENSE")),
             copyright: None,
-            capabilities: fmi2::Capabilities::ALL,
+            capabilities: fmu_core::Capabilities::ALL,
             start_time: 0.0,
             stop_time: Some(0.8),
             step_size: 1e-3,
@@ -159,5 +159,37 @@ impl Model for PrrTrajectory {
     }
 }
 
-#[cfg(feature = "export")]
-fmi2::export_fmu!(crate::PrrTrajectory);
+/// The FMI 3.0 FMU (`target/fmu/3.0/PrrTrajectory.fmu`): the FMI 2.0 FMU's model and table, with every
+/// family over the joints one array variable (`<Dimension start="3"/>`) and no structural
+/// parameter.
+pub mod fmu3 {    use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
+    use fmu_core::{Model, ModelInfo, Row};
+
+    /// The FMI 3.0 PrrTrajectory FMU.
+    pub struct PrrTrajectory3;
+
+    impl Fmu3 for PrrTrajectory3 {
+        const MODEL_IDENTIFIER: &'static str = "PrrTrajectory";
+        const ROWS: &'static [Row] = crate::ROWS;
+        const AXES: Axes = Axes::Fixed(3);
+
+        fn info(_n: usize) -> ModelInfo {
+            crate::PrrTrajectory::info()
+        }
+
+        fn engine(
+            _n: usize,
+            logger: Logger,
+            info: ModelInfo,
+            token: String,
+            res: Option<std::path::PathBuf>,
+        ) -> Box<dyn Engine> {
+            engine_of::<crate::PrrTrajectory>(logger, "PrrTrajectory", info, token, res)
+        }
+    }
+}
+
+// The C functions of both FMI versions: the fmi2 ones are the binary's symbols with the feature
+// `fmi2` (the default), the fmi3 ones with `fmi3`; `cargo xtask fmu` builds each on its own.
+fmi2::export_fmu!(crate::PrrTrajectory, exported_if(feature = "fmi2"));
+fmi3::export_fmu3!(crate::fmu3::PrrTrajectory3, exported_if(feature = "fmi3"));

@@ -442,8 +442,7 @@ pub fn documentation_html<M: Model>() -> String {
 
 /// `main` of a model's `<package>-description` binary: prints the modelDescription.xml (`xml`) or
 /// documentation/index.html (`html`) of the model, or the problems of its table (`check`).
-pub fn description_main<M: Model>() -> std::process::ExitCode {
-    let arg = std::env::args().nth(1).unwrap_or_default();
+pub fn description_main<M: Model>(arg: &str) -> std::process::ExitCode {
     let problems = check_table(&M::info());
     if !problems.is_empty() {
         eprintln!("{}: the variable table has problems:", M::MODEL_IDENTIFIER);
@@ -452,7 +451,7 @@ pub fn description_main<M: Model>() -> std::process::ExitCode {
         }
         return std::process::ExitCode::FAILURE;
     }
-    match arg.as_str() {
+    match arg {
         "xml" => print!("{}", generate::<M>()),
         "html" => print!("{}", documentation_html::<M>()),
         "markdown" => print!("{}", markdown_table::<M>()),

@@ -603,12 +603,27 @@ pub unsafe fn get_boolean_status<M: Model>(
     })
 }
 
-/// Emit every fmi2 Co-Simulation symbol for one model type. Invoke once per cdylib.
+/// The fmi2 Co-Simulation functions of one model type, `pub use`d where the macro is invoked.
+///
+/// - `export_fmu!(Model)`: the functions are the cdylib's C symbols (`#[no_mangle]`).
+/// - `export_fmu!(Model, exported_if(<cfg>))`: the functions always exist (tests call them
+///   in-process), and are the C symbols only where `<cfg>` holds, e.g.
+///   `exported_if(feature = "fmi2")`: one crate holds a model's FMI 2.0 and FMI 3.0 functions
+///   (and variants), and each packed binary exports exactly one set.
+/// - `export_fmu!(Model, mod name, exported_if(<cfg>))`: the same in module `name`, not
+///   `pub use`d (several models in one crate, such as the SyncController variants).
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
+        $crate::export_fmu!($model, exported_if(all()));
+    };
+    ($model:ty, exported_if($cond:meta)) => {
+        $crate::export_fmu!($model, mod __fmi2_exports, exported_if($cond));
+        pub use __fmi2_exports::*;
+    };
+    ($model:ty, mod $module:ident, exported_if($cond:meta)) => {
         #[allow(non_snake_case, unsafe_code, clippy::missing_safety_doc)]
-        mod __fmi2_exports {
+        pub mod $module {
             use super::*;
             use ::std::ffi::{c_char, c_int};
             use $crate::export as x;
@@ -616,15 +631,15 @@ macro_rules! export_fmu {
             use $crate::types::*;
             type M = $model;
 
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
                 x::get_types_platform()
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 x::get_version()
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
                 c: fmi2Component,
                 on: fmi2Boolean,
@@ -634,7 +649,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_debug_logging::<M>(c, on, n, cats) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2Instantiate(
                 name: fmi2String,
                 ty: c_int,
@@ -647,12 +662,12 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::instantiate::<M>(name, ty, guid, res, f, visible, logging) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::free_instance::<M>(c) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2SetupExperiment(
                 c: fmi2Component,
                 td: fmi2Boolean,
@@ -663,23 +678,23 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::setup_experiment::<M>(c, td, tol, t0, sd, t1)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
                 x::enter_initialization_mode::<M>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
                 x::exit_initialization_mode::<M>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
                 x::terminate::<M>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
                 x::reset::<M>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetReal(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -689,7 +704,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_real::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetInteger(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -699,7 +714,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_integer::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetBoolean(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -709,7 +724,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_boolean::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetString(
                 c: fmi2Component,
                 _vr: *const fmi2ValueReference,
@@ -718,7 +733,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::string_access::<M>(c, "fmi2GetString", mask::GET, n)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetReal(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -728,7 +743,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_real::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetInteger(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -738,7 +753,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_integer::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetBoolean(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -748,7 +763,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_boolean::<M>(c, vr, n, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2SetString(
                 c: fmi2Component,
                 _vr: *const fmi2ValueReference,
@@ -757,7 +772,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::string_access::<M>(c, "fmi2SetString", mask::SET_REAL, n)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetFMUstate(
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
@@ -765,7 +780,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_fmu_state::<M>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SetFMUstate(
                 c: fmi2Component,
                 s: fmi2FMUstate,
@@ -773,7 +788,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_fmu_state::<M>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
@@ -781,7 +796,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::free_fmu_state::<M>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: fmi2Component,
                 s: fmi2FMUstate,
@@ -790,7 +805,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::serialized_fmu_state_size::<M>(c, s, size) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: fmi2Component,
                 s: fmi2FMUstate,
@@ -800,7 +815,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::serialize_fmu_state::<M>(c, s, b, size) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: fmi2Component,
                 b: *const fmi2Byte,
@@ -810,7 +825,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::deserialize_fmu_state::<M>(c, b, size, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component,
                 _u: *const fmi2ValueReference,
@@ -826,7 +841,7 @@ macro_rules! export_fmu {
                     mask::DIRECTIONAL_DERIVATIVE,
                 )
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2SetRealInputDerivatives(
                 c: fmi2Component,
                 _vr: *const fmi2ValueReference,
@@ -836,7 +851,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::not_supported::<M>(c, "fmi2SetRealInputDerivatives", mask::INPUT_DERIVATIVES)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
                 _vr: *const fmi2ValueReference,
@@ -846,7 +861,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::not_supported::<M>(c, "fmi2GetRealOutputDerivatives", mask::OUTPUT_DERIVATIVES)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2DoStep(
                 c: fmi2Component,
                 t: fmi2Real,
@@ -855,11 +870,11 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::do_step::<M>(c, t, h, no_prior)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
                 x::cancel_step::<M>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetStatus(
                 c: fmi2Component,
                 k: c_int,
@@ -868,7 +883,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_status::<M>(c, "fmi2GetStatus", k, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetRealStatus(
                 c: fmi2Component,
                 k: c_int,
@@ -877,7 +892,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_real_status::<M>(c, k, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetIntegerStatus(
                 c: fmi2Component,
                 _k: c_int,
@@ -885,7 +900,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::not_supported::<M>(c, "fmi2GetIntegerStatus", mask::GET_STATUS)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
                 c: fmi2Component,
                 k: c_int,
@@ -894,7 +909,7 @@ macro_rules! export_fmu {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_boolean_status::<M>(c, k, v) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi2GetStringStatus(
                 c: fmi2Component,
                 _k: c_int,
@@ -903,6 +918,5 @@ macro_rules! export_fmu {
                 x::not_supported::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS)
             }
         }
-        pub use __fmi2_exports::*;
     };
 }

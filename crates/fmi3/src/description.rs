@@ -333,9 +333,9 @@ pub fn generate<F: Fmu3>() -> String {
 }
 
 /// `main` of an FMI 3.0 FMU's description binary: prints the modelDescription.xml (`xml`).
-pub fn description_main<F: Fmu3>() -> std::process::ExitCode {
-    match std::env::args().nth(1).as_deref() {
-        Some("xml") => {
+pub fn description_main<F: Fmu3>(arg: &str) -> std::process::ExitCode {
+    match arg {
+        "xml" => {
             print!("{}", generate::<F>());
             std::process::ExitCode::SUCCESS
         }

@@ -619,8 +619,8 @@ pub fn not_supported<F: Fmu3>(c: fmi3Instance, func: &'static str) -> fmi3Status
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_unsupported {
-    ($F:ty, $name:ident ( $($arg:ident : $t:ty),* )) => {
-        #[unsafe(no_mangle)]
+    ($cond:meta, $F:ty, $name:ident ( $($arg:ident : $t:ty),* )) => {
+        #[cfg_attr($cond, unsafe(no_mangle))]
         pub extern "C" fn $name(c: fmi3Instance, $($arg: $t),*) -> fmi3Status {
             let _ = ($($arg),*);
             $crate::export::not_supported::<$F>(c, stringify!($name))
@@ -631,8 +631,8 @@ macro_rules! __fmi3_unsupported {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_no_type {
-    ($F:ty, $get:ident, $set:ident, $ty:literal, $t:ty) => {
-        #[unsafe(no_mangle)]
+    ($cond:meta, $F:ty, $get:ident, $set:ident, $ty:literal, $t:ty) => {
+        #[cfg_attr($cond, unsafe(no_mangle))]
         pub unsafe extern "C" fn $get(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
@@ -643,7 +643,7 @@ macro_rules! __fmi3_no_type {
             // SAFETY: forwarded under the FMI contract.
             unsafe { $crate::export::no_such_type::<$F>(c, stringify!($get), $ty, vr, nvr) }
         }
-        #[unsafe(no_mangle)]
+        #[cfg_attr($cond, unsafe(no_mangle))]
         pub unsafe extern "C" fn $set(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
@@ -660,8 +660,8 @@ macro_rules! __fmi3_no_type {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_typed {
-    ($F:ty, $get:ident, $set:ident, $t:ty, $g:ident, $s:ident) => {
-        #[unsafe(no_mangle)]
+    ($cond:meta, $F:ty, $get:ident, $set:ident, $t:ty, $g:ident, $s:ident) => {
+        #[cfg_attr($cond, unsafe(no_mangle))]
         pub unsafe extern "C" fn $get(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
@@ -672,7 +672,7 @@ macro_rules! __fmi3_typed {
             // SAFETY: forwarded under the FMI contract.
             unsafe { $crate::export::$g::<$F>(c, vr, nvr, v, nv) }
         }
-        #[unsafe(no_mangle)]
+        #[cfg_attr($cond, unsafe(no_mangle))]
         pub unsafe extern "C" fn $set(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
@@ -686,10 +686,17 @@ macro_rules! __fmi3_typed {
     };
 }
 
-/// Emit every fmi3 symbol for one FMU type implementing [`Fmu3`]. Invoke once per cdylib.
+/// The fmi3 functions of one FMU type implementing [`Fmu3`], `pub use`d where the macro is
+/// invoked: `export_fmu3!(Fmu)` makes them the cdylib's C symbols (`#[no_mangle]`);
+/// `export_fmu3!(Fmu, exported_if(<cfg>))` makes them the C symbols only where `<cfg>` holds
+/// (e.g. `feature = "fmi3"`), so that one crate holds a model's FMI 2.0 and FMI 3.0 functions
+/// and each packed binary exports exactly one set (see `fmi2::export_fmu!`).
 #[macro_export]
 macro_rules! export_fmu3 {
     ($fmu:ty) => {
+        $crate::export_fmu3!($fmu, exported_if(all()));
+    };
+    ($fmu:ty, exported_if($cond:meta)) => {
         #[allow(non_snake_case, unsafe_code, clippy::missing_safety_doc, clippy::too_many_arguments)]
         mod __fmi3_exports {
             use super::*;
@@ -698,161 +705,161 @@ macro_rules! export_fmu3 {
             use $crate::types::*;
             type F = $fmu;
 
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3GetVersion() -> *const c_char {
                 x::get_version()
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetDebugLogging(c: fmi3Instance, on: fmi3Boolean, n: usize, cats: *const fmi3String) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_debug_logging::<F>(c, on, n, cats) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3InstantiateModelExchange(_name: fmi3String, _token: fmi3String, _res: fmi3String, _visible: fmi3Boolean, _logging: fmi3Boolean, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback) -> fmi3Instance {
                 x::instantiate_other::<F>("fmi3InstantiateModelExchange", env, log)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(name: fmi3String, token: fmi3String, res: fmi3String, _visible: fmi3Boolean, logging: fmi3Boolean, _event_mode_used: fmi3Boolean, _early_return_allowed: fmi3Boolean, _required: *const fmi3ValueReference, _n_required: usize, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, _update: fmi3IntermediateUpdateCallback) -> fmi3Instance {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::instantiate::<F>(name, token, res, logging, env, log) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3InstantiateScheduledExecution(_name: fmi3String, _token: fmi3String, _res: fmi3String, _visible: fmi3Boolean, _logging: fmi3Boolean, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, _clock: fmi3OtherCallback, _lock: fmi3OtherCallback, _unlock: fmi3OtherCallback) -> fmi3Instance {
                 x::instantiate_other::<F>("fmi3InstantiateScheduledExecution", env, log)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::free_instance::<F>(c) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3EnterInitializationMode(c: fmi3Instance, _tol_defined: fmi3Boolean, _tol: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64) -> fmi3Status {
                 x::enter_initialization_mode::<F>(c, start, stop_defined, stop)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
                 x::exit_initialization_mode::<F>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
                 x::enter_configuration_mode::<F>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
                 x::exit_configuration_mode::<F>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
                 x::terminate::<F>(c)
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
                 x::reset::<F>(c)
             }
-            $crate::__fmi3_typed!(F, fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, get_float64, set_float64);
-            $crate::__fmi3_typed!(F, fmi3GetInt32, fmi3SetInt32, fmi3Int32, get_int32, set_int32);
-            $crate::__fmi3_typed!(F, fmi3GetInt64, fmi3SetInt64, fmi3Int64, get_int64, set_int64);
-            $crate::__fmi3_typed!(F, fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, get_uint64, set_uint64);
-            $crate::__fmi3_typed!(F, fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, get_boolean, set_boolean);
-            $crate::__fmi3_no_type!(F, fmi3GetFloat32, fmi3SetFloat32, "Float32", fmi3Float32);
-            $crate::__fmi3_no_type!(F, fmi3GetInt8, fmi3SetInt8, "Int8", fmi3Int8);
-            $crate::__fmi3_no_type!(F, fmi3GetUInt8, fmi3SetUInt8, "UInt8", fmi3UInt8);
-            $crate::__fmi3_no_type!(F, fmi3GetInt16, fmi3SetInt16, "Int16", fmi3Int16);
-            $crate::__fmi3_no_type!(F, fmi3GetUInt16, fmi3SetUInt16, "UInt16", fmi3UInt16);
-            $crate::__fmi3_no_type!(F, fmi3GetUInt32, fmi3SetUInt32, "UInt32", fmi3UInt32);
-            #[unsafe(no_mangle)]
+            $crate::__fmi3_typed!($cond, F, fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, get_float64, set_float64);
+            $crate::__fmi3_typed!($cond, F, fmi3GetInt32, fmi3SetInt32, fmi3Int32, get_int32, set_int32);
+            $crate::__fmi3_typed!($cond, F, fmi3GetInt64, fmi3SetInt64, fmi3Int64, get_int64, set_int64);
+            $crate::__fmi3_typed!($cond, F, fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, get_uint64, set_uint64);
+            $crate::__fmi3_typed!($cond, F, fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, get_boolean, set_boolean);
+            $crate::__fmi3_no_type!($cond, F, fmi3GetFloat32, fmi3SetFloat32, "Float32", fmi3Float32);
+            $crate::__fmi3_no_type!($cond, F, fmi3GetInt8, fmi3SetInt8, "Int8", fmi3Int8);
+            $crate::__fmi3_no_type!($cond, F, fmi3GetUInt8, fmi3SetUInt8, "UInt8", fmi3UInt8);
+            $crate::__fmi3_no_type!($cond, F, fmi3GetInt16, fmi3SetInt16, "Int16", fmi3Int16);
+            $crate::__fmi3_no_type!($cond, F, fmi3GetUInt16, fmi3SetUInt16, "UInt16", fmi3UInt16);
+            $crate::__fmi3_no_type!($cond, F, fmi3GetUInt32, fmi3SetUInt32, "UInt32", fmi3UInt32);
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetString(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *mut fmi3String, _nv: usize) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::no_such_type::<F>(c, "fmi3GetString", "String", vr, nvr) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetString(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *const fmi3String, _nv: usize) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::no_such_type::<F>(c, "fmi3SetString", "String", vr, nvr) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _sizes: *mut usize, _v: *mut fmi3Binary, _nv: usize) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::no_such_type::<F>(c, "fmi3GetBinary", "Binary", vr, nvr) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetBinary(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _sizes: *const usize, _v: *const fmi3Binary, _nv: usize) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::no_such_type::<F>(c, "fmi3SetBinary", "Binary", vr, nvr) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetClock(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *mut fmi3Clock) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::no_such_type::<F>(c, "fmi3GetClock", "Clock", vr, nvr) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetClock(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, _v: *const fmi3Clock) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::no_such_type::<F>(c, "fmi3SetClock", "Clock", vr, nvr) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3DoStep(c: fmi3Instance, t: fmi3Float64, h: fmi3Float64, _no_set_prior: fmi3Boolean, event: *mut fmi3Boolean, terminate: *mut fmi3Boolean, early: *mut fmi3Boolean, last: *mut fmi3Float64) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::do_step::<F>(c, t, h, event, terminate, early, last) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::get_fmu_state::<F>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::set_fmu_state::<F>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::free_fmu_state::<F>(c, s) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut usize) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::serialized_fmu_state_size::<F>(c, s, size) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, b: *mut fmi3Byte, size: usize) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::serialize_fmu_state::<F>(c, s, b, size) }
             }
-            #[unsafe(no_mangle)]
+            #[cfg_attr($cond, unsafe(no_mangle))]
             pub unsafe extern "C" fn fmi3DeserializeFMUState(c: fmi3Instance, b: *const fmi3Byte, size: usize, s: *mut fmi3FMUState) -> fmi3Status {
                 // SAFETY: forwarded under the FMI contract.
                 unsafe { x::deserialize_fmu_state::<F>(c, b, size, s) }
             }
-            $crate::__fmi3_unsupported!(F, fmi3EnterEventMode());
-            $crate::__fmi3_unsupported!(F, fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference, _n: *mut usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetVariableDependencies(_dep: fmi3ValueReference, _ei: *mut usize, _ind: *mut fmi3ValueReference, _eii: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetDirectionalDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetAdjointDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier));
-            $crate::__fmi3_unsupported!(F, fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier));
-            $crate::__fmi3_unsupported!(F, fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *mut fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64));
-            $crate::__fmi3_unsupported!(F, fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *const fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64));
-            $crate::__fmi3_unsupported!(F, fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *const fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64));
-            $crate::__fmi3_unsupported!(F, fmi3EvaluateDiscreteStates());
-            $crate::__fmi3_unsupported!(F, fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _c2: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3EnterContinuousTimeMode());
-            $crate::__fmi3_unsupported!(F, fmi3CompletedIntegratorStep(_no_prior: fmi3Boolean, _enter: *mut fmi3Boolean, _term: *mut fmi3Boolean));
-            $crate::__fmi3_unsupported!(F, fmi3SetTime(_t: fmi3Float64));
-            $crate::__fmi3_unsupported!(F, fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetContinuousStateDerivatives(_dx: *mut fmi3Float64, _n: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetEventIndicators(_z: *mut fmi3Float64, _n: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetNumberOfEventIndicators(_n: *mut usize));
-            $crate::__fmi3_unsupported!(F, fmi3GetNumberOfContinuousStates(_n: *mut usize));
-            $crate::__fmi3_unsupported!(F, fmi3EnterStepMode());
-            $crate::__fmi3_unsupported!(F, fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize));
-            $crate::__fmi3_unsupported!(F, fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3EnterEventMode());
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference, _n: *mut usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetVariableDependencies(_dep: fmi3ValueReference, _ei: *mut usize, _ind: *mut fmi3ValueReference, _eii: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetDirectionalDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetAdjointDerivative(_u: *const fmi3ValueReference, _nu: usize, _k: *const fmi3ValueReference, _nk: usize, _seed: *const fmi3Float64, _ns: usize, _sens: *mut fmi3Float64, _nsens: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *mut fmi3Float64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *const fmi3Float64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *const fmi3Float64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3EvaluateDiscreteStates());
+            $crate::__fmi3_unsupported!($cond, F, fmi3UpdateDiscreteStates(_a: *mut fmi3Boolean, _b: *mut fmi3Boolean, _c2: *mut fmi3Boolean, _d: *mut fmi3Boolean, _e: *mut fmi3Boolean, _t: *mut fmi3Float64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3EnterContinuousTimeMode());
+            $crate::__fmi3_unsupported!($cond, F, fmi3CompletedIntegratorStep(_no_prior: fmi3Boolean, _enter: *mut fmi3Boolean, _term: *mut fmi3Boolean));
+            $crate::__fmi3_unsupported!($cond, F, fmi3SetTime(_t: fmi3Float64));
+            $crate::__fmi3_unsupported!($cond, F, fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetContinuousStateDerivatives(_dx: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetEventIndicators(_z: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetNumberOfEventIndicators(_n: *mut usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetNumberOfContinuousStates(_n: *mut usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3EnterStepMode());
+            $crate::__fmi3_unsupported!($cond, F, fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize));
+            $crate::__fmi3_unsupported!($cond, F, fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64));
         }
         pub use __fmi3_exports::*;
     };

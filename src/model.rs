@@ -1,0 +1,472 @@
+//! The SyncController FMU: its variable table (names fixed by the project, flat `_i` names,
+//! i = 1..3) and the mapping of values to the control laws in [`crate::laws`].
+//!
+//! The laws it offers are listed in one place, the registration line of [`registry`]: each
+//! brings its `controller` item, its parameter rows, the reading of its parameters and its
+//! saved state; adding a law changes nothing else here (see [`registry`], "Adding a law").
+//!
+//! Bad input and what the FMU answers (besides the layer's guards, see `fmu_core::instance`): a
+//! gain outside its range (declared min/max) is fmi2Error at fmi2SetReal; a reference too
+//! close to 0 for `coupling = inverse_reference`, or any result that would not be finite, is
+//! fmi2Error with a message at the read of the outputs or at the step; a deserialized state
+//! with non-finite controller states is rejected.
+
+use fmu_core::table::{self, count, family, scalar};
+use fmu_core::{
+    Context, EnumItem, EnumType, Family, Model, ModelError, ModelInfo, Restored, Row, Store,
+    VarType, Variable,
+};
+
+use crate::laws::law::Output;
+use crate::laws::{LawError, LawOutput, Signals};
+
+pub mod registry;
+use registry::{Active, States};
+
+/// Number of actuators of the P-R-R manipulator (the `SyncController` FMU).
+pub const N: usize = 3;
+
+/// Value references for `N` axes, allocated by the table [`ROWS`] (a family `X` of `N`
+/// occupies `X.first .. X.first + N`).
+pub struct Vr<const N: usize>;
+
+impl<const N: usize> Vr<N> {
+    pub const Q_REF: Family = family(ROWS, N, "q_ref");
+    pub const V_REF: Family = family(ROWS, N, "v_ref");
+    pub const A_REF: Family = family(ROWS, N, "a_ref");
+    pub const Q: Family = family(ROWS, N, "q");
+    pub const V: Family = family(ROWS, N, "v");
+    pub const TAU: Family = family(ROWS, N, "tau");
+    pub const EPS: Family = family(ROWS, N, "eps");
+    pub const E: Family = family(ROWS, N, "e");
+    pub const CONTROLLER: u32 = scalar(ROWS, N, "controller");
+    pub const COUPLING: u32 = scalar(ROWS, N, "coupling");
+    pub const S: Family = family(ROWS, N, "s");
+    pub const Q_REF_MIN: u32 = scalar(ROWS, N, "q_ref_min");
+    pub const BETA: u32 = scalar(ROWS, N, "beta");
+    pub const LAMBDA: u32 = scalar(ROWS, N, "Lambda");
+    pub const KH: Family = family(ROWS, N, "KH");
+    pub const KC: Family = family(ROWS, N, "KC");
+    pub const KR: Family = family(ROWS, N, "Kr");
+    pub const KEPS: u32 = scalar(ROWS, N, "Keps");
+    pub const DELTA_H: u32 = scalar(ROWS, N, "DeltaH");
+    pub const DELTA_C: u32 = scalar(ROWS, N, "DeltaC");
+    pub const SAT_WIDTH: u32 = scalar(ROWS, N, "sat_width");
+    pub const TAU_MAX: u32 = scalar(ROWS, N, "tau_max");
+    pub const KP: Family = family(ROWS, N, "Kp");
+    pub const KI: Family = family(ROWS, N, "Ki");
+    pub const KD: Family = family(ROWS, N, "Kd");
+    pub const LAMBDA_A: u32 = scalar(ROWS, N, "Lambda_a");
+    pub const KA: Family = family(ROWS, N, "Ka");
+    pub const GAMMA_M: u32 = scalar(ROWS, N, "Gamma_m");
+    pub const GAMMA_B: u32 = scalar(ROWS, N, "Gamma_b");
+    pub const GAMMA_C: u32 = scalar(ROWS, N, "Gamma_c");
+    pub const V_SMOOTH: u32 = scalar(ROWS, N, "v_smooth");
+    /// The number of value references.
+    pub const COUNT: u32 = count(ROWS, N);
+}
+
+/// The value references of `SyncController` (n = 3) as plain numbers, from the table; the
+/// first of a family `X_1..X_3` is `X`.
+pub mod vr {
+    use super::Vr;
+    type V = Vr<{ super::N }>;
+    pub const Q_REF: u32 = V::Q_REF.first;
+    pub const V_REF: u32 = V::V_REF.first;
+    pub const A_REF: u32 = V::A_REF.first;
+    pub const Q: u32 = V::Q.first;
+    pub const V: u32 = V::V.first;
+    pub const TAU: u32 = V::TAU.first;
+    pub const EPS: u32 = V::EPS.first;
+    pub const E: u32 = V::E.first;
+    pub const CONTROLLER: u32 = V::CONTROLLER;
+    pub const COUPLING: u32 = V::COUPLING;
+    pub const S: u32 = V::S.first;
+    pub const Q_REF_MIN: u32 = V::Q_REF_MIN;
+    pub const BETA: u32 = V::BETA;
+    pub const LAMBDA: u32 = V::LAMBDA;
+    pub const KH: u32 = V::KH.first;
+    pub const KC: u32 = V::KC.first;
+    pub const KR: u32 = V::KR.first;
+    pub const KEPS: u32 = V::KEPS;
+    pub const DELTA_H: u32 = V::DELTA_H;
+    pub const DELTA_C: u32 = V::DELTA_C;
+    pub const SAT_WIDTH: u32 = V::SAT_WIDTH;
+    pub const TAU_MAX: u32 = V::TAU_MAX;
+    pub const KP: u32 = V::KP.first;
+    pub const KI: u32 = V::KI.first;
+    pub const KD: u32 = V::KD.first;
+    pub const LAMBDA_A: u32 = V::LAMBDA_A;
+    pub const KA: u32 = V::KA.first;
+    pub const GAMMA_M: u32 = V::GAMMA_M;
+    pub const GAMMA_B: u32 = V::GAMMA_B;
+    pub const GAMMA_C: u32 = V::GAMMA_C;
+    pub const V_SMOOTH: u32 = V::V_SMOOTH;
+}
+
+/// Default parameter values: a starting point for a plant with effective axis masses of a few
+/// kg to tens of kg (see the README); the tuned sets of the demo live in `systems/`.
+pub mod defaults {
+    pub const S: f64 = 20.0; // 1/m, constant coupling: 1 / (50 mm)
+    pub const Q_REF_MIN: f64 = 1e-3; // m
+    pub const BETA: f64 = 10.0; // 1/s
+    pub const LAMBDA: f64 = 50.0; // 1/s
+    pub const KH: f64 = 5.0; // kg
+    pub const KC: f64 = 20.0; // N s/m
+    pub const KR: f64 = 500.0; // N s/m
+    pub const KEPS: f64 = 10.0; // N m
+    pub const DELTA_H: f64 = 1.0; // kg
+    pub const DELTA_C: f64 = 5.0; // N s/m
+    pub const SAT_WIDTH: f64 = 0.005; // m/s
+    pub const KP: f64 = 25_000.0; // N/m
+    pub const KI: f64 = 250_000.0; // N/(m s)
+    pub const KD: f64 = 500.0; // N s/m
+    pub const LAMBDA_A: f64 = 50.0; // 1/s
+    pub const KA: f64 = 500.0; // N s/m
+    pub const GAMMA_M: f64 = 20.0; // kg s2/m2
+    pub const GAMMA_B: f64 = 200.0; // kg/m2
+    pub const GAMMA_C: f64 = 2000.0; // N/m
+    pub const V_SMOOTH: f64 = 0.01; // m/s
+    /// Start value of the position inputs (a nonzero reference, so that the inverse-reference
+    /// coupling is defined before the master sets the inputs).
+    pub const Q_START: f64 = 0.02; // m
+}
+
+/// The controller for `N` axes: the internal states, one per law, so that switching the law
+/// between runs needs no reallocation. `SyncController` (n = 3) is [`SyncController`]; the
+/// FMUs for other n are `SyncController<n>` (see `controllers/`). The laws it offers are listed
+/// in one place, [`registry`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SyncControllerN<const N: usize> {
+    states: States<N>,
+    /// The selected law with its parameters as last validated; validated again only when a
+    /// value differs (a cache of the parameter values, not a state: not saved).
+    active: Option<Active<N>>,
+    /// eps and e could not be formed at the last output (logged once per episode).
+    diagnostics_failed: bool,
+}
+
+/// The P-R-R controller, n = 3 (modelIdentifier `SyncController`).
+pub type SyncController = SyncControllerN<N>;
+
+/// Ring neighbours of joint index `i` (0-based) of `n`: i - 1, i, i + 1.
+fn ring(i: usize, n: usize) -> [usize; 3] {
+    [(i + n - 1) % n, i, (i + 1) % n]
+}
+
+fn law_error(e: LawError) -> ModelError {
+    ModelError::error(format!("SyncController: {e}"))
+}
+
+impl<const N: usize> SyncControllerN<N> {
+    fn signals(v: &Store) -> Signals<N> {
+        Signals {
+            q_ref: v.reals_at(Vr::<N>::Q_REF.first),
+            v_ref: v.reals_at(Vr::<N>::V_REF.first),
+            a_ref: v.reals_at(Vr::<N>::A_REF.first),
+            q: v.reals_at(Vr::<N>::Q.first),
+            v: v.reals_at(Vr::<N>::V.first),
+        }
+    }
+
+    /// The selected law with its parameters, validated only if they changed since the last
+    /// call.
+    fn refresh(&mut self, v: &Store) -> Result<Active<N>, LawError> {
+        let a = self.active_now(v)?;
+        self.active = Some(a);
+        Ok(a)
+    }
+
+    /// The selected law with its current parameters: the cached set if the values are the
+    /// same, else the values validated.
+    fn active_now(&self, v: &Store) -> Result<Active<N>, LawError> {
+        Active::select(v.int(Vr::<N>::CONTROLLER), self.active, v)
+    }
+
+    fn output_of(&self, a: &Active<N>, v: &Store) -> Result<Output<N>, LawError> {
+        a.output(&self.states, &Self::signals(v))
+    }
+
+    /// The outputs of the selected law at the current signals (no state change). eps and e
+    /// that cannot be formed are an error here (the FMU outputs tau all the same, see
+    /// `calculate`).
+    pub fn output(&self, v: &Store) -> Result<LawOutput<N>, LawError> {
+        let a = self.active_now(v)?;
+        let out = self.output_of(&a, v)?;
+        let d = out.diagnostics?;
+        Ok(LawOutput {
+            tau: out.tau,
+            eps: d.eps,
+            e: d.e,
+        })
+    }
+
+    /// Advance the selected law's states over `h` with the signals held.
+    pub fn advance(&mut self, v: &Store, h: f64) -> Result<(), LawError> {
+        let a = self.refresh(v)?;
+        a.advance(&mut self.states, &Self::signals(v), h)
+    }
+}
+
+/// The rows every law shares: signals, outputs, the law's selector and the coupling of eps
+/// and e; the laws' own parameters follow ([`registry`]).
+#[rustfmt::skip]
+const COMMON_ROWS: &[Row] = {
+    use defaults as d;
+    use registry::gain;
+    &[
+        Row::real("q_ref").axes().input(d::Q_START).unit("m", "mm").describe("desired position q^d of joint {i}"),
+        Row::real("v_ref").axes().input(0.0).unit("m/s", "mm/s").describe("desired velocity of joint {i}"),
+        Row::real("a_ref").axes().input(0.0).unit("m/s2", "").describe("desired acceleration of joint {i}"),
+        Row::real("q").axes().input(d::Q_START).unit("m", "mm").describe("measured position of joint {i}"),
+        Row::real("v").axes().input(0.0).unit("m/s", "mm/s").describe("measured velocity of joint {i}"),
+        Row::real("tau").axes().output().unit("N", "").describe("actuator force of joint {i}, eq. (11) (or PID / adaptive)"),
+        Row::real("eps").axes().output().describe("synchronization error eps_{i} = s_{i} dq_{i} - s_{next} dq_{next}, eq. (6)"),
+        Row::real("e").axes().output().describe("coupled position error e_{i}, eq. (7)"),
+        Row::typed("controller", VarType::Enumeration("ControllerType")).fixed(1.0).describe("control law: synchronous (the paper, eq. 6-12), pid, adaptive (Slotine-Li, eq. 24-25)"),
+        Row::typed("coupling", VarType::Enumeration("CouplingType")).fixed(1.0).describe("coupling coefficients: inverse_reference s_i = 1/q_ref_i (eq. 23) or constant s_i"),
+        gain("s",         d::S,         -1e6, 1e6, "1/m",      "",     "constant coupling coefficient s_i (coupling = constant), nonzero").axes(),
+        gain("q_ref_min", d::Q_REF_MIN, 0.0, 1.0,  "m",        "mm",   "inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN"),
+    ]
+};
+
+/// The table, one row per variable or per family over the joints (`{i}`: the joint): the
+/// common rows, then each registered law's parameters in registration order. Value
+/// references are the rows' positions ([`Vr`]). Gains: every gain is >= 0 (the constant
+/// coupling coefficients may be negative, and must be nonzero); the upper bounds are about
+/// 1000 times the largest value a tuned set or a sweep of this project uses: beyond them the
+/// controller only saturates.
+pub const ROWS: &[Row] = &{
+    const LEN: usize = COMMON_ROWS.len() + registry::LAW_ROWS.len();
+    let mut a = [Row::real(""); LEN];
+    let mut k = 0;
+    while k < LEN {
+        a[k] = if k < COMMON_ROWS.len() {
+            COMMON_ROWS[k]
+        } else {
+            registry::LAW_ROWS[k - COMMON_ROWS.len()]
+        };
+        k += 1;
+    }
+    a
+};
+
+/// Value references of every parameter (the knowns of initialization mode besides inputs).
+fn parameters<const N: usize>() -> std::ops::Range<u32> {
+    Vr::<N>::CONTROLLER..Vr::<N>::COUNT
+}
+
+/// The inputs `tau_i` depends on directly: q_ref, v_ref, q, v of joint i and its ring
+/// neighbours (eq. 6-11), and a_ref of joint i only (through u' and s'').
+fn tau_dependencies<const N: usize>(i: usize) -> Vec<u32> {
+    type R<const N: usize> = Vr<N>;
+    let mut deps: Vec<u32> = ring(i, N)
+        .iter()
+        .flat_map(|&j| [R::<N>::Q_REF, R::<N>::V_REF, R::<N>::Q, R::<N>::V].map(|f| f.at(j)))
+        .collect();
+    deps.push(Vr::<N>::A_REF.at(i));
+    deps
+}
+
+/// The table for `N` joints, with the outputs' exact dependencies.
+fn variables<const N: usize>() -> Vec<Variable> {
+    type R<const N: usize> = Vr<N>;
+    let mut v = table::variables(ROWS, N);
+    for i in 0..N {
+        // Direct feedthrough, declared exactly (ModelStructure/Outputs/@dependencies); in
+        // initialization also on the parameters (the law and its gains).
+        let deps = tau_dependencies::<N>(i);
+        let tau = &mut v[R::<N>::TAU.at(i) as usize];
+        *tau = tau
+            .clone()
+            .depends_on(deps.clone())
+            .initial_depends_on(deps.into_iter().chain(parameters::<N>()));
+        let (a, b) = (i, (i + 1) % N);
+        let inputs = [
+            R::<N>::Q_REF.at(a),
+            R::<N>::Q.at(a),
+            R::<N>::Q_REF.at(b),
+            R::<N>::Q.at(b),
+        ];
+        let coupling = [R::<N>::COUPLING, R::<N>::S.at(a), R::<N>::S.at(b)];
+        let eps = &mut v[R::<N>::EPS.at(i) as usize];
+        *eps = eps
+            .clone()
+            .depends_on(inputs)
+            .initial_depends_on(inputs.into_iter().chain(coupling));
+        let inputs = [R::<N>::Q_REF.at(a), R::<N>::Q.at(a)];
+        let e = &mut v[R::<N>::E.at(i) as usize];
+        *e = e
+            .clone()
+            .depends_on(inputs)
+            .initial_depends_on(inputs.into_iter().chain([
+                R::<N>::COUPLING,
+                R::<N>::S.at(a),
+                R::<N>::BETA,
+            ]));
+    }
+    v
+}
+
+/// The largest number of joints a controller is made for (the FMI 3.0 structural parameter
+/// `n` has the range 2..=MAX_JOINTS).
+pub const MAX_JOINTS: usize = 16;
+
+/// `(n, "SyncController<n>", description)` for an n-actuator manipulator.
+macro_rules! variant_n {
+    ($n:literal) => {
+        (
+            $n,
+            concat!("SyncController", $n),
+            concat!(
+                "Synchronized (cross-coupled) control of a ",
+                $n,
+                "-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison"
+            ),
+        )
+    };
+}
+
+/// The controllers for every n in 2..=[`MAX_JOINTS`]: (n, modelIdentifier, description).
+/// n = 3 is the P-R-R's `SyncController`; `cargo xtask fmu` packs n = 2, 3, 4, 6 as FMI 2.0
+/// FMUs, the others are in-process models (and for an FMI 3.0 adapter that picks n at run
+/// time).
+const VARIANTS: &[(usize, &str, &str)] = &[
+    (
+        2,
+        "SyncController2",
+        "Synchronized (cross-coupled) control of a 2-actuator parallel manipulator or dual-drive gantry (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison",
+    ),
+    (
+        3,
+        "SyncController",
+        "Synchronized (cross-coupled) control of a 3-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison",
+    ),
+    variant_n!(4),
+    variant_n!(5),
+    variant_n!(6),
+    variant_n!(7),
+    variant_n!(8),
+    variant_n!(9),
+    variant_n!(10),
+    variant_n!(11),
+    variant_n!(12),
+    variant_n!(13),
+    variant_n!(14),
+    variant_n!(15),
+    variant_n!(16),
+];
+
+const fn variant(n: usize) -> (&'static str, &'static str) {
+    let mut k = 0;
+    while k < VARIANTS.len() {
+        if VARIANTS[k].0 == n {
+            return (VARIANTS[k].1, VARIANTS[k].2);
+        }
+        k += 1;
+    }
+    panic!("a SyncController has 2 to MAX_JOINTS = 16 joints")
+}
+
+impl<const N: usize> Model for SyncControllerN<N> {
+    const MODEL_IDENTIFIER: &'static str = variant(N).0;
+
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: Self::MODEL_IDENTIFIER,
+            description: variant(N).1,
+            author: "syncfmu developers",
+            version: env!("CARGO_PKG_VERSION"),
+            license: Some(env!("CARGO_PKG_LICENSE")),
+            copyright: None,
+            capabilities: fmu_core::Capabilities::ALL,
+            start_time: 0.0,
+            stop_time: None,
+            step_size: 1e-3,
+            variables: variables::<N>(),
+            enum_types: vec![
+                EnumType {
+                    name: "ControllerType",
+                    description: "control law",
+                    items: registry::items(),
+                },
+                EnumType {
+                    name: "CouplingType",
+                    description: "coupling coefficients s_i",
+                    items: vec![
+                        EnumItem {
+                            name: "inverse_reference",
+                            value: 1,
+                            description: "s_i = 1/q_ref_i, eq. (23)",
+                        },
+                        EnumItem {
+                            name: "constant",
+                            value: 2,
+                            description: "constant s_i",
+                        },
+                    ],
+                },
+            ],
+        }
+    }
+
+    fn new(_values: &Store) -> Self {
+        Self::default()
+    }
+
+    fn initialize(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
+        *self = Self::default();
+        self.refresh(ctx.values).map(|_| ()).map_err(law_error)
+    }
+
+    fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
+        let a = self.refresh(ctx.values).map_err(law_error)?;
+        let out = self.output_of(&a, ctx.values).map_err(law_error)?;
+        ctx.values.set_reals_at(Vr::<N>::TAU.first, &out.tau);
+        // A diagnostic never blocks the control output (PID, adaptive: eps and e are only
+        // reported); while they cannot be formed they read 0, and the log says why, once.
+        let d = match out.diagnostics {
+            Ok(d) => {
+                self.diagnostics_failed = false;
+                d
+            }
+            Err(e) => {
+                if !self.diagnostics_failed {
+                    ctx.log_warning(&format!(
+                        "SyncController: eps and e cannot be formed ({e}); tau is output all the same, eps and e read 0 until they can"
+                    ));
+                }
+                self.diagnostics_failed = true;
+                crate::laws::Diagnostics {
+                    eps: [0.0; N],
+                    e: [0.0; N],
+                }
+            }
+        };
+        ctx.values.set_reals_at(Vr::<N>::EPS.first, &d.eps);
+        ctx.values.set_reals_at(Vr::<N>::E.first, &d.e);
+        Ok(())
+    }
+
+    fn do_step(&mut self, ctx: &mut Context, h: f64) -> Result<(), ModelError> {
+        self.advance(ctx.values, h).map_err(law_error)
+    }
+
+    fn save(&self, out: &mut Vec<f64>) {
+        self.states.save(out);
+    }
+
+    fn restore(&mut self, _values: &Store, d: &[f64], _at: &Restored) -> Result<(), String> {
+        let len = States::<N>::LEN;
+        if d.len() != len {
+            return Err(format!("{} numbers, expected {len}", d.len()));
+        }
+        if let Some(x) = d.iter().find(|x| !x.is_finite()) {
+            return Err(format!(
+                "a controller state (integral or estimate) is {x}, not a finite number"
+            ));
+        }
+        self.states.restore(d);
+        Ok(())
+    }
+}
