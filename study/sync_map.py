@@ -10,9 +10,10 @@
 every controller with its gains from systems/*.ssv (all tuned by `prr-study tune`, the same
 objective and budget), all runs on Dask (a LocalCluster, or --scheduler). Writes the rows
 (one sweep CSV per sample period), the table of the maps and, through `prr-study heatmap`, the
-PNG heat maps; prints the Markdown section (and with --readme replaces it in README.md).
+PNG heat maps; prints the Markdown section (and with --doc replaces it in that page, the
+figure links made relative to it).
 
-    target/venv/bin/python study/sync_map.py --out-dir results --readme README.md
+    target/venv/bin/python study/sync_map.py --out-dir results --doc docs/study.md
 """
 
 import argparse
@@ -164,13 +165,13 @@ def markdown(entries, levels, n_runs, seconds, where, figures):
     return "\n".join(s) + "\n"
 
 
-def replace_section(readme, body):
-    text = readme.read_text()
+def replace_section(doc, body):
+    text = doc.read_text()
     begin, end = "<!-- BEGIN sync-map -->\n", "<!-- END sync-map -->"
     a, b = text.find(begin), text.find(end)
     if a < 0 or b < 0:
-        raise SystemExit(f"{readme} lacks the markers {begin.strip()} ... {end}")
-    readme.write_text(text[: a + len(begin)] + body + text[b:])
+        raise SystemExit(f"{doc} lacks the markers {begin.strip()} ... {end}")
+    doc.write_text(text[: a + len(begin)] + body + text[b:])
 
 
 def main(argv=None):
@@ -181,7 +182,7 @@ def main(argv=None):
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     p.add_argument("--chunk", type=int, default=16)
     p.add_argument("--smoke", action="store_true", help="two levels per factor, axis 2 only (a test)")
-    p.add_argument("--readme", help="replace the sync-map section of this README")
+    p.add_argument("--doc", help="replace the sync-map section of this Markdown page (docs/study.md)")
     p.add_argument("--study-bin", default=str(ROOT / "target" / "release" / "prr-study"))
     a = p.parse_args(argv)
     levels = SMOKE if a.smoke else {f: v for f, (_, v) in FACTORS.items()}
@@ -208,8 +209,10 @@ def main(argv=None):
     figures = [pathlib.Path(line.split(" ", 1)[1]) for line in r.stdout.splitlines() if line.startswith("wrote ")]
     md = markdown(entries, levels, n_runs, seconds, where, figures)
     print(md)
-    if a.readme:
-        replace_section(pathlib.Path(a.readme), md)
+    if a.doc:
+        doc = pathlib.Path(a.doc)
+        links = [pathlib.Path(os.path.relpath(f, doc.parent)) for f in figures]
+        replace_section(doc, markdown(entries, levels, n_runs, seconds, where, links))
     return 0
 
 

@@ -105,7 +105,7 @@ pub mod vr {
 }
 
 /// Default parameter values: a starting point for a plant with effective axis masses of a few
-/// kg to tens of kg (see the README); the tuned sets of the demo live in `systems/`.
+/// kg to tens of kg (see docs/fmus.md); the tuned sets of the demo live in `systems/`.
 pub mod defaults {
     pub const S: f64 = 20.0; // 1/m, constant coupling: 1 / (50 mm)
     pub const Q_REF_MIN: f64 = 1e-3; // m

@@ -465,7 +465,7 @@ pub fn description_main<M: Model>() -> std::process::ExitCode {
     std::process::ExitCode::SUCCESS
 }
 
-/// The type, start and range cells of a variable's README row, each value in its own type
+/// The type, start and range cells of a variable's docs row, each value in its own type
 /// (Integer `3`, Real `3.0`, Enumeration `1 (synchronous)`, Boolean `true`).
 fn typed_cells(info: &ModelInfo, v: &Variable) -> (String, String, String) {
     let real: fn(f64) -> String = crate::schema::xs_double::format;
@@ -515,7 +515,7 @@ fn typed_cells(info: &ModelInfo, v: &Variable) -> (String, String, String) {
     }
 }
 
-/// The variable table as Markdown (README), generated like the XML.
+/// The variable table as Markdown (docs/fmus.md), generated like the XML.
 pub fn markdown_table<M: Model>() -> String {
     let info = M::info();
     let mut s = String::from(
@@ -567,9 +567,9 @@ pub fn markdown_table<M: Model>() -> String {
     s
 }
 
-/// For a model's drift test: the checked-in `modelDescription/<id>.xml` and the README's
-/// variable table under `repo_root` must equal what the table generates, and the table must
-/// have no problems. Returns the problems found (empty = all current).
+/// For a model's drift test: the checked-in `modelDescription/<id>.xml` and the variable
+/// table in `docs/fmus.md` under `repo_root` must equal what the table generates, and the
+/// table must have no problems. Returns the problems found (empty = all current).
 pub fn checked_in_problems<M: Model>(repo_root: &std::path::Path) -> Vec<String> {
     let mut p: Vec<String> = check_table(&M::info());
     let id = M::MODEL_IDENTIFIER;
@@ -580,10 +580,10 @@ pub fn checked_in_problems<M: Model>(repo_root: &std::path::Path) -> Vec<String>
             xml_path.display()
         ));
     }
-    let readme = std::fs::read_to_string(repo_root.join("README.md")).unwrap_or_default();
-    if !readme.contains(&markdown_table::<M>()) {
+    let doc = std::fs::read_to_string(repo_root.join("docs/fmus.md")).unwrap_or_default();
+    if !doc.contains(&markdown_table::<M>()) {
         p.push(format!(
-            "the {id} variable table in README.md is stale: run `cargo xtask md` and commit it"
+            "the {id} variable table in docs/fmus.md is stale: run `cargo xtask md` and commit it"
         ));
     }
     p

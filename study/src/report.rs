@@ -1,7 +1,7 @@
 //! `prr-study report`: the comparison as Markdown, generated (not typed): Table 2 on the demo plant
 //! next to the paper's numbers, control effort, the figures, robustness over randomized plants
 //! and the control experiment on a symmetric, undisturbed plant. Deterministic output (no
-//! timings), so the README can be checked against it.
+//! timings), so docs/study.md (and the README's Table 2) can be checked against it.
 use std::path::Path;
 
 use anyhow::{Context, Result};

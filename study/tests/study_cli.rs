@@ -1,5 +1,5 @@
 //! The study as a user meets it: `prr-study demo`, `tune`, `sweep`, `report` on the packed
-//! PrrTriangle.ssp (built by `cargo xtask ssp`), checked against README.md and results/.
+//! PrrTriangle.ssp (built by `cargo xtask ssp`), checked against docs/study.md and results/.
 #[macro_use]
 #[path = "../../master/tests/artifacts/mod.rs"]
 mod artifacts;
@@ -47,10 +47,10 @@ fn compare(reference: &Path, fresh: &Path) -> bool {
     }
     c.ok
 }
-/// `prr-study demo` prints exactly the table that README.md shows, and its CSVs equal the
+/// `prr-study demo` prints exactly the table that docs/study.md shows, and its CSVs equal the
 /// references in results/ (written by `cargo xtask demo`): a regression check of the whole chain.
 #[test]
-fn demo_matches_the_readme_and_the_reference_results() {
+fn demo_matches_the_study_doc_and_the_reference_results() {
     require!(artifacts::triangle_ssp());
     let d = tempfile::tempdir().unwrap();
     let o = study(&[
@@ -61,10 +61,10 @@ fn demo_matches_the_readme_and_the_reference_results() {
     ]);
     assert!(o.status.success(), "{}", text(&o));
     let stdout = String::from_utf8_lossy(&o.stdout).replace(d.path().to_str().unwrap(), "results");
-    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let doc = std::fs::read_to_string(root().join("docs/study.md")).unwrap();
     assert!(
-        readme.contains(&stdout),
-        "README.md's demo section is stale: run `cargo xtask demo` and commit README.md and results/\n{stdout}"
+        doc.contains(&stdout),
+        "docs/study.md's demo section is stale: run `cargo xtask demo` and commit docs/study.md and results/\n{stdout}"
     );
     for set in ["synchronous", "pid", "adaptive"] {
         let fresh = d.path().join(format!("{set}.csv"));
@@ -202,9 +202,10 @@ fn sweep_over_a_grid_and_randomized_plants_writes_one_row_per_run() {
     );
 }
 
-/// The comparison in README.md is what `prr-study report` prints (as `cargo xtask demo` runs it).
+/// The comparison in docs/study.md is what `prr-study report` prints (as `cargo xtask demo` runs
+/// it); the README's Table 2 is checked against docs/study.md by the xtask's `docs_tests`.
 #[test]
-fn readme_report_is_what_cosim_report_prints() {
+fn study_doc_report_is_what_prr_study_report_prints() {
     require!(artifacts::triangle_ssp());
     let d = tempfile::tempdir().unwrap();
     let _ = ssp();
@@ -224,10 +225,10 @@ fn readme_report_is_what_cosim_report_prints() {
         .unwrap();
     assert!(o.status.success(), "{}", text(&o));
     let report = String::from_utf8_lossy(&o.stdout);
-    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let doc = std::fs::read_to_string(root().join("docs/study.md")).unwrap();
     assert!(
-        readme.contains(report.as_ref()),
-        "README.md's report section is stale: run `cargo xtask demo` and commit README.md and results/"
+        doc.contains(report.as_ref()),
+        "docs/study.md's report section is stale: run `cargo xtask demo` and commit docs/study.md, README.md and results/"
     );
     let robustness = std::fs::read_to_string(d.path().join("robustness.csv")).unwrap();
     assert_eq!(robustness.lines().count(), 1 + 50 * 3);

@@ -26,8 +26,8 @@ fmpy's order and equals it row for row.
 Every input change of the signal files lies on the communication grid: fmpy adds a
 communication point at an input event between grid points, cosim does not (master/src/input.rs).
 
-The README's conformance table is rendered from these results and checked against README.md
-(SYNCFMU_UPDATE_README=1 rewrites it).
+The conformance table of docs/conformance.md is rendered from these results and checked
+against it (SYNCFMU_UPDATE_DOCS=1 rewrites it).
 """
 import csv
 import os
@@ -54,7 +54,7 @@ FMUS = pathlib.Path(os.environ["REFERENCE_FMUS"]) / "2.0"
 SRC = pathlib.Path(os.environ.get("REFERENCE_FMUS_SRC", ROOT.parent / "shared" / "reference-fmus"))
 DATA = pathlib.Path(__file__).parent / "data"
 COSIM = ROOT / "target" / "release" / "cosim"
-README = ROOT / "README.md"
+DOC = ROOT / "docs" / "conformance.md"
 BEGIN = "<!-- BEGIN conformance (checked by tests/python/test_reference_fmus.py) -->\n"
 END = "<!-- END conformance -->"
 
@@ -186,7 +186,7 @@ def compare_out_csv(model, names, data):
 
 @pytest.fixture(scope="module")
 def results(tmp_path_factory):
-    """Every case run by both masters: label -> the row of the README table."""
+    """Every case run by both masters: label -> the row of the docs table."""
     from fmpy import read_csv, read_model_description, simulate_fmu
     work = tmp_path_factory.mktemp("reference")
     table = {}
@@ -333,17 +333,17 @@ def render(results):
     return "\n".join(lines) + "\n"
 
 
-def test_readme_conformance_table_is_current(results):
+def test_docs_conformance_table_is_current(results):
     for c in CASES:
         if c.out_csv or c.inputs == FEEDTHROUGH_IN:
             need_source(SRC / c.model)
     table = render(results)
-    readme = README.read_text()
-    a, b = readme.find(BEGIN), readme.find(END)
-    assert a >= 0 and b > a, f"README.md lacks the markers {BEGIN.strip()} ... {END}"
-    current = readme[a + len(BEGIN):b]
-    if current != table and os.environ.get("SYNCFMU_UPDATE_README") == "1":
-        README.write_text(readme[:a + len(BEGIN)] + table + readme[b:])
+    doc = DOC.read_text()
+    a, b = doc.find(BEGIN), doc.find(END)
+    assert a >= 0 and b > a, f"{DOC} lacks the markers {BEGIN.strip()} ... {END}"
+    current = doc[a + len(BEGIN):b]
+    if current != table and os.environ.get("SYNCFMU_UPDATE_DOCS") == "1":
+        DOC.write_text(doc[:a + len(BEGIN)] + table + doc[b:])
         current = table
-    assert current == table, ("the README conformance table is out of date (rerun with SYNCFMU_UPDATE_README=1):\n"
+    assert current == table, (f"the conformance table in {DOC} is out of date (rerun with SYNCFMU_UPDATE_DOCS=1):\n"
                               + table)

@@ -14,7 +14,7 @@ ordered method sets the inputs of t before recording t; see test_reference_fmus.
 `--method jacobi` equals fmpy row for row.
 
 Not compared: Feedthrough_in.csv (it drives Int64/UInt32/UInt64 inputs to their extremes;
-cosim moves integers as 32-bit values, so those values are refused, see the README).
+cosim moves integers as 32-bit values, so those values are refused, see docs/master.md).
 
 StateSpace with a non-default structural parameter cannot be run by either master: this
 snapshot's StateSpace rejects every fmi3SetUInt64 call with one value ("Expected nValues >= 2
@@ -28,8 +28,8 @@ loop over fmpy's FMU3Slave written here. A mixed system: FMI 2.0 Dahlquist's `x`
 Feedthrough's `Float64_continuous_input`, against the same kind of loop (FMU2Slave and
 FMU3Slave).
 
-The README table "Reference FMUs in FMI 3.0 through cosim" is rendered from these results
-and checked (SYNCFMU_UPDATE_README=1 rewrites it).
+The table "Reference FMUs in FMI 3.0 through cosim" of docs/conformance.md is rendered from
+these results and checked (SYNCFMU_UPDATE_DOCS=1 rewrites it).
 """
 import os
 import pathlib
@@ -45,7 +45,7 @@ if not os.environ.get("REFERENCE_FMUS"):
                 allow_module_level=True)
 
 from test_reference_fmus import (  # noqa: E402
-    COSIM, README, SIGNALS, SRC, Case, compare_out_csv, cosim, max_diff, need_source, plural, times)
+    COSIM, DOC, SIGNALS, SRC, Case, compare_out_csv, cosim, max_diff, need_source, plural, times)
 
 FMUS3 = pathlib.Path(os.environ["REFERENCE_FMUS"]) / "3.0"
 FMUS2 = pathlib.Path(os.environ["REFERENCE_FMUS"]) / "2.0"
@@ -407,17 +407,17 @@ def render(results):
     return "\n".join(lines) + "\n"
 
 
-def test_readme_fmi3_conformance_table_is_current(results):
+def test_docs_fmi3_conformance_table_is_current(results):
     for c in CASES:
         if c.out_csv:
             need_source(SRC / c.model)
     table = render(results)
-    readme = README.read_text()
-    a, b = readme.find(BEGIN), readme.find(END)
-    assert a >= 0 and b > a, f"README.md lacks the markers {BEGIN.strip()} ... {END}"
-    current = readme[a + len(BEGIN):b]
-    if current != table and os.environ.get("SYNCFMU_UPDATE_README") == "1":
-        README.write_text(readme[:a + len(BEGIN)] + table + readme[b:])
+    doc = DOC.read_text()
+    a, b = doc.find(BEGIN), doc.find(END)
+    assert a >= 0 and b > a, f"{DOC} lacks the markers {BEGIN.strip()} ... {END}"
+    current = doc[a + len(BEGIN):b]
+    if current != table and os.environ.get("SYNCFMU_UPDATE_DOCS") == "1":
+        DOC.write_text(doc[:a + len(BEGIN)] + table + doc[b:])
         current = table
-    assert current == table, ("the README FMI 3.0 conformance table is out of date (rerun with "
-                              "SYNCFMU_UPDATE_README=1):\n" + table)
+    assert current == table, (f"the FMI 3.0 conformance table in {DOC} is out of date (rerun with "
+                              "SYNCFMU_UPDATE_DOCS=1):\n" + table)

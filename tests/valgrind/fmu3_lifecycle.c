@@ -6,7 +6,7 @@
  *   STRUCTURAL: 1 when value reference 0 is the structural parameter n, else 0;
  *   INPUTS, OUTPUTS: comma-separated Float64 variables as vr:elements ("" for none), for the
  *   start value of n.
- * Exit code 0 when every call returned the status the FMI standard and the README promise;
+ * Exit code 0 when every call returned the status the FMI standard and docs/fmus.md promise;
  * 1 with a message otherwise. */
 #include <dlfcn.h>
 #include <math.h>

@@ -4,7 +4,7 @@
  *
  * usage: fmu_lifecycle LIB.so GUID REAL_INPUTS REAL_OUTPUTS
  *   REAL_INPUTS, REAL_OUTPUTS: comma-separated value references ("" for none).
- * Exit code 0 when every call returned the status the FMI standard and the FMU's README
+ * Exit code 0 when every call returned the status the FMI standard and docs/fmus.md
  * promise; 1 with a message otherwise. */
 #include <dlfcn.h>
 #include <math.h>
