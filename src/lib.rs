@@ -21,19 +21,19 @@ pub use model::{SyncController, SyncControllerN};
 
 /// The FMI 3.0 FMU.
 ///
-    /// SyncController as an FMI 3.0 Co-Simulation FMU (`target/fmu/3.0/SyncController.fmu`): one
-    /// binary for any number of actuators. The structural parameter `n` (value reference 0,
-    /// UInt64, 2..16, start 3) is set in configuration mode; every family of the table (`q_ref`,
-    /// `q`, `tau`, `eps`, `e`, the per-joint gains) is one array variable of `n` elements
-    /// (`<Dimension valueReference="0"/>`), the scalars keep their FMI 2.0 names.
-    ///
-    /// The engine for `n` is the FMI 2.0 FMUs' `SyncControllerN<N>`, monomorphized for each
-    /// N = 2..=16 and chosen when configuration mode ends ([`SyncController3::engine`]): the
-    /// FMI 3.0 controller runs exactly the arithmetic of the FMI 2.0 one for the same n.
+/// SyncController as an FMI 3.0 Co-Simulation FMU (`target/fmu/3.0/SyncController.fmu`): one
+/// binary for any number of actuators. The structural parameter `n` (value reference 0,
+/// UInt64, 2..16, start 3) is set in configuration mode; every family of the table (`q_ref`,
+/// `q`, `tau`, `eps`, `e`, the per-joint gains) is one array variable of `n` elements
+/// (`<Dimension valueReference="0"/>`), the scalars keep their FMI 2.0 names.
+///
+/// The engine for `n` is the FMI 2.0 FMUs' `SyncControllerN<N>`, monomorphized for each
+/// N = 2..=16 and chosen when configuration mode ends ([`SyncController3::engine`]): the
+/// FMI 3.0 controller runs exactly the arithmetic of the FMI 2.0 one for the same n.
 pub mod fmu3 {
+    use crate::model::{MAX_JOINTS, ROWS, SyncControllerN};
     use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
     use fmu_core::{Model, ModelInfo, Row};
-    use crate::model::{MAX_JOINTS, ROWS, SyncControllerN};
 
     // The dispatch below lists every n of the controller.
     const _: () = assert!(MAX_JOINTS == 16);

@@ -13,19 +13,31 @@ fn random_api_calls_keep_every_promise() {
 #[test]
 fn random_api_calls_on_sync_controller_2_keep_every_promise() {
     use ::SyncController::n2::*;
-    fmi2::fuzz::check::<SyncControllerN<2>>(&fmi2::fuzz_api!(), "SyncController2", "sync-controller");
+    fmi2::fuzz::check::<SyncControllerN<2>>(
+        &fmi2::fuzz_api!(),
+        "SyncController2",
+        "sync-controller",
+    );
 }
 
 #[test]
 fn random_api_calls_on_sync_controller_4_keep_every_promise() {
     use ::SyncController::n4::*;
-    fmi2::fuzz::check::<SyncControllerN<4>>(&fmi2::fuzz_api!(), "SyncController4", "sync-controller");
+    fmi2::fuzz::check::<SyncControllerN<4>>(
+        &fmi2::fuzz_api!(),
+        "SyncController4",
+        "sync-controller",
+    );
 }
 
 #[test]
 fn random_api_calls_on_sync_controller_6_keep_every_promise() {
     use ::SyncController::n6::*;
-    fmi2::fuzz::check::<SyncControllerN<6>>(&fmi2::fuzz_api!(), "SyncController6", "sync-controller");
+    fmi2::fuzz::check::<SyncControllerN<6>>(
+        &fmi2::fuzz_api!(),
+        "SyncController6",
+        "sync-controller",
+    );
 }
 
 #[test]

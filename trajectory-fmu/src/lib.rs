@@ -162,7 +162,8 @@ impl Model for PrrTrajectory {
 /// The FMI 3.0 FMU (`target/fmu/3.0/PrrTrajectory.fmu`): the FMI 2.0 FMU's model and table, with every
 /// family over the joints one array variable (`<Dimension start="3"/>`) and no structural
 /// parameter.
-pub mod fmu3 {    use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
+pub mod fmu3 {
+    use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
     use fmu_core::{Model, ModelInfo, Row};
 
     /// The FMI 3.0 PrrTrajectory FMU.

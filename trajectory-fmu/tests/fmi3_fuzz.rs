@@ -2,8 +2,8 @@
 //! panic across, only legal statuses, no fmi3OK with a non-finite value, terminate/reset/free
 //! always possible, no hang, refused calls change nothing. The seed is printed;
 //! `FUZZ_SEED=<seed>` reproduces a run.
-use ::PrrTrajectory::*;
 use ::PrrTrajectory::fmu3::PrrTrajectory3;
+use ::PrrTrajectory::*;
 
 #[test]
 fn random_api_calls_keep_every_promise() {

@@ -14,92 +14,13 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use fmus::{FMUS, Fmi, Fmu};
+
+mod fmus;
 mod memcheck;
 mod portable;
 mod prereq;
 mod reference;
-
-/// An FMU of the workspace: cargo package, modelIdentifier, and the package's binary that
-/// prints its modelDescription (one name per package: cargo refuses colliding output files).
-struct FmuCrate {
-    package: &'static str,
-    model_identifier: &'static str,
-    description_bin: &'static str,
-    /// Part of the P-R-R triangle system: packed into PrrTriangle.ssp, its variable table
-    /// generated into docs/fmus.md (the n-joint controllers share the n = 3 table's rows; their
-    /// tables are in their modelDescription/*.xml only).
-    triangle: bool,
-}
-
-const FMUS: &[FmuCrate] = &[
-    FmuCrate {
-        package: "sync-controller",
-        model_identifier: "SyncController",
-        description_bin: "sync-controller-description",
-        triangle: true,
-    },
-    FmuCrate {
-        package: "prr-plant-fmu",
-        model_identifier: "PrrPlant",
-        description_bin: "prr-plant-description",
-        triangle: true,
-    },
-    FmuCrate {
-        package: "prr-trajectory-fmu",
-        model_identifier: "PrrTrajectory",
-        description_bin: "prr-trajectory-description",
-        triangle: true,
-    },
-    // The controller for other numbers of joints (issue 11): SyncController<n>.fmu.
-    FmuCrate {
-        package: "sync-controller-2",
-        model_identifier: "SyncController2",
-        description_bin: "sync-controller-2-description",
-        triangle: false,
-    },
-    FmuCrate {
-        package: "sync-controller-4",
-        model_identifier: "SyncController4",
-        description_bin: "sync-controller-4-description",
-        triangle: false,
-    },
-    FmuCrate {
-        package: "sync-controller-6",
-        model_identifier: "SyncController6",
-        description_bin: "sync-controller-6-description",
-        triangle: false,
-    },
-];
-
-/// An FMI 3.0 FMU of the workspace: packed to `target/fmu/3.0/<modelIdentifier>.fmu` with the
-/// FMI 2.0 model identifiers; the cdylib is `libfmi3_<modelIdentifier>.so` (no clash with the
-/// FMI 2.0 ones in the same target directory), packed as `binaries/x86_64-linux/<id>.so`.
-struct Fmu3Crate {
-    package: &'static str,
-    model_identifier: &'static str,
-    description_bin: &'static str,
-}
-
-const FMUS3: &[Fmu3Crate] = &[
-    Fmu3Crate {
-        package: "sync-controller-fmi3",
-        model_identifier: "SyncController",
-        description_bin: "sync-controller-fmi3-description",
-    },
-    Fmu3Crate {
-        package: "prr-plant-fmu-3",
-        model_identifier: "PrrPlant",
-        description_bin: "prr-plant-fmu-3-description",
-    },
-    Fmu3Crate {
-        package: "prr-trajectory-fmu-3",
-        model_identifier: "PrrTrajectory",
-        description_bin: "prr-trajectory-fmu-3-description",
-    },
-];
-
-/// The number of fmi3 functions every FMI 3.0 binary exports (fmi3Functions.h).
-const FMI3_FUNCTIONS: usize = 75;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -139,28 +60,6 @@ fn output(cmd: &mut Command) -> Result<String> {
     Ok(String::from_utf8(out.stdout)?)
 }
 
-fn description(f: &FmuCrate, what: &str) -> Result<String> {
-    description_of(f.package, f.description_bin, what)
-}
-
-fn description_of(package: &str, bin: &str, what: &str) -> Result<String> {
-    output(cargo().args([
-        "run",
-        "--quiet",
-        "--release",
-        "-p",
-        package,
-        "--bin",
-        bin,
-        "--",
-        what,
-    ]))
-}
-
-fn description3(f: &Fmu3Crate) -> Result<String> {
-    description_of(f.package, f.description_bin, "xml")
-}
-
 /// The docs page that holds the generated variable tables of the triangle's FMUs.
 const FMUS_DOC: &str = "docs/fmus.md";
 /// The docs page that holds the generated demo, report and sync-map sections.
@@ -183,34 +82,16 @@ fn model_descriptions() -> Result<bool> {
     let doc_path = root().join(FMUS_DOC);
     let doc = std::fs::read_to_string(&doc_path)?;
     let mut new_doc = doc.clone();
-    for f in FMUS.iter().filter(|f| f.triangle) {
-        new_doc = doc_with_table(&new_doc, f.model_identifier, &description(f, "markdown")?)?;
+    for f in FMUS.iter().filter(|f| f.triangle && f.version == Fmi::V2) {
+        new_doc = doc_with_table(&new_doc, f.model_identifier, &f.description("markdown")?)?;
     }
     if new_doc != doc {
         std::fs::write(&doc_path, new_doc)?;
         eprintln!("xtask: updated the variable tables in {FMUS_DOC} (commit it)");
         changed = true;
     }
-    let xmls = FMUS
-        .iter()
-        .map(|f| {
-            Ok((
-                description(f, "xml")?,
-                root()
-                    .join("modelDescription")
-                    .join(format!("{}.xml", f.model_identifier)),
-            ))
-        })
-        .chain(FMUS3.iter().map(|f| {
-            Ok((
-                description3(f)?,
-                root()
-                    .join("modelDescription/3.0")
-                    .join(format!("{}.xml", f.model_identifier)),
-            ))
-        }))
-        .collect::<Result<Vec<_>>>()?;
-    for (xml, path) in xmls {
+    for f in FMUS {
+        let (xml, path) = (f.description("xml")?, f.checked_in());
         if std::fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
             std::fs::create_dir_all(path.parent().unwrap())?;
             std::fs::write(&path, &xml)?;
@@ -219,39 +100,6 @@ fn model_descriptions() -> Result<bool> {
         }
     }
     Ok(changed)
-}
-
-/// The FMU's shared library in the build directory `dir`.
-fn so_in(dir: &Path, f: &FmuCrate) -> PathBuf {
-    dir.join(format!("lib{}.so", f.model_identifier))
-}
-
-fn pack(f: &FmuCrate, dir: &Path) -> Result<PathBuf> {
-    let so = so_in(dir, f);
-    if !so.exists() {
-        bail!(
-            "{} not found: the release build of {} did not produce it",
-            so.display(),
-            f.package
-        );
-    }
-    let xml = description(f, "xml")?;
-    let html = description(f, "html")?;
-    let fmu = root()
-        .join("target/fmu")
-        .join(format!("{}.fmu", f.model_identifier));
-    write_zip(
-        &fmu,
-        vec![
-            Entry::file("modelDescription.xml", xml.into_bytes()),
-            Entry::executable(
-                format!("binaries/linux64/{}.so", f.model_identifier),
-                std::fs::read(&so)?,
-            ),
-            Entry::file("documentation/index.html", html.into_bytes()),
-        ],
-    )?;
-    Ok(fmu)
 }
 
 /// One file of a zip archive the xtask writes (an FMU or an SSP).
@@ -300,177 +148,51 @@ fn write_zip(out: &Path, entries: Vec<Entry>) -> Result<()> {
     Ok(())
 }
 
-/// The FMI 3.0 FMU's shared library in the build directory `dir`.
-fn so3_in(dir: &Path, f: &Fmu3Crate) -> PathBuf {
-    dir.join(format!("libfmi3_{}.so", f.model_identifier))
-}
-
-/// Pack target/fmu/3.0/<id>.fmu: modelDescription.xml and binaries/x86_64-linux/<id>.so.
-fn pack3(f: &Fmu3Crate, dir: &Path) -> Result<PathBuf> {
-    let so = so3_in(dir, f);
-    if !so.exists() {
-        bail!(
-            "{} not found: the release build of {} did not produce it",
-            so.display(),
-            f.package
-        );
-    }
-    let xml = description3(f)?;
-    let fmu = root()
-        .join("target/fmu/3.0")
-        .join(format!("{}.fmu", f.model_identifier));
-    write_zip(
-        &fmu,
-        vec![
-            Entry::file("modelDescription.xml", xml.into_bytes()),
-            Entry::executable(
-                format!("binaries/x86_64-linux/{}.so", f.model_identifier),
-                std::fs::read(&so)?,
-            ),
-        ],
-    )?;
-    Ok(fmu)
-}
-
-/// `nm -D` of an FMI 3.0 binary must show the 75 fmi3 functions and nothing else of ours.
-fn check_symbols3(f: &Fmu3Crate, dir: &Path) -> Result<()> {
-    let so = so3_in(dir, f);
-    let Ok(out) = Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(&so)
-        .output()
-    else {
-        eprintln!(
-            "xtask: nm not found, symbol check of 3.0/{} skipped (install binutils)",
-            f.model_identifier
-        );
-        return Ok(());
-    };
-    let out = String::from_utf8(out.stdout)?;
-    let syms: Vec<&str> = out
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2))
-        .collect();
-    let foreign: Vec<&&str> = syms.iter().filter(|s| !s.starts_with("fmi3")).collect();
-    if !foreign.is_empty() || syms.len() != FMI3_FUNCTIONS {
-        bail!(
-            "3.0/{}: exported symbols must be exactly the {FMI3_FUNCTIONS} fmi3 functions; found {} ({} others: {:?})",
-            f.model_identifier,
-            syms.len(),
-            foreign.len(),
-            foreign
-        );
-    }
-    eprintln!(
-        "xtask: 3.0/{}.so exports exactly the {FMI3_FUNCTIONS} fmi3 functions",
-        f.model_identifier
-    );
-    Ok(())
-}
-
-/// `nm -D` of the binary must show the fmi2 functions and nothing else of ours.
-fn check_symbols(f: &FmuCrate, dir: &Path) -> Result<()> {
-    let so = so_in(dir, f);
-    let out = match Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(&so)
-        .output()
-    {
-        Ok(o) => String::from_utf8(o.stdout)?,
-        Err(_) => {
-            eprintln!(
-                "xtask: nm not found, symbol check of {} skipped (install binutils)",
-                f.model_identifier
-            );
-            return Ok(());
-        }
-    };
-    let syms: Vec<&str> = out
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2))
-        .collect();
-    let foreign: Vec<&&str> = syms.iter().filter(|s| !s.starts_with("fmi2")).collect();
-    if !foreign.is_empty() || syms.len() != 34 {
-        bail!(
-            "{}: exported symbols must be exactly the 34 fmi2 functions; found {} ({} others: {:?})",
-            f.model_identifier,
-            syms.len(),
-            foreign.len(),
-            foreign
-        );
-    }
-    eprintln!(
-        "xtask: {}.so exports exactly the 34 fmi2 Co-Simulation functions",
-        f.model_identifier
-    );
-    Ok(())
-}
-
+/// Build and pack every FMU; returns the packed FMI 2.0 FMUs.
 fn fmu() -> Result<Vec<PathBuf>> {
     fmu_binaries().map(|(fmus, _)| fmus)
 }
 
-/// Build (portably where zig can be had, see `portable`) and pack the FMUs.
-fn fmu_binaries() -> Result<(Vec<PathBuf>, portable::Binaries)> {
+/// Build (portably where zig can be had, see `portable`) and pack the FMUs; returns the packed
+/// FMI 2.0 FMUs and whether the binaries are portable.
+fn fmu_binaries() -> Result<(Vec<PathBuf>, bool)> {
     let venv = venv().map_err(|e| format!("{e:#}"));
-    let packages: Vec<&str> = FMUS.iter().map(|f| f.package).collect();
-    let bins = portable::build(&root(), venv.as_deref().map_err(String::clone), &packages)?;
-    // A build of their own: built together with the FMI 2.0 crates, cargo would unify the
-    // features of the model crates, and the FMI 3.0 binaries would carry the fmi2 symbols.
-    let packages3: Vec<&str> = FMUS3.iter().map(|f| f.package).collect();
-    let bins3 = portable::build(&root(), venv.as_deref().map_err(String::clone), &packages3)?;
-    if bins3.dir != bins.dir {
-        bail!("the FMI 2.0 and FMI 3.0 binaries were built differently (zig for one only)");
-    }
+    let portable = fmus::build(venv.as_deref().map_err(String::clone))?;
     model_descriptions()?;
-    let fmus = FMUS
-        .iter()
-        .map(|f| pack(f, &bins.dir))
-        .collect::<Result<Vec<_>>>()?;
-    for f in FMUS3 {
-        pack3(f, &bins.dir)?;
+    let mut fmus2 = Vec::new();
+    for f in FMUS {
+        let packed = fmus::pack(f)?;
+        if f.version == Fmi::V2 {
+            fmus2.push(packed);
+        }
     }
-    Ok((fmus, bins))
+    Ok((fmus2, portable))
 }
 
-/// The checks of the packed binaries: the 34 symbols, the glibc baseline, valgrind memcheck.
-fn check_binaries(bins: &portable::Binaries) -> Result<()> {
+/// The checks of the packed binaries: the exported symbols, the glibc baseline, valgrind
+/// memcheck.
+fn check_binaries(portable: bool) -> Result<()> {
     let mut xmls = Vec::new();
     for f in FMUS {
-        check_symbols(f, &bins.dir)?;
-        portable::check_glibc(f.model_identifier, &so_in(&bins.dir, f), bins.portable)?;
-        xmls.push(description(f, "xml")?);
+        fmus::check_symbols(f)?;
+        portable::check_glibc(&f.label(), &f.so(), portable)?;
+        xmls.push(f.description("xml")?);
     }
-    for f in FMUS3 {
-        check_symbols3(f, &bins.dir)?;
-        let id = format!("3.0/{}", f.model_identifier);
-        portable::check_glibc(&id, &so3_in(&bins.dir, f), bins.portable)?;
-    }
-    let sos: Vec<PathBuf> = FMUS.iter().map(|f| so_in(&bins.dir, f)).collect();
-    let fmus: Vec<memcheck::Fmu> = FMUS
-        .iter()
-        .zip(&sos)
-        .zip(&xmls)
-        .map(|((f, so), xml)| memcheck::Fmu {
-            id: f.model_identifier,
-            so,
-            xml,
-        })
-        .collect();
-    memcheck::run(&root(), &fmus)?;
-    let xmls3 = FMUS3.iter().map(description3).collect::<Result<Vec<_>>>()?;
-    let sos3: Vec<PathBuf> = FMUS3.iter().map(|f| so3_in(&bins.dir, f)).collect();
-    let fmus3: Vec<memcheck::Fmu> = FMUS3
-        .iter()
-        .zip(&sos3)
-        .zip(&xmls3)
-        .map(|((f, so), xml)| memcheck::Fmu {
-            id: f.model_identifier,
-            so,
-            xml,
-        })
-        .collect();
-    memcheck::run3(&root(), &fmus3)
+    let sos: Vec<PathBuf> = FMUS.iter().map(Fmu::so).collect();
+    let of = |version: Fmi| -> Vec<memcheck::Fmu> {
+        FMUS.iter()
+            .zip(&sos)
+            .zip(&xmls)
+            .filter(|((f, _), _)| f.version == version)
+            .map(|((f, so), xml)| memcheck::Fmu {
+                id: f.model_identifier,
+                so,
+                xml,
+            })
+            .collect()
+    };
+    memcheck::run(&root(), &of(Fmi::V2))?;
+    memcheck::run3(&root(), &of(Fmi::V3))
 }
 
 /// Pack the triangle systems: target/ssp/PrrTriangle.ssp (systems/PrrTriangle.ssd, the
@@ -489,8 +211,11 @@ fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
     let triangle: Vec<PathBuf> = fmus
         .iter()
         .filter(|p| {
-            FMUS.iter()
-                .any(|f| f.triangle && p.file_stem().is_some_and(|s| s == f.model_identifier))
+            FMUS.iter().any(|f| {
+                f.triangle
+                    && f.version == Fmi::V2
+                    && p.file_stem().is_some_and(|s| s == f.model_identifier)
+            })
         })
         .cloned()
         .collect();
@@ -748,7 +473,7 @@ fn python_package(venv: &Path) -> Result<()> {
 fn test() -> Result<()> {
     clippy()?;
     // The master's tests load the packed FMUs and the SSP: build them first.
-    let (fmus, bins) = fmu_binaries()?;
+    let (fmus, portable) = fmu_binaries()?;
     ssp(&fmus)?;
     let venv = venv()?;
     let reference = reference::build(&root(), Some(&venv))?;
@@ -764,7 +489,7 @@ fn test() -> Result<()> {
     tests.args(["test", "--workspace", "--release"]);
     with_artifacts(&mut tests);
     run(&mut tests)?;
-    check_binaries(&bins)?;
+    check_binaries(portable)?;
     run(cargo().args(["build", "--release", "-p", "cosim", "-p", "prr-study"]))?;
     python_package(&venv)?;
     let mut pytest = Command::new(venv.join("bin/python"));
@@ -792,7 +517,7 @@ fn test() -> Result<()> {
     eprintln!(
         "xtask: all checks passed ({} FMI 2.0 FMUs, {} FMI 3.0 FMUs)",
         fmus.len(),
-        FMUS3.len()
+        FMUS.iter().filter(|f| f.version == Fmi::V3).count()
     );
     Ok(())
 }

@@ -21,9 +21,18 @@ pub struct Binaries {
     pub portable: bool,
 }
 
-/// Build `packages` in release: with cargo-zigbuild from `venv` (or why there is none) when it
-/// works, else (one line says why) with the host toolchain.
-pub fn build(root: &Path, venv: Result<&Path, String>, packages: &[&str]) -> Result<Binaries> {
+/// Where the builds put the binaries (zig, host toolchain), from the root.
+pub const OUTPUT_DIRS: [&str; 2] = ["target/x86_64-unknown-linux-gnu/release", "target/release"];
+
+/// Build `packages` in release (with the cargo arguments `args`): with cargo-zigbuild from
+/// `venv` (or why there is none) when it works, else (one line says why) with the host
+/// toolchain.
+pub fn build(
+    root: &Path,
+    venv: Result<&Path, String>,
+    packages: &[&str],
+    args: &[String],
+) -> Result<Binaries> {
     let (major, minor) = GLIBC_BASELINE;
     let why = match venv.map(|v| v.join("bin/cargo-zigbuild")) {
         Ok(zigbuild) if zigbuild.exists() => {
@@ -44,11 +53,12 @@ pub fn build(root: &Path, venv: Result<&Path, String>, packages: &[&str]) -> Res
             for p in packages {
                 c.args(["-p", p]);
             }
+            c.args(args);
             eprintln!("xtask: running {c:?}");
             match c.status() {
                 Ok(s) if s.success() => {
                     return Ok(Binaries {
-                        dir: root.join("target").join(TARGET).join("release"),
+                        dir: root.join(OUTPUT_DIRS[0]),
                         portable: true,
                     });
                 }
@@ -67,12 +77,13 @@ pub fn build(root: &Path, venv: Result<&Path, String>, packages: &[&str]) -> Res
     for p in packages {
         c.args(["-p", p]);
     }
+    c.args(args);
     eprintln!("xtask: running {c:?}");
     if !c.status().context("could not start cargo")?.success() {
         bail!("the release build of the FMUs failed");
     }
     Ok(Binaries {
-        dir: root.join("target/release"),
+        dir: root.join(OUTPUT_DIRS[1]),
         portable: false,
     })
 }

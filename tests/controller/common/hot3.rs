@@ -2,14 +2,14 @@
 //! five input arrays, fmi3GetFloat64 of tau, eps and e, fmi3DoStep (for the no-allocation test
 //! and the benchmark next to the FMI 2.0 one).
 #![allow(unsafe_code)] // calls the FMI C boundary; each block has a `// SAFETY:` comment
-use fmi3::testing::{LogSink, capture};
-use fmi3::types::fmi3Status::{self, fmi3OK};
-use fmi3::types::*;
 use ::SyncController::{
     fmi3DoStep, fmi3EnterConfigurationMode, fmi3EnterInitializationMode, fmi3ExitConfigurationMode,
     fmi3ExitInitializationMode, fmi3FreeInstance, fmi3GetFloat64, fmi3InstantiateCoSimulation,
     fmi3SetFloat64, fmi3SetInt64, fmi3SetUInt64,
 };
+use fmi3::testing::{LogSink, capture};
+use fmi3::types::fmi3Status::{self, fmi3OK};
+use fmi3::types::*;
 use std::ffi::CString;
 
 /// The FMI 3.0 value references of the rows (VR 0 is n): q_ref .. v, then tau, eps, e, and

@@ -28,10 +28,7 @@ pub struct Valid<P>(P);
 impl<P> Valid<P> {
     /// `p` if it passes `check`: how a law's [`ControlLaw::validate`] makes its valid set (also
     /// a law defined outside this crate).
-    pub fn checked(
-        p: P,
-        check: impl FnOnce(&P) -> Result<(), LawError>,
-    ) -> Result<Self, LawError> {
+    pub fn checked(p: P, check: impl FnOnce(&P) -> Result<(), LawError>) -> Result<Self, LawError> {
         check(&p).map(|()| Valid(p))
     }
 

@@ -19,7 +19,9 @@ fn read_md(path: &Path) -> FmiModelDescription {
 
 /// The real, checked-in modelDescription of the controller FMU.
 pub fn controller_md() -> FmiModelDescription {
-    read_md(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/SyncController.xml"))
+    read_md(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/SyncController.xml"),
+    )
 }
 
 pub fn plant_md() -> FmiModelDescription {

@@ -1,0 +1,284 @@
+//! The FMUs of the workspace: one table ([`FMUS`]), one build ([`build`]), one packer
+//! ([`pack`]) and one symbol check ([`check_symbols`]) for both FMI versions.
+//!
+//! A model is one crate (`src/` for SyncController, `plant-fmu/`, `trajectory-fmu/`) that holds
+//! the C functions of every FMU built from it; a cargo feature chooses which set is the
+//! binary's symbols (see `fmi2::export_fmu!`). Each feature set is one build, whose
+//! `lib<crate>.so` is copied to `target/fmu-bin/<version>/<modelIdentifier>.so` before the
+//! next build overwrites it; the packer and the checks read from there.
+
+use anyhow::{Context, Result, bail};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::{Entry, cargo, output, portable, root, write_zip};
+
+/// The FMI version of an FMU.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+impl Fmi {
+    /// The folder of the packed FMU under target/fmu ("" or "3.0").
+    pub fn subdir(self) -> &'static str {
+        match self {
+            Fmi::V2 => "",
+            Fmi::V3 => "3.0",
+        }
+    }
+    /// The folder of the checked-in modelDescription under modelDescription/.
+    fn md_dir(self) -> &'static str {
+        self.subdir()
+    }
+    /// The binaries folder of the x86_64 Linux binary in the FMU.
+    fn platform(self) -> &'static str {
+        match self {
+            Fmi::V2 => "linux64",
+            Fmi::V3 => "x86_64-linux",
+        }
+    }
+    /// The prefix of every function the binary exports, and how many there are.
+    fn symbols(self) -> (&'static str, usize) {
+        match self {
+            Fmi::V2 => ("fmi2", 34),
+            Fmi::V3 => ("fmi3", FMI3_FUNCTIONS),
+        }
+    }
+}
+
+/// The number of fmi3 functions every FMI 3.0 binary exports (fmi3Functions.h).
+const FMI3_FUNCTIONS: usize = 75;
+
+/// One FMU: a build of a model crate with one feature, which makes this FMU's C functions
+/// the binary's symbols.
+pub struct Fmu {
+    /// The cargo package of the model.
+    pub package: &'static str,
+    /// The package's cdylib (`lib<lib>.so`).
+    lib: &'static str,
+    pub model_identifier: &'static str,
+    pub version: Fmi,
+    /// The feature of this FMU's symbols.
+    feature: &'static str,
+    /// The package's binary that prints the modelDescription, and the argument that selects
+    /// this FMU (before `xml|html|markdown`).
+    description_bin: &'static str,
+    variant: Option<&'static str>,
+    /// Part of the P-R-R triangle system: packed into PrrTriangle.ssp (FMI 2.0) or
+    /// PrrTriangle3.ssp (FMI 3.0), its variable table generated into docs/fmus.md (FMI 2.0).
+    pub triangle: bool,
+}
+
+/// A model crate: its package, its cdylib and its description binary.
+struct Model(&'static str, &'static str, &'static str);
+
+const CONTROLLER: Model = Model(
+    "sync-controller",
+    "SyncController",
+    "sync-controller-description",
+);
+const PLANT: Model = Model("prr-plant-fmu", "PrrPlant", "prr-plant-description");
+const TRAJECTORY: Model = Model(
+    "prr-trajectory-fmu",
+    "PrrTrajectory",
+    "prr-trajectory-description",
+);
+
+/// The FMU `model_identifier` built from `model` with `feature` (and the description
+/// binary's selector `variant`).
+const fn fmu(
+    model: Model,
+    model_identifier: &'static str,
+    version: Fmi,
+    feature: &'static str,
+    variant: Option<&'static str>,
+    triangle: bool,
+) -> Fmu {
+    Fmu {
+        package: model.0,
+        lib: model.1,
+        model_identifier,
+        version,
+        feature,
+        description_bin: model.2,
+        variant,
+        triangle,
+    }
+}
+
+/// Every FMU the xtask packs, FMI 2.0 first (in this order: the triangle's three, then the
+/// controller for other numbers of joints), then FMI 3.0.
+#[rustfmt::skip]
+pub const FMUS: &[Fmu] = &[
+    fmu(CONTROLLER, "SyncController", Fmi::V2, "fmi2", None, true),
+    fmu(PLANT, "PrrPlant", Fmi::V2, "fmi2", None, true),
+    fmu(TRAJECTORY, "PrrTrajectory", Fmi::V2, "fmi2", None, true),
+    fmu(CONTROLLER, "SyncController2", Fmi::V2, "n2", Some("n2"), false),
+    fmu(CONTROLLER, "SyncController4", Fmi::V2, "n4", Some("n4"), false),
+    fmu(CONTROLLER, "SyncController6", Fmi::V2, "n6", Some("n6"), false),
+    fmu(CONTROLLER, "SyncController", Fmi::V3, "fmi3", Some("fmi3"), true),
+    fmu(PLANT, "PrrPlant", Fmi::V3, "fmi3", Some("fmi3"), true),
+    fmu(TRAJECTORY, "PrrTrajectory", Fmi::V3, "fmi3", Some("fmi3"), true),
+];
+
+impl Fmu {
+    /// `fmi2` or `fmi3` and the model identifier, for messages.
+    pub fn label(&self) -> String {
+        match self.version {
+            Fmi::V2 => self.model_identifier.to_string(),
+            Fmi::V3 => format!("3.0/{}", self.model_identifier),
+        }
+    }
+
+    /// What the description binary prints: `xml`, `html` or `markdown`.
+    pub fn description(&self, what: &str) -> Result<String> {
+        let mut c = cargo();
+        c.args(["run", "--quiet", "--release", "-p", self.package, "--bin"])
+            .arg(self.description_bin)
+            .arg("--");
+        c.args(self.variant).arg(what);
+        output(&mut c)
+    }
+
+    /// The checked-in modelDescription/[3.0/]<id>.xml.
+    pub fn checked_in(&self) -> PathBuf {
+        root()
+            .join("modelDescription")
+            .join(self.version.md_dir())
+            .join(format!("{}.xml", self.model_identifier))
+    }
+
+    /// The binary of this FMU, copied out of the build (see the module docs).
+    pub fn so(&self) -> PathBuf {
+        root()
+            .join("target/fmu-bin")
+            .join(match self.version {
+                Fmi::V2 => "2.0",
+                Fmi::V3 => "3.0",
+            })
+            .join(format!("{}.so", self.model_identifier))
+    }
+
+    /// The packed FMU: target/fmu/[3.0/]<id>.fmu.
+    pub fn packed(&self) -> PathBuf {
+        root()
+            .join("target/fmu")
+            .join(self.version.subdir())
+            .join(format!("{}.fmu", self.model_identifier))
+    }
+}
+
+/// Build every FMU's binary (portably where zig can be had, see `portable`), one build per
+/// feature, each copied to [`Fmu::so`]. Returns whether the builds were portable.
+pub fn build(venv: Result<&Path, String>) -> Result<bool> {
+    let mut features: Vec<&str> = FMUS.iter().map(|f| f.feature).collect();
+    features.dedup();
+    let mut portable = None;
+    for feature in features {
+        let fmus: Vec<&Fmu> = FMUS.iter().filter(|f| f.feature == feature).collect();
+        let mut packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
+        packages.dedup();
+        let mut args = vec!["--no-default-features".to_string(), "--features".into()];
+        args.push(
+            packages
+                .iter()
+                .map(|p| format!("{p}/{feature}"))
+                .collect::<Vec<_>>()
+                .join(","),
+        );
+        // A build of another feature may have left these: make cargo link them anew.
+        for f in &fmus {
+            for d in portable::OUTPUT_DIRS {
+                for d in [root().join(d), root().join(d).join("deps")] {
+                    let _ = std::fs::remove_file(d.join(format!("lib{}.so", f.lib)));
+                }
+            }
+        }
+        let bins = portable::build(&root(), venv.clone(), &packages, &args)?;
+        if portable.is_some_and(|p| p != bins.portable) {
+            bail!("the FMU binaries were built differently (zig for some only)");
+        }
+        portable = Some(bins.portable);
+        for f in fmus {
+            let from = bins.dir.join(format!("lib{}.so", f.lib));
+            let to = f.so();
+            std::fs::create_dir_all(to.parent().unwrap())?;
+            std::fs::copy(&from, &to).with_context(|| {
+                format!(
+                    "{} not found: the release build of {} (feature {feature}) did not produce it",
+                    from.display(),
+                    f.package
+                )
+            })?;
+        }
+    }
+    Ok(portable.unwrap_or(false))
+}
+
+/// Pack target/fmu/[3.0/]<id>.fmu: modelDescription.xml, the binary, and (FMI 2.0) the
+/// documentation.
+pub fn pack(f: &Fmu) -> Result<PathBuf> {
+    let so = f.so();
+    let xml = f.description("xml")?;
+    let mut entries = vec![
+        Entry::file("modelDescription.xml", xml.into_bytes()),
+        Entry::executable(
+            format!(
+                "binaries/{}/{}.so",
+                f.version.platform(),
+                f.model_identifier
+            ),
+            std::fs::read(&so)
+                .with_context(|| format!("{} (run cargo xtask fmu)", so.display()))?,
+        ),
+    ];
+    if f.version == Fmi::V2 {
+        entries.push(Entry::file(
+            "documentation/index.html",
+            f.description("html")?.into_bytes(),
+        ));
+    }
+    let fmu = f.packed();
+    write_zip(&fmu, entries)?;
+    Ok(fmu)
+}
+
+/// `nm -D` of the binary must show exactly the FMU's fmi2 (34) or fmi3 (75) functions and
+/// nothing else of ours.
+pub fn check_symbols(f: &Fmu) -> Result<()> {
+    let so = f.so();
+    let Ok(out) = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&so)
+        .output()
+    else {
+        eprintln!(
+            "xtask: nm not found, symbol check of {} skipped (install binutils)",
+            f.label()
+        );
+        return Ok(());
+    };
+    let out = String::from_utf8(out.stdout)?;
+    let syms: Vec<&str> = out
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    let (prefix, count) = f.version.symbols();
+    let foreign: Vec<&&str> = syms.iter().filter(|s| !s.starts_with(prefix)).collect();
+    if !foreign.is_empty() || syms.len() != count {
+        bail!(
+            "{}: exported symbols must be exactly the {count} {prefix} functions; found {} ({} others: {:?})",
+            f.label(),
+            syms.len(),
+            foreign.len(),
+            foreign
+        );
+    }
+    eprintln!(
+        "xtask: {}.so exports exactly the {count} {prefix} functions",
+        f.label()
+    );
+    Ok(())
+}
