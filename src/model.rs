@@ -134,7 +134,7 @@ pub mod defaults {
 
 /// The controller for `N` axes: the internal states, one per law, so that switching the law
 /// between runs needs no reallocation. `SyncController` (n = 3) is [`SyncController`]; the
-/// FMUs for other n are `SyncController<n>` (see `controllers/`). The laws it offers are listed
+/// FMUs for other n are `SyncController<n>` (the features `n2`, `n4`, `n6` of this crate, see `src/lib.rs`). The laws it offers are listed
 /// in one place, [`registry`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SyncControllerN<const N: usize> {

@@ -16,19 +16,21 @@ fn hot_path_does_not_allocate() {
 }
 
 #[test]
-fn hot_path_of_the_other_n_does_not_allocate() {
-    {
-        use ::SyncController::n2::*;
-        common::hot_path::assert_no_allocation::<2>(&fmi2::fuzz_api!());
-    }
-    {
-        use ::SyncController::n4::*;
-        common::hot_path::assert_no_allocation::<4>(&fmi2::fuzz_api!());
-    }
-    {
-        use ::SyncController::n6::*;
-        common::hot_path::assert_no_allocation::<6>(&fmi2::fuzz_api!());
-    }
+fn hot_path_of_sync_controller_2_does_not_allocate() {
+    use ::SyncController::n2::*;
+    common::hot_path::assert_no_allocation::<2>(&fmi2::fuzz_api!());
+}
+
+#[test]
+fn hot_path_of_sync_controller_4_does_not_allocate() {
+    use ::SyncController::n4::*;
+    common::hot_path::assert_no_allocation::<4>(&fmi2::fuzz_api!());
+}
+
+#[test]
+fn hot_path_of_sync_controller_6_does_not_allocate() {
+    use ::SyncController::n6::*;
+    common::hot_path::assert_no_allocation::<6>(&fmi2::fuzz_api!());
 }
 
 #[test]

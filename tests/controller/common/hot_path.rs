@@ -1,6 +1,6 @@
 //! The controller's hot path through the exported C functions: set inputs, get outputs, doStep,
 //! for the SyncController of any n (its `fmi2*` symbols given as an [`Api`]). Shared by the
-//! no-allocation tests of every controller FMU (tests/no_alloc.rs, controllers/n*/tests/no_alloc.rs) and
+//! no-allocation tests of every controller FMU (tests/controller/no_alloc.rs: n = 2, 3, 4, 6) and
 //! the benchmark.
 #![allow(unsafe_code)] // calls the FMI C boundary / implements an allocator; each block has a `// SAFETY:` comment
 
