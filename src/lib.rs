@@ -1,6 +1,6 @@
 //! SyncController: synchronized (cross-coupled) control of parallel manipulators (Sun, Ren,
 //! Mills et al., IJRR 2006) as FMI Co-Simulation FMUs. One model, built as:
-//! - `SyncController.fmu` (FMI 2.0, n = 3, the P-R-R manipulator; feature `fmi2`, the default),
+//! - `SyncController.fmu` (FMI 2.0, n = 3, the P-R-R manipulator; feature `fmi2`),
 //! - `SyncController2/4/6.fmu` (FMI 2.0, n = 2, 4, 6; features `n2`, `n4`, `n6`),
 //! - `3.0/SyncController.fmu` (FMI 3.0, n = 2..16 set in configuration mode; feature `fmi3`).
 //!
@@ -10,7 +10,8 @@
 //!   the laws, on the version-free core `fmu-core`.
 //! - [`fmu3`]: the FMI 3.0 FMU (arrays over the joints, the structural parameter `n`).
 //! - The C functions of every build exist in every build (the tests call them in-process);
-//!   the features above choose which set is the binary's symbols.
+//!   the features above choose which set is the binary's symbols (none by default, so that
+//!   the workspace links every FMU crate in-process side by side).
 #![allow(non_snake_case)]
 
 pub use sync_control::laws;

@@ -6,8 +6,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use test_support::alloc_counter;
-#[path = "../tests/common_plant.rs"]
-mod common_plant;
+use test_support::hot_plant as common_plant;
 
 #[global_allocator]
 static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;

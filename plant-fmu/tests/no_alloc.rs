@@ -1,7 +1,7 @@
 //! The plant's hot path (fmi2SetReal + fmi2DoStep with 20 RK4 substeps + fmi2GetReal) does
 //! not allocate.
 use test_support::alloc_counter;
-mod common_plant;
+use test_support::hot_plant as common_plant;
 
 #[global_allocator]
 static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;

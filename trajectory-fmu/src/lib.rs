@@ -190,7 +190,8 @@ pub mod fmu3 {
     }
 }
 
-// The C functions of both FMI versions: the fmi2 ones are the binary's symbols with the feature
-// `fmi2` (the default), the fmi3 ones with `fmi3`; `cargo xtask fmu` builds each on its own.
+// The C functions of both FMI versions (the tests call them in-process): the fmi2 ones are the
+// binary's symbols with the feature `fmi2`, the fmi3 ones with `fmi3` (none by default);
+// `cargo xtask fmu` builds each on its own.
 fmi2::export_fmu!(crate::PrrTrajectory, exported_if(feature = "fmi2"));
 fmi3::export_fmu3!(crate::fmu3::PrrTrajectory3, exported_if(feature = "fmi3"));

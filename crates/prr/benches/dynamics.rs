@@ -11,7 +11,7 @@
 //! `prr/benches/callgrind.sh` runs this binary under `valgrind --tool=callgrind` with
 //! `PRR_CALLGRIND=<eval|substep>-<baseline|new>` (collection only inside the counted loop).
 
-mod baseline_dynamics;
+use test_support::baseline_dynamics;
 
 use std::hint::black_box;
 use std::time::Instant;

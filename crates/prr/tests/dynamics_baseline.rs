@@ -1,11 +1,10 @@
-//! Today's dynamics evaluation against the frozen baseline (`benches/baseline_dynamics.rs`,
+//! Today's dynamics evaluation against the frozen baseline (`test_support::baseline_dynamics`,
 //! the body-by-body NOC code before issue 12): equal to round-off on many random states, and
 //! an RK4 integration with each stays equal to round-off over a second of closed-loop motion.
 
 mod common;
 
-#[path = "../benches/baseline_dynamics.rs"]
-mod baseline_dynamics;
+use test_support::baseline_dynamics;
 
 use common::*;
 use nalgebra::{Matrix3, Vector3};

@@ -25,10 +25,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-#[path = "../tests/common_passthrough.rs"]
-mod common_passthrough;
-#[path = "../tests/common_rss.rs"]
-mod common_rss;
+use test_support::passthrough as common_passthrough;
+use test_support::rss as common_rss;
 
 use cosim::import::{Fmu, Instance, Slave};
 use cosim::results::CsvWriter;
@@ -323,6 +321,7 @@ fn main() {
     // a -> b -> c (c -> a would be an algebraic loop: every Passthrough output is direct
     // feedthrough); a's inputs stay at their start values.
     let chain = common_passthrough::passthrough_system(
+        env!("PASSTHROUGH_FMU"),
         dir.path(),
         "PassthroughChain",
         &["a", "b", "c"],

@@ -2,11 +2,10 @@
 //! arrays connected as a whole, the parameter sets in FMI 3.0 names) equals the FMI 2.0
 //! triangle (target/ssp/PrrTriangle.ssp) bit for bit, for each law and each master algorithm.
 //! Both are packed by `cargo xtask ssp`.
-#[macro_use]
-mod artifacts;
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
+use test_support::{artifacts, require};
 
 /// `cosim run` into `out`, its columns by name (FMI 2.0 names: an FMI 3.0 array element
 /// `c.X[i]` is renamed `c.X_i`, the flat name FMI 2.0 gives it).

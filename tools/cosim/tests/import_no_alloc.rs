@@ -2,8 +2,7 @@
 //! side. Counted with a global allocator; the FMU binaries use their own allocator (malloc), so
 //! only the importer is measured. One test in this binary, so no other thread allocates.
 #![allow(unsafe_code)] // calls the FMI C boundary / implements an allocator; each block has a `// SAFETY:` comment
-#[macro_use]
-mod artifacts;
+use test_support::{artifacts, require};
 
 mod import_support;
 

@@ -1,6 +1,5 @@
 //! The importer against the project's own SyncController.fmu (built by `cargo xtask fmu`).
-#[macro_use]
-mod artifacts;
+use test_support::{artifacts, require};
 
 mod import_support;
 

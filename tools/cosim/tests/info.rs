@@ -1,7 +1,7 @@
 //! `cosim info` on a bare FMU and on an SSP system, and its error path.
 mod common_cli;
-mod common_passthrough;
 use common_cli::*;
+use test_support::passthrough as common_passthrough;
 
 #[test]
 fn info_describes_an_fmu_by_its_variables() {
@@ -22,6 +22,7 @@ fn info_describes_an_fmu_by_its_variables() {
 fn info_describes_a_system_by_its_components_and_connections() {
     let d = tempfile::tempdir().unwrap();
     let ssd = common_passthrough::passthrough_system(
+        env!("PASSTHROUGH_FMU"),
         d.path(),
         "chain",
         &["a", "b", "c"],

@@ -2,12 +2,11 @@
 //! (built by `cargo xtask ssp`) and on systems of the C test FMUs: the failure paths,
 //! determinism, an algebraic loop, results that survive (streaming, SIGTERM, --out checked
 //! first, step limits), compare on fmpy-style files, messages told once.
-#[macro_use]
-mod artifacts;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use test_support::{artifacts, require};
 
-mod common_passthrough;
+use test_support::passthrough as common_passthrough;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -29,6 +28,7 @@ fn ssp() -> PathBuf {
 
 fn chain(dir: &Path) -> PathBuf {
     common_passthrough::passthrough_system(
+        env!("PASSTHROUGH_FMU"),
         dir,
         "Chain",
         &["a", "b", "c"],
@@ -214,6 +214,7 @@ fn bad_command_lines_are_clear_errors() {
 fn an_algebraic_loop_is_an_error_that_names_it() {
     let d = tempfile::tempdir().unwrap();
     let path = common_passthrough::passthrough_system(
+        env!("PASSTHROUGH_FMU"),
         d.path(),
         "Loop",
         &["a", "b"],
@@ -420,9 +421,15 @@ fn a_discarded_step_is_told_in_words() {
     let d = tempfile::tempdir().unwrap();
     let o = cosim(&[
         "run",
-        common_passthrough::passthrough_system(d.path(), "Two", &["a", "b"], &[("a", "b")])
-            .to_str()
-            .unwrap(),
+        common_passthrough::passthrough_system(
+            env!("PASSTHROUGH_FMU"),
+            d.path(),
+            "Two",
+            &["a", "b"],
+            &[("a", "b")],
+        )
+        .to_str()
+        .unwrap(),
         "--set",
         "b.gain=1e300",
         "--set",

@@ -10,8 +10,7 @@
 //!
 //! One test in this binary, so no other test thread allocates.
 #![allow(unsafe_code)] // implements an allocator; each block has a `// SAFETY:` comment
-#[macro_use]
-mod artifacts;
+use test_support::{artifacts, require};
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;

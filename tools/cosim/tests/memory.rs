@@ -8,9 +8,8 @@
 //!
 //! Its own test binary without the libtest harness (`harness = false`): `main` doubles as the
 //! measuring child process.
-#[macro_use]
-mod artifacts;
-mod common_rss;
+use test_support::rss as common_rss;
+use test_support::{artifacts, require};
 
 use std::path::Path;
 

@@ -6,8 +6,8 @@
 //! - Jacobi: as ordered here (it differs only where an output has direct feedthrough: see
 //!   master_cli's algebraic-loop test).
 mod common_cli;
-mod common_passthrough;
 use common_cli::*;
+use test_support::passthrough as common_passthrough;
 
 #[test]
 fn ordered_gauss_seidel_and_jacobi_give_their_exact_values() {

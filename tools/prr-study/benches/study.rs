@@ -9,8 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-#[path = "../tests/common_inprocess.rs"]
-mod common_inprocess;
+use test_support::inprocess as common_inprocess;
 
 use cosim::ssp::SspArchive;
 use cosim::system::{Options, load};

@@ -3,9 +3,7 @@
 //! joint positions by less than 1e-6 m, for every controller, with the demo's 50 N load.
 //! Exact sensing (enc_res = 0, true velocities): with the 1.5 um encoder a state change of
 //! 1e-7 m can move a count, and the count the controller sees is not an integration error.
-#[macro_use]
-#[path = "../../cosim/tests/artifacts/mod.rs"]
-mod artifacts;
+use test_support::{artifacts, require};
 
 use cosim::results::Results;
 use cosim::ssp::ParameterValue;

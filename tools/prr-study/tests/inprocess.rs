@@ -1,12 +1,10 @@
 //! The co-simulation through FMI (cosim) equals the same Rust models stepped in-process:
 //! the FMI layer and the master add no numerical effect.
-#[macro_use]
-#[path = "../../cosim/tests/artifacts/mod.rs"]
-mod artifacts;
-mod common_inprocess;
 use cosim::ssp::SspArchive;
 use cosim::system::{Options, load};
 use std::path::Path;
+use test_support::inprocess as common_inprocess;
+use test_support::{artifacts, require};
 
 #[test]
 fn cosim_equals_in_process_models_bit_for_bit() {

@@ -1,9 +1,7 @@
 //! Instances reused across the runs of a sweep (fmi2Reset, `Simulation::reset_for`) give the
 //! rows of instances made anew, bit for bit, whatever ran before on the same thread: other
 //! parameter sets, other plants, runs that failed.
-#[macro_use]
-#[path = "../../cosim/tests/artifacts/mod.rs"]
-mod artifacts;
+use test_support::{artifacts, require};
 
 use cosim::system::{Options, Prepared};
 use prr_study::sweep::{self, Instances, Task};

@@ -1,10 +1,8 @@
 //! The study as a user meets it: `prr-study demo`, `tune`, `sweep`, `report` on the packed
 //! PrrTriangle.ssp (built by `cargo xtask ssp`), checked against docs/study.md and results/.
-#[macro_use]
-#[path = "../../cosim/tests/artifacts/mod.rs"]
-mod artifacts;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use test_support::{artifacts, require};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -6,8 +6,8 @@
 //! body by body from 2x3 twist maps, friction, and `forward_dynamics` by nalgebra's
 //! Cholesky. It is the reference that `benches/dynamics.rs` times the new code against (ratio
 //! measured in the same run) and that `tests/dynamics_baseline.rs` checks the new code
-//! against (equal to round-off). Included with `#[path]` by those two files only; the library
-//! never sees it.
+//! against (equal to round-off), both in crates/prr; the library never sees it (feature `prr`
+//! of test-support).
 
 #![allow(dead_code)]
 // Verbatim copy: `!(x >= y)` also rejects NaN (the library allows this lint crate-wide).

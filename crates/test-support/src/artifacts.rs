@@ -4,18 +4,11 @@
 //! the test binary says so once, on the terminal (not captured), naming the command that builds
 //! it. Under `cargo xtask test`, which builds them and sets `SYNCFMU_REQUIRE_ARTIFACTS=1`, a
 //! missing artifact is a failure, never a skip.
-#![allow(dead_code)]
-
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Once;
 
 static NOTICE: Once = Once::new();
-
-fn root() -> PathBuf {
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
-    manifest.join("../..")
-}
 
 /// `path` if it exists; else None after the one-line notice (or a panic under `cargo xtask test`).
 fn require(path: PathBuf, built_by: &str) -> Option<PathBuf> {
@@ -47,29 +40,23 @@ fn require(path: PathBuf, built_by: &str) -> Option<PathBuf> {
 
 /// `$FMU_DIR/<id>.fmu`, `FMU_DIR` defaulting to `<repo>/target/fmu`.
 pub fn fmu(id: &str) -> Option<PathBuf> {
-    let dir = std::env::var_os("FMU_DIR").map_or_else(|| root().join("target/fmu"), PathBuf::from);
+    let dir =
+        std::env::var_os("FMU_DIR").map_or_else(|| crate::root().join("target/fmu"), PathBuf::from);
     require(dir.join(format!("{id}.fmu")), "cargo xtask fmu")
 }
 
 /// `target/ssp/PrrTriangle.ssp`.
 pub fn triangle_ssp() -> Option<PathBuf> {
-    require(root().join("target/ssp/PrrTriangle.ssp"), "cargo xtask ssp")
+    require(
+        crate::root().join("target/ssp/PrrTriangle.ssp"),
+        "cargo xtask ssp",
+    )
 }
 
 /// `target/ssp/PrrTriangle3.ssp`: the triangle through the FMI 3.0 FMUs.
 pub fn triangle3_ssp() -> Option<PathBuf> {
     require(
-        root().join("target/ssp/PrrTriangle3.ssp"),
+        crate::root().join("target/ssp/PrrTriangle3.ssp"),
         "cargo xtask ssp",
     )
-}
-
-/// `let x = require!(artifacts::fmu("SyncController"));` returns from the test when absent.
-macro_rules! require {
-    ($e:expr) => {
-        match $e {
-            Some(p) => p,
-            None => return,
-        }
-    };
 }

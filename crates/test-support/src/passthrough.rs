@@ -1,25 +1,19 @@
 // Systems of the C test FMUs (Passthrough: y_i = gain u_i, direct feedthrough; Integrator:
 // y_i = x_i, dx_i/dt = gain u_i), for the algebraic-loop and scheme tests and the
 // master-overhead benchmark.
-#![allow(dead_code)]
 use cosim::ssp::{Component, Connection, Connector, ConnectorKind, System, write_ssp};
 use std::path::{Path, PathBuf};
 
 /// Components `names` of Passthrough.fmu and every signal i = 1..3 of each link `(from, to)`;
 /// components that are no link's target get no input connectors. Written as `dir/<name>.ssp`.
 pub fn passthrough_system(
+    fmu: &str,
     dir: &Path,
     name: &str,
     names: &[&str],
     links: &[(&str, &str)],
 ) -> PathBuf {
-    c_fmu_system(
-        dir,
-        name,
-        ("Passthrough", env!("PASSTHROUGH_FMU")),
-        names,
-        links,
-    )
+    c_fmu_system(dir, name, ("Passthrough", fmu), names, links)
 }
 
 /// As [`passthrough_system`] with the FMU `(stem, path)` (`resources/<stem>.fmu`).
