@@ -2,10 +2,10 @@
 
 use crate::log::CATEGORIES;
 use crate::model::{Model, ModelInfo};
-use crate::schema::*;
 use crate::snapshot::fnv1a64;
 use crate::units;
 use crate::variables::{Causality, Dependencies, Initial, VarType, Variability, Variable};
+use fmi_schema::fmi2::*;
 
 fn causality_str(c: Causality) -> &'static str {
     match c {
@@ -401,7 +401,7 @@ pub fn documentation_html<M: Model>() -> String {
         };
         let start = v
             .start
-            .map(crate::schema::xs_double::format)
+            .map(fmi_schema::xs_double::format)
             .unwrap_or_default();
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
@@ -468,7 +468,7 @@ pub fn description_main<M: Model>() -> std::process::ExitCode {
 /// The type, start and range cells of a variable's README row, each value in its own type
 /// (Integer `3`, Real `3.0`, Enumeration `1 (synchronous)`, Boolean `true`).
 fn typed_cells(info: &ModelInfo, v: &Variable) -> (String, String, String) {
-    let real: fn(f64) -> String = crate::schema::xs_double::format;
+    let real: fn(f64) -> String = fmi_schema::xs_double::format;
     let int: fn(f64) -> String = |x| format!("{}", x as i64);
     match v.ty {
         VarType::Enumeration(t) => {

@@ -8,8 +8,9 @@
 //! engine ([`fmu_core::engine`], shared with the FMI 3.0 adapter `fmi3`); this crate is the
 //! thin C shell around it: the C types ([`types`]), the symbols and panic containment
 //! ([`export`]), the allowed-state mask of each fmi2 function and the GUID check
-//! ([`instance`]), the log callback ([`log`]), and the modelDescription.xml (the [`schema`]
-//! types, also used by the importer to read foreign FMUs).
+//! ([`instance`]), the log callback ([`log`]), and the modelDescription.xml ([`description`],
+//! written with the [`schema`] types: `fmi_schema::fmi2`, re-exported here, which the importer
+//! also reads foreign FMUs with).
 #![warn(missing_docs)]
 
 pub mod description;
@@ -18,11 +19,14 @@ pub mod export;
 pub mod fuzz;
 pub mod instance;
 pub mod log;
-pub mod schema;
 pub mod snapshot;
 pub mod testing;
 pub mod types;
 pub mod uri;
+
+/// The FMI 2.0 modelDescription.xml types (read and write): `fmi_schema::fmi2`, re-exported so
+/// that `fmi2::schema::..` keeps naming them.
+pub use fmi_schema::fmi2 as schema;
 
 // The model core (independent of the FMI version), re-exported so that models and tools keep
 // naming it through the adapter: `fmi2::Model`, `fmi2::variables::..`, `fmi2::units::..`.

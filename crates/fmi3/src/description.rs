@@ -2,27 +2,21 @@
 //! arrays for the families (`<Dimension valueReference="0"/>` on the structural parameter, or
 //! `<Dimension start="n"/>`), `n` as a UInt64 structuralParameter, units and display units,
 //! Enumeration types, and the ModelStructure (`<Output>` and `<InitialUnknown>` with the
-//! dependencies of the flat table mapped onto the array variables).
+//! dependencies of the flat table mapped onto the array variables). The description is built
+//! as [`fmi_schema::fmi3`] values ([`model_description_struct`]) and written by its serializer.
 
-use std::fmt::Write;
-
+use fmi_schema::fmi3::{
+    BaseUnit, BooleanVariable, Category, CoSimulation, DefaultExperiment, Dimension, DisplayUnit,
+    EnumerationType, EnumerationVariable, Float64Variable, FmiModelDescription, Int32Variable,
+    Item, LogCategories, ModelStructure, ModelVariables, TypeDefinition, TypeDefinitions,
+    UInt64Variable, Unit, UnitDefinitions, Unknown, Variable as Variable3,
+};
 use fmu_core::engine::snapshot::fnv1a64;
 use fmu_core::units;
 use fmu_core::variables::{Causality, Dependencies, Initial, VarType, Variability, Variable};
 
 use crate::layout::{Kind, Layout, Var};
 use crate::{Axes, Fmu3};
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-fn num(x: f64) -> String {
-    format!("{x}")
-}
 
 fn causality(c: Causality) -> &'static str {
     match c {
@@ -45,13 +39,22 @@ fn variability(v: Variability) -> &'static str {
     }
 }
 
+fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
 /// An array's description from its row: `{i}` becomes `i`, `{next}` `i+1`.
 fn array_description(d: &str) -> String {
     d.replace("{i}", "i").replace("{next}", "i+1")
 }
 
-/// The dependencies of `v` (on flat value references) as FMI 3.0 value references.
-fn deps(layout: &Layout, flat: &[Variable], v: &Var, initial: bool) -> Option<String> {
+/// The dependencies of `v` (on flat value references) as FMI 3.0 value references; None: on
+/// every known.
+fn deps(layout: &Layout, flat: &[Variable], v: &Var, initial: bool) -> Option<Vec<u32>> {
     let mut out: Vec<u32> = Vec::new();
     for k in v.flat..v.flat + v.len {
         let d = match flat.get(k as usize) {
@@ -66,247 +69,258 @@ fn deps(layout: &Layout, flat: &[Variable], v: &Var, initial: bool) -> Option<St
     }
     out.sort_unstable();
     out.dedup();
-    Some(
-        out.iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(" "),
-    )
+    Some(out)
 }
 
-fn variable_xml<F: Fmu3>(s: &mut String, flat: &[Variable], v: &Var) {
+fn variable<F: Fmu3>(flat: &[Variable], v: &Var) -> Variable3 {
     let row = &F::ROWS[v.row];
     let x = &flat[v.flat as usize];
-    let tag = match v.kind {
-        Kind::Float64 => "Float64",
-        Kind::Int32 => "Int32",
-        Kind::Enumeration => "Enumeration",
-        Kind::Boolean => "Boolean",
-    };
     let description = if v.array {
         array_description(row.description)
     } else {
         x.description.clone()
     };
-    let _ = write!(
-        s,
-        "    <{tag} name=\"{}\" valueReference=\"{}\"",
-        esc(&v.name),
-        v.vr
-    );
-    if let VarType::Enumeration(t) = x.ty {
-        let _ = write!(s, " declaredType=\"{t}\"");
-    }
-    if !description.is_empty() {
-        let _ = write!(s, " description=\"{}\"", esc(&description));
-    }
-    let _ = write!(
-        s,
-        " causality=\"{}\" variability=\"{}\"",
-        causality(x.causality),
-        variability(x.variability)
-    );
-    if x.causality == Causality::Parameter {
-        if let Some(i) = x.initial {
-            let i = match i {
-                Initial::Exact => "exact",
-                Initial::Approx => "approx",
-                Initial::Calculated => "calculated",
-            };
-            let _ = write!(s, " initial=\"{i}\"");
-        }
-    }
-    if let Some(u) = x.unit {
-        let _ = write!(s, " unit=\"{}\"", esc(u));
-    }
-    if let Some(u) = x.display_unit {
-        let _ = write!(s, " displayUnit=\"{}\"", esc(u));
-    }
-    let int = |y: f64| format!("{}", y as i64);
-    let fmt: &dyn Fn(f64) -> String = match v.kind {
-        Kind::Float64 => &num,
-        Kind::Boolean => &|y: f64| (y != 0.0).to_string(),
-        _ => &int,
+    let name = v.name.clone();
+    let value_reference = v.vr;
+    let description = (!description.is_empty()).then_some(description);
+    let causality = Some(causality(x.causality).to_string());
+    let variability = Some(variability(x.variability).to_string());
+    // `initial` only on parameters: elsewhere the table's is the standard's default.
+    let initial = match (x.causality, x.initial) {
+        (Causality::Parameter, Some(i)) => Some(initial(i).to_string()),
+        _ => None,
     };
-    if v.kind != Kind::Enumeration && v.kind != Kind::Boolean {
-        if let Some(m) = x.min {
-            let _ = write!(s, " min=\"{}\"", fmt(m));
-        }
-        if let Some(m) = x.max {
-            let _ = write!(s, " max=\"{}\"", fmt(m));
-        }
+    let dimensions = match (v.array, F::AXES) {
+        (false, _) => Vec::new(),
+        (true, Axes::Structural { .. }) => vec![Dimension::ValueReference(0)],
+        (true, Axes::Fixed(n)) => vec![Dimension::Start(n as u64)],
+    };
+    let int = |y: f64| y as i32;
+    match v.kind {
+        Kind::Float64 => Variable3::Float64(Float64Variable {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial,
+            unit: x.unit.map(Into::into),
+            display_unit: x.display_unit.map(Into::into),
+            min: x.min,
+            max: x.max,
+            start: x.start.into_iter().collect(),
+            dimensions,
+            ..Default::default()
+        }),
+        Kind::Int32 => Variable3::Int32(Int32Variable {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial,
+            min: x.min.map(int),
+            max: x.max.map(int),
+            start: x.start.map(int).into_iter().collect(),
+            dimensions,
+            ..Default::default()
+        }),
+        Kind::Enumeration => Variable3::Enumeration(EnumerationVariable {
+            name,
+            value_reference,
+            declared_type: match x.ty {
+                VarType::Enumeration(t) => Some(t.into()),
+                _ => None,
+            },
+            description,
+            causality,
+            variability,
+            initial,
+            start: x.start.map(|y| y as i64).into_iter().collect(),
+            dimensions,
+            ..Default::default()
+        }),
+        Kind::Boolean => Variable3::Boolean(BooleanVariable {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial,
+            start: x.start.map(|y| y != 0.0).into_iter().collect(),
+            dimensions,
+            ..Default::default()
+        }),
     }
-    if let Some(st) = x.start {
-        let _ = write!(s, " start=\"{}\"", fmt(st));
-    }
-    if !v.array {
-        s.push_str("/>\n");
-        return;
-    }
-    s.push_str(">\n");
-    match F::AXES {
-        Axes::Structural { .. } => s.push_str("      <Dimension valueReference=\"0\"/>\n"),
-        Axes::Fixed(n) => {
-            let _ = writeln!(s, "      <Dimension start=\"{n}\"/>");
-        }
-    }
-    let _ = writeln!(s, "    </{tag}>");
 }
 
-fn units_xml(s: &mut String, flat: &[Variable]) {
-    let used: Vec<&units::Unit> = units::UNITS
+/// The units the variables use (and `s`, the unit of `time`), in the order of the registry.
+fn unit_definitions(flat: &[Variable]) -> Option<UnitDefinitions> {
+    let units: Vec<Unit> = units::UNITS
         .iter()
         .filter(|u| u.name == "s" || flat.iter().any(|v| v.unit == Some(u.name)))
+        .map(|u| {
+            let nz = |e: i32| (e != 0).then_some(e);
+            let b = u.base;
+            Unit {
+                name: u.name.into(),
+                base_unit: Some(BaseUnit {
+                    kg: nz(b.kg),
+                    m: nz(b.m),
+                    s: nz(b.s),
+                    a: nz(b.a),
+                    k: nz(b.k),
+                    mol: nz(b.mol),
+                    cd: nz(b.cd),
+                    rad: nz(b.rad),
+                    ..Default::default()
+                }),
+                display_units: u
+                    .display
+                    .iter()
+                    .map(|d| DisplayUnit {
+                        name: d.name.into(),
+                        factor: Some(d.factor),
+                        offset: (d.offset != 0.0).then_some(d.offset),
+                        inverse: None,
+                    })
+                    .collect(),
+            }
+        })
         .collect();
-    if used.is_empty() {
-        return;
-    }
-    s.push_str("  <UnitDefinitions>\n");
-    for u in used {
-        let b = u.base;
-        let mut base = String::new();
-        for (name, e) in [
-            ("kg", b.kg),
-            ("m", b.m),
-            ("s", b.s),
-            ("A", b.a),
-            ("K", b.k),
-            ("mol", b.mol),
-            ("cd", b.cd),
-            ("rad", b.rad),
-        ] {
-            if e != 0 {
-                let _ = write!(base, " {name}=\"{e}\"");
-            }
-        }
-        let _ = writeln!(s, "    <Unit name=\"{}\">", esc(u.name));
-        let _ = writeln!(s, "      <BaseUnit{base}/>");
-        for d in u.display {
-            let _ = write!(
-                s,
-                "      <DisplayUnit name=\"{}\" factor=\"{}\"",
-                esc(d.name),
-                num(d.factor)
-            );
-            if d.offset != 0.0 {
-                let _ = write!(s, " offset=\"{}\"", num(d.offset));
-            }
-            s.push_str("/>\n");
-        }
-        s.push_str("    </Unit>\n");
-    }
-    s.push_str("  </UnitDefinitions>\n");
+    (!units.is_empty()).then_some(UnitDefinitions { units })
 }
 
-/// The modelDescription.xml of `F` with the given instantiation token.
-pub fn model_description<F: Fmu3>(token: &str) -> String {
+/// The modelDescription of `F` with the given instantiation token.
+pub fn model_description_struct<F: Fmu3>(token: &str) -> FmiModelDescription {
     let n = F::AXES.start();
     let info = F::info(n);
     let flat = &info.variables;
     let layout = Layout::new(F::ROWS, n, flat);
     let caps = info.capabilities;
-    let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = write!(
-        s,
-        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{}\" instantiationToken=\"{token}\" description=\"{}\" author=\"{}\" version=\"{}\"",
-        esc(info.model_name),
-        esc(info.description),
-        esc(info.author),
-        esc(info.version)
-    );
-    if let Some(c) = info.copyright {
-        let _ = write!(s, " copyright=\"{}\"", esc(c));
-    }
-    if let Some(l) = info.license {
-        let _ = write!(s, " license=\"{}\"", esc(l));
-    }
-    let _ = writeln!(
-        s,
-        " generationTool=\"fmi3 (Rust) {}\" variableNamingConvention=\"structured\">",
-        env!("CARGO_PKG_VERSION")
-    );
-    let _ = writeln!(
-        s,
-        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"{}\" canGetAndSetFMUState=\"{}\" canSerializeFMUState=\"{}\" canBeInstantiatedOnlyOncePerProcess=\"{}\" providesDirectionalDerivatives=\"false\" providesAdjointDerivatives=\"false\" hasEventMode=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" providesIntermediateUpdate=\"false\"/>",
-        F::MODEL_IDENTIFIER,
-        caps.variable_step_size,
-        caps.get_and_set_state,
-        caps.serialize_state,
-        !caps.many_instances_per_process
-    );
-    units_xml(&mut s, flat);
-    if !info.enum_types.is_empty() {
-        s.push_str("  <TypeDefinitions>\n");
-        for e in &info.enum_types {
-            let _ = writeln!(
-                s,
-                "    <EnumerationType name=\"{}\" description=\"{}\">",
-                esc(e.name),
-                esc(e.description)
-            );
-            for i in &e.items {
-                let _ = writeln!(
-                    s,
-                    "      <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
-                    esc(i.name),
-                    i.value,
-                    esc(i.description)
-                );
-            }
-            s.push_str("    </EnumerationType>\n");
-        }
-        s.push_str("  </TypeDefinitions>\n");
-    }
-    s.push_str("  <LogCategories>\n");
-    for (c, d) in crate::log::DESCRIPTIONS {
-        let _ = writeln!(
-            s,
-            "    <Category name=\"{}\" description=\"{d}\"/>",
-            c.name()
-        );
-    }
-    s.push_str("  </LogCategories>\n");
-    let _ = write!(
-        s,
-        "  <DefaultExperiment startTime=\"{}\"",
-        num(info.start_time)
-    );
-    if let Some(t) = info.stop_time {
-        let _ = write!(s, " stopTime=\"{}\"", num(t));
-    }
-    let _ = writeln!(s, " stepSize=\"{}\"/>", num(info.step_size));
-    s.push_str("  <ModelVariables>\n");
+
+    let type_definitions = (!info.enum_types.is_empty()).then(|| TypeDefinitions {
+        types: info
+            .enum_types
+            .iter()
+            .map(|e| {
+                TypeDefinition::EnumerationType(EnumerationType {
+                    name: e.name.into(),
+                    description: Some(e.description.into()),
+                    items: e
+                        .items
+                        .iter()
+                        .map(|i| Item {
+                            name: i.name.into(),
+                            value: i.value.into(),
+                            description: Some(i.description.into()),
+                        })
+                        .collect(),
+                    ..Default::default()
+                })
+            })
+            .collect(),
+    });
+
+    let mut variables = Vec::new();
     if let Axes::Structural { start, min, max } = F::AXES {
-        let _ = writeln!(
-            s,
-            "    <UInt64 name=\"n\" valueReference=\"0\" description=\"number of axes (actuators in the ring); sets the size of every array\" causality=\"structuralParameter\" variability=\"fixed\" start=\"{start}\" min=\"{min}\" max=\"{max}\"/>"
-        );
+        variables.push(Variable3::UInt64(UInt64Variable {
+            name: "n".into(),
+            value_reference: 0,
+            description: Some(
+                "number of axes (actuators in the ring); sets the size of every array".into(),
+            ),
+            causality: Some("structuralParameter".into()),
+            variability: Some("fixed".into()),
+            start: vec![start as u64],
+            min: Some(min as u64),
+            max: Some(max as u64),
+            ..Default::default()
+        }));
     }
-    for v in &layout.vars {
-        variable_xml::<F>(&mut s, flat, v);
-    }
-    let _ = writeln!(
-        s,
-        "    <Float64 name=\"time\" valueReference=\"{}\" description=\"simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>",
-        layout.time_vr()
-    );
-    s.push_str("  </ModelVariables>\n  <ModelStructure>\n");
+    variables.extend(layout.vars.iter().map(|v| variable::<F>(flat, v)));
+    variables.push(Variable3::Float64(Float64Variable {
+        name: "time".into(),
+        value_reference: layout.time_vr(),
+        description: Some("simulation time".into()),
+        causality: Some("independent".into()),
+        variability: Some("continuous".into()),
+        unit: Some("s".into()),
+        ..Default::default()
+    }));
+
     let outputs: Vec<&Var> = layout
         .vars
         .iter()
         .filter(|v| flat[v.flat as usize].causality == Causality::Output)
         .collect();
-    for (tag, initial) in [("Output", false), ("InitialUnknown", true)] {
-        for v in &outputs {
-            let _ = write!(s, "    <{tag} valueReference=\"{}\"", v.vr);
-            if let Some(d) = deps(&layout, flat, v, initial) {
-                let _ = write!(s, " dependencies=\"{d}\"");
-            }
-            s.push_str("/>\n");
-        }
+    let unknowns = |initial: bool| -> Vec<Unknown> {
+        outputs
+            .iter()
+            .map(|v| Unknown {
+                value_reference: v.vr,
+                dependencies: deps(&layout, flat, v, initial),
+                dependencies_kind: None,
+            })
+            .collect()
+    };
+
+    FmiModelDescription {
+        fmi_version: "3.0".into(),
+        model_name: info.model_name.into(),
+        instantiation_token: token.into(),
+        description: Some(info.description.into()),
+        author: Some(info.author.into()),
+        version: Some(info.version.into()),
+        copyright: info.copyright.map(Into::into),
+        license: info.license.map(Into::into),
+        generation_tool: Some(format!("fmi3 (Rust) {}", env!("CARGO_PKG_VERSION"))),
+        variable_naming_convention: Some("structured".into()),
+        co_simulation: Some(CoSimulation {
+            model_identifier: F::MODEL_IDENTIFIER.into(),
+            can_handle_variable_communication_step_size: Some(caps.variable_step_size),
+            can_get_and_set_fmu_state: Some(caps.get_and_set_state),
+            can_serialize_fmu_state: Some(caps.serialize_state),
+            can_be_instantiated_only_once_per_process: Some(!caps.many_instances_per_process),
+            provides_directional_derivatives: Some(false),
+            provides_adjoint_derivatives: Some(false),
+            has_event_mode: Some(false),
+            can_return_early_after_intermediate_update: Some(false),
+            provides_intermediate_update: Some(false),
+            ..Default::default()
+        }),
+        unit_definitions: unit_definitions(flat),
+        type_definitions,
+        log_categories: Some(LogCategories {
+            categories: crate::log::DESCRIPTIONS
+                .iter()
+                .map(|(c, d)| Category {
+                    name: c.name().into(),
+                    description: Some((*d).into()),
+                })
+                .collect(),
+        }),
+        default_experiment: Some(DefaultExperiment {
+            start_time: Some(info.start_time),
+            stop_time: info.stop_time,
+            tolerance: None,
+            step_size: Some(info.step_size),
+        }),
+        model_variables: ModelVariables { variables },
+        model_structure: ModelStructure {
+            outputs: unknowns(false),
+            initial_unknowns: unknowns(true),
+            ..Default::default()
+        },
+        ..Default::default()
     }
-    s.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
-    s
+}
+
+/// The modelDescription.xml of `F` with the given instantiation token.
+pub fn model_description<F: Fmu3>(token: &str) -> String {
+    model_description_struct::<F>(token)
+        .to_xml()
+        .expect("the schema types always serialize")
 }
 
 /// The instantiationToken: a hash of the model description written with an empty token, so

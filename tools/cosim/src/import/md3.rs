@@ -1,12 +1,12 @@
-//! The FMI 3.0 modelDescription.xml, read as far as a Co-Simulation master needs it: the
-//! `<CoSimulation>` attributes, the DefaultExperiment, every variable with its type, causality,
-//! start values and `<Dimension>`s, and the ModelStructure's outputs (by value reference).
-//! Unknown elements and attributes (units, type definitions, annotations) are ignored.
+//! The master's view of an FMI 3.0 modelDescription.xml, as far as a Co-Simulation master
+//! needs it: the `<CoSimulation>` attributes, the DefaultExperiment, every variable with its
+//! type, causality, start values and `<Dimension>`s, and the ModelStructure's outputs (by value
+//! reference). The file is read with the schema types of [`fmi_schema::fmi3`] (tolerant:
+//! unknown elements and attributes are skipped) and converted here; units, type definitions
+//! and annotations are not used.
 
-use quick_xml::XmlVersion;
-use quick_xml::events::{BytesStart, Event};
-
-use fmi2::schema::{DefaultExperiment, xs_double};
+use fmi_schema::fmi3;
+use fmi2::schema::DefaultExperiment;
 
 /// The type element of an FMI 3.0 variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -44,25 +44,26 @@ pub enum Type3 {
 }
 
 impl Type3 {
-    fn from_element(name: &str) -> Option<Type3> {
-        Some(match name {
-            "Float32" => Type3::Float32,
-            "Float64" => Type3::Float64,
-            "Int8" => Type3::Int8,
-            "UInt8" => Type3::UInt8,
-            "Int16" => Type3::Int16,
-            "UInt16" => Type3::UInt16,
-            "Int32" => Type3::Int32,
-            "UInt32" => Type3::UInt32,
-            "Int64" => Type3::Int64,
-            "UInt64" => Type3::UInt64,
-            "Boolean" => Type3::Boolean,
-            "Enumeration" => Type3::Enumeration,
-            "String" => Type3::String,
-            "Binary" => Type3::Binary,
-            "Clock" => Type3::Clock,
-            _ => return None,
-        })
+    /// The type of a variable element.
+    fn of(v: &fmi3::Variable) -> Type3 {
+        use fmi3::Variable as V;
+        match v {
+            V::Float32(_) => Type3::Float32,
+            V::Float64(_) => Type3::Float64,
+            V::Int8(_) => Type3::Int8,
+            V::UInt8(_) => Type3::UInt8,
+            V::Int16(_) => Type3::Int16,
+            V::UInt16(_) => Type3::UInt16,
+            V::Int32(_) => Type3::Int32,
+            V::UInt32(_) => Type3::UInt32,
+            V::Int64(_) => Type3::Int64,
+            V::UInt64(_) => Type3::UInt64,
+            V::Boolean(_) => Type3::Boolean,
+            V::Enumeration(_) => Type3::Enumeration,
+            V::String(_) => Type3::String,
+            V::Binary(_) => Type3::Binary,
+            V::Clock(_) => Type3::Clock,
+        }
     }
 
     /// The element name, e.g. `Float64`.
@@ -185,8 +186,6 @@ pub struct ModelDescription3 {
     pub variables: Vec<Variable3>,
     /// The ModelStructure's `<Output>`s.
     pub outputs: Vec<Unknown3>,
-    /// `<Alias>`es while parsing: (variable index, name, description).
-    aliases: Vec<(usize, String, Option<String>)>,
 }
 
 impl ModelDescription3 {
@@ -200,189 +199,110 @@ impl ModelDescription3 {
         self.variables.iter().find(|v| v.name == name)
     }
 
-    /// Parse `modelDescription.xml` of an FMI 3.0 FMU.
+    /// Parse `modelDescription.xml` of an FMI 3.0 FMU (with [`fmi3::FmiModelDescription`]).
     pub fn from_xml(xml: &str) -> Result<ModelDescription3, String> {
-        let mut reader = quick_xml::Reader::from_str(xml);
-        let mut md = ModelDescription3::default();
-        let mut path: Vec<String> = Vec::new();
-        loop {
-            let ev = reader
-                .read_event()
-                .map_err(|e| format!("at byte {}: {e}", reader.error_position()))?;
-            match ev {
-                Event::Start(e) => {
-                    md.element(&path, &e)?;
-                    path.push(e.name().as_ref().to_string());
-                }
-                Event::Empty(e) => md.element(&path, &e)?,
-                Event::End(_) => {
-                    path.pop();
-                }
-                Event::Eof => break,
-                _ => {}
-            }
-        }
-        if md.fmi_version.is_empty() {
-            return Err("no <fmiModelDescription fmiVersion=...> root element".into());
-        }
-        // Aliases are variables of their own (the same value reference), after all others,
-        // as fmpy lists them.
-        for (base, name, description) in std::mem::take(&mut md.aliases) {
-            let mut v = md.variables[base].clone();
-            v.name = name;
-            if description.is_some() {
-                v.description = description;
-            }
-            md.variables.push(v);
-        }
-        Ok(md)
-    }
-
-    fn element(&mut self, path: &[String], e: &BytesStart) -> Result<(), String> {
-        let name = e.name();
-        let name = name.as_ref();
-        let parent = path.last().map(|p| p.as_str());
-        let a = attrs(e)?;
-        let get = |k: &str| a.iter().find(|(n, _)| n == k).map(|(_, v)| v.clone());
-        match (parent, name) {
-            (None, "fmiModelDescription") => {
-                self.fmi_version = get("fmiVersion").unwrap_or_default();
-                self.model_name = get("modelName").unwrap_or_default();
-                self.instantiation_token = get("instantiationToken").unwrap_or_default();
-                self.description = get("description");
-            }
-            (Some("fmiModelDescription"), "CoSimulation") => {
-                let flag = |k: &str| get(k).is_some_and(|v| v == "true" || v == "1");
-                self.co_simulation = Some(CoSimulation3 {
-                    model_identifier: get("modelIdentifier")
-                        .ok_or("<CoSimulation> has no modelIdentifier")?,
-                    can_handle_variable_communication_step_size: flag(
-                        "canHandleVariableCommunicationStepSize",
-                    ),
-                    can_be_instantiated_only_once_per_process: flag(
-                        "canBeInstantiatedOnlyOncePerProcess",
-                    ),
-                    can_get_and_set_fmu_state: flag("canGetAndSetFMUState"),
-                    has_event_mode: flag("hasEventMode"),
-                });
-            }
-            (Some("fmiModelDescription"), "DefaultExperiment") => {
-                let num = |k: &str| -> Result<Option<f64>, String> {
-                    get(k)
-                        .map(|v| {
-                            xs_double::parse(&v).map_err(|e| format!("DefaultExperiment {k}: {e}"))
-                        })
-                        .transpose()
-                };
-                self.default_experiment = Some(DefaultExperiment {
-                    start_time: num("startTime")?,
-                    stop_time: num("stopTime")?,
-                    tolerance: num("tolerance")?,
-                    step_size: num("stepSize")?,
-                });
-            }
-            (Some("ModelVariables"), _) => {
-                let Some(ty) = Type3::from_element(name) else {
-                    return Ok(());
-                };
-                let vname = get("name").ok_or("a variable without a name")?;
-                let vr = get("valueReference")
-                    .ok_or_else(|| format!("variable '{vname}' has no valueReference"))?;
-                let value_reference = vr
-                    .trim()
-                    .parse()
-                    .map_err(|_| format!("variable '{vname}': bad valueReference '{vr}'"))?;
-                let default_variability = match ty {
-                    Type3::Float32 | Type3::Float64 => "continuous",
-                    _ => "discrete",
-                };
-                self.variables.push(Variable3 {
-                    name: vname,
-                    value_reference,
-                    ty,
-                    causality: get("causality").unwrap_or_else(|| "local".into()),
-                    variability: get("variability").unwrap_or_else(|| default_variability.into()),
-                    initial: get("initial"),
-                    description: get("description"),
-                    start: get("start")
-                        .map(|s| s.split_whitespace().map(str::to_string).collect())
-                        .unwrap_or_default(),
-                    min: get("min"),
-                    max: get("max"),
-                    unit: get("unit"),
-                    dimensions: Vec::new(),
-                });
-            }
-            (Some(p), "Dimension") if Type3::from_element(p).is_some() => {
-                let v = self
-                    .variables
-                    .last_mut()
-                    .ok_or("<Dimension> outside a variable")?;
-                let dim = match (get("start"), get("valueReference")) {
-                    (Some(s), None) => Dimension::Fixed(s.trim().parse().map_err(|_| {
-                        format!("variable '{}': bad <Dimension start=\"{s}\">", v.name)
-                    })?),
-                    (None, Some(r)) => Dimension::Variable(r.trim().parse().map_err(|_| {
-                        format!(
-                            "variable '{}': bad <Dimension valueReference=\"{r}\">",
-                            v.name
-                        )
-                    })?),
-                    _ => {
-                        return Err(format!(
-                            "variable '{}': a <Dimension> needs exactly one of start and valueReference",
-                            v.name
-                        ));
-                    }
-                };
-                v.dimensions.push(dim);
-            }
-            (Some(p), "Alias") if Type3::from_element(p).is_some() => {
-                let base = self
-                    .variables
-                    .len()
-                    .checked_sub(1)
-                    .ok_or("<Alias> outside a variable")?;
-                let name = get("name").ok_or("an <Alias> without a name")?;
-                self.aliases.push((base, name, get("description")));
-            }
-            (Some("String" | "Binary"), "Start") => {
-                if let (Some(v), Some(value)) = (self.variables.last_mut(), get("value")) {
-                    v.start.push(value);
-                }
-            }
-            (Some("ModelStructure"), "Output") => {
-                let vr = get("valueReference").ok_or("an <Output> without valueReference")?;
-                let parse = |s: &str| -> Result<u32, String> {
-                    s.trim()
-                        .parse()
-                        .map_err(|_| format!("ModelStructure: bad value reference '{s}'"))
-                };
-                self.outputs.push(Unknown3 {
-                    value_reference: parse(&vr)?,
-                    dependencies: get("dependencies")
-                        .map(|d| d.split_whitespace().map(parse).collect())
-                        .transpose()?,
-                });
-            }
-            _ => {}
-        }
-        Ok(())
+        let md = fmi3::FmiModelDescription::from_xml(xml).map_err(|e| match e {
+            fmi_schema::SchemaError::Parse(m) | fmi_schema::SchemaError::Write(m) => m,
+        })?;
+        Ok(ModelDescription3::from(&md))
     }
 }
 
-fn attrs(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
-    e.attributes()
-        .map(|a| {
-            let a = a.map_err(|e| e.to_string())?;
-            let key = a.key.as_ref().to_string();
-            let value = a
-                .normalized_value(XmlVersion::Implicit1_0)
-                .map_err(|e| e.to_string())?
-                .into_owned();
-            Ok((key, value))
-        })
-        .collect()
+impl From<&fmi3::FmiModelDescription> for ModelDescription3 {
+    fn from(md: &fmi3::FmiModelDescription) -> ModelDescription3 {
+        let mut variables: Vec<Variable3> = md.variables().iter().map(variable).collect();
+        // Aliases are variables of their own (the same value reference), after all others,
+        // as fmpy lists them.
+        for (k, v) in md.variables().iter().enumerate() {
+            for a in v.aliases() {
+                let mut alias = variables[k].clone();
+                alias.name = a.name.clone();
+                if a.description.is_some() {
+                    alias.description = a.description.clone();
+                }
+                variables.push(alias);
+            }
+        }
+        let flag = |b: Option<bool>| b.unwrap_or(false);
+        ModelDescription3 {
+            fmi_version: md.fmi_version.clone(),
+            model_name: md.model_name.clone(),
+            instantiation_token: md.instantiation_token.clone(),
+            description: md.description.clone(),
+            co_simulation: md.co_simulation.as_ref().map(|cs| CoSimulation3 {
+                model_identifier: cs.model_identifier.clone(),
+                can_handle_variable_communication_step_size: flag(
+                    cs.can_handle_variable_communication_step_size,
+                ),
+                can_be_instantiated_only_once_per_process: flag(
+                    cs.can_be_instantiated_only_once_per_process,
+                ),
+                can_get_and_set_fmu_state: flag(cs.can_get_and_set_fmu_state),
+                has_event_mode: flag(cs.has_event_mode),
+            }),
+            default_experiment: md.default_experiment.as_ref().map(|d| DefaultExperiment {
+                start_time: d.start_time,
+                stop_time: d.stop_time,
+                tolerance: d.tolerance,
+                step_size: d.step_size,
+            }),
+            variables,
+            outputs: md
+                .model_structure
+                .outputs
+                .iter()
+                .map(|o| Unknown3 {
+                    value_reference: o.value_reference,
+                    dependencies: o.dependencies.clone(),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// One variable element as the master sees it: min, max and start values in their lexical
+/// form (the layout parses them per type).
+fn variable(v: &fmi3::Variable) -> Variable3 {
+    use fmi3::Variable as V;
+    use fmi3::xs::Value;
+    fn text<T: Value>(x: &Option<T>) -> Option<String> {
+        x.as_ref().map(T::format)
+    }
+    let (min, max, unit) = match v {
+        V::Float32(x) => (text(&x.min), text(&x.max), x.unit.clone()),
+        V::Float64(x) => (text(&x.min), text(&x.max), x.unit.clone()),
+        V::Int8(x) => (text(&x.min), text(&x.max), None),
+        V::UInt8(x) => (text(&x.min), text(&x.max), None),
+        V::Int16(x) => (text(&x.min), text(&x.max), None),
+        V::UInt16(x) => (text(&x.min), text(&x.max), None),
+        V::Int32(x) => (text(&x.min), text(&x.max), None),
+        V::UInt32(x) => (text(&x.min), text(&x.max), None),
+        V::Int64(x) => (text(&x.min), text(&x.max), None),
+        V::UInt64(x) => (text(&x.min), text(&x.max), None),
+        V::Enumeration(x) => (text(&x.min), text(&x.max), None),
+        V::Boolean(_) | V::String(_) | V::Binary(_) | V::Clock(_) => (None, None, None),
+    };
+    Variable3 {
+        name: v.name().to_string(),
+        value_reference: v.value_reference(),
+        ty: Type3::of(v),
+        causality: v.causality().to_string(),
+        variability: v.variability().to_string(),
+        initial: v.initial().map(str::to_string),
+        description: v.description().map(str::to_string),
+        start: v.start_values(),
+        min,
+        max,
+        unit,
+        dimensions: v
+            .dimensions()
+            .iter()
+            .map(|d| match *d {
+                fmi3::Dimension::Start(n) => Dimension::Fixed(n),
+                fmi3::Dimension::ValueReference(vr) => Dimension::Variable(vr),
+            })
+            .collect(),
+    }
 }
 
 #[cfg(test)]
@@ -428,6 +348,26 @@ mod tests {
                 dependencies: Some(vec![])
             }]
         );
+    }
+
+    #[test]
+    fn aliases_follow_every_variable_and_unknown_elements_are_skipped() {
+        let xml = XML
+            .replace(
+                "<Dimension valueReference=\"1\"/></Float64>",
+                "<Dimension valueReference=\"1\"/><Alias name=\"u_alias\" description=\"the same\"/></Float64>",
+            )
+            .replace(
+                "  </ModelVariables>",
+                "    <Vendor name=\"v\" valueReference=\"9\"/>\n  </ModelVariables>\n  <Annotations><Tool name=\"t\"/></Annotations>",
+            );
+        let md = ModelDescription3::from_xml(&xml).unwrap();
+        assert_eq!(md.variables.len(), 5);
+        let alias = &md.variables[4];
+        assert_eq!((alias.name.as_str(), alias.value_reference), ("u_alias", 2));
+        assert_eq!(alias.description.as_deref(), Some("the same"));
+        assert_eq!(alias.dimensions, vec![Dimension::Variable(1)]);
+        assert_eq!(md.by_vr(2).unwrap().name, "u");
     }
 
     #[test]

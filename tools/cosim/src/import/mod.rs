@@ -11,8 +11,9 @@
 //! - The logger callback is C (`logger.c`: a variadic function, which stable Rust cannot
 //!   define); it formats the message and hands it to `logger`, which forwards it to `tracing`
 //!   and keeps the last [`LOG_CAPACITY`] messages of each instance.
-//! - FMI 3.0 ([`md3`], [`Layout`], [`Instance3`]): the modelDescription is read with its arrays
-//!   and structural parameters; `binaries/x86_64-linux/<modelIdentifier>.so` is loaded and the
+//! - FMI 3.0 ([`md3`], [`Layout`], [`Instance3`]): the modelDescription is read with
+//!   [`fmi_schema::fmi3`], arrays and structural parameters included, into the master's view
+//!   ([`md3::ModelDescription3`]); `binaries/x86_64-linux/<modelIdentifier>.so` is loaded and the
 //!   fmi3 functions the master calls are resolved; every scalar and array element is one flat
 //!   variable of an FMI 2.0-style description, so SSP validation, connections, recording and
 //!   `--set` work on both versions alike. Its logger callback is not variadic: plain Rust.

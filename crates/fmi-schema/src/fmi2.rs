@@ -1,59 +1,11 @@
-//! The modelDescription.xml schema (FMI 2.0, Co-Simulation part), for writing (the exporter)
-//! and for reading (the master). Reading is tolerant: unknown attributes and elements (vendor
-//! annotations, Model Exchange parts) are ignored.
+//! The modelDescription.xml schema of FMI 2.0 (Co-Simulation part), for writing (the exporter
+//! `fmi2`) and for reading (the master). Reading is tolerant: unknown attributes and elements
+//! (vendor annotations, Model Exchange parts) are ignored.
 
 use serde::{Deserialize, Serialize};
 
-/// `xs:double` as FMI writes it: shortest round-trip representation, `INF`/`-INF`/`NaN`.
-pub mod xs_double {
-    use serde::{Deserialize, Deserializer, Serializer};
-
-    /// Formats `v` as an `xs:double` attribute value (`INF`, `-INF`, `NaN`, else the shortest
-    /// round-trip form).
-    pub fn format(v: f64) -> String {
-        if v == f64::INFINITY {
-            "INF".into()
-        } else if v == f64::NEG_INFINITY {
-            "-INF".into()
-        } else if v.is_nan() {
-            "NaN".into()
-        } else {
-            // `{:?}` is the shortest representation that round-trips.
-            format!("{v:?}")
-        }
-    }
-
-    /// Parses an `xs:double` attribute value, accepting `INF`/`-INF`/`NaN` and common spellings of
-    /// them.
-    pub fn parse(s: &str) -> Result<f64, String> {
-        match s.trim() {
-            "INF" | "+INF" | "inf" | "Infinity" => Ok(f64::INFINITY),
-            "-INF" | "-inf" | "-Infinity" => Ok(f64::NEG_INFINITY),
-            "NaN" | "nan" => Ok(f64::NAN),
-            t => t
-                .parse::<f64>()
-                .map_err(|e| format!("'{t}' is not an xs:double: {e}")),
-        }
-    }
-
-    /// Serde `serialize_with` for an optional `xs:double` attribute.
-    pub fn serialize<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
-        match v {
-            Some(v) => s.serialize_str(&format(*v)),
-            None => s.serialize_none(),
-        }
-    }
-
-    /// Serde `deserialize_with` for an optional `xs:double` attribute; an unparsable value is an
-    /// error.
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
-        let s: Option<String> = Option::deserialize(d)?;
-        match s {
-            None => Ok(None),
-            Some(s) => parse(&s).map(Some).map_err(serde::de::Error::custom),
-        }
-    }
-}
+pub use crate::SchemaError;
+pub use crate::xs_double;
 
 fn is_false(b: &Option<bool>) -> bool {
     b.is_none()
@@ -780,35 +732,15 @@ impl Unknown {
     }
 }
 
-/// Errors of reading or writing a modelDescription.
-#[derive(Debug, thiserror::Error)]
-pub enum SchemaError {
-    /// The XML is malformed or does not match the FMI 2.0 schema (a required attribute is missing,
-    /// a value has the wrong type).
-    #[error("modelDescription.xml could not be parsed: {0}")]
-    Parse(String),
-    /// The description could not be serialized to XML.
-    #[error("modelDescription.xml could not be written: {0}")]
-    Write(String),
-}
-
 impl FmiModelDescription {
     /// Parse a modelDescription.xml (tolerant to vendor annotations and unknown attributes).
     pub fn from_xml(xml: &str) -> Result<Self, SchemaError> {
-        quick_xml::de::from_str(xml).map_err(|e| SchemaError::Parse(e.to_string()))
+        crate::from_document(xml)
     }
 
     /// Write as an indented XML document with declaration.
     pub fn to_xml(&self) -> Result<String, SchemaError> {
-        let mut body = String::new();
-        let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
-            .map_err(|e| SchemaError::Write(e.to_string()))?;
-        ser.indent(' ', 2);
-        self.serialize(ser)
-            .map_err(|e| SchemaError::Write(e.to_string()))?;
-        Ok(format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
-        ))
+        crate::to_document(self, "fmiModelDescription")
     }
 
     /// The variable with this 1-based index.
