@@ -6,6 +6,7 @@
 //!   Reference FMUs (built with cmake), Python tests (fmpy, fmutool) in a venv made from
 //!   tests/python/requirements.txt (with the Python package `cosim` built by maturin and
 //!   installed there first), and the `fmi`-crate importer test (where libclang exists)
+//! - `cycles`: no module of a workspace crate depends on itself through others (also in `test`)
 //! - `doctor`: one line per prerequisite of `test` (found where, or how to install it)
 //! - `md`:   only regenerate modelDescription/*.xml from the variable tables
 
@@ -14,6 +15,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod cycles;
 mod memcheck;
 mod portable;
 mod prereq;
@@ -725,6 +727,7 @@ fn python_package(venv: &Path) -> Result<()> {
 
 fn test() -> Result<()> {
     clippy()?;
+    cycles::run(&root())?;
     // The master's tests load the packed FMUs and the SSP: build them first.
     let (fmus, bins) = fmu_binaries()?;
     ssp(&fmus)?;
@@ -781,6 +784,7 @@ fn main() -> Result<()> {
         "fmu" => fmu().map(|_| ()),
         "md" => model_descriptions().map(|_| ()),
         "test" => test(),
+        "cycles" => cycles::run(&root()),
         "ssp" => fmu().and_then(|f| ssp(&f)).map(|_| ()),
         "demo" => demo(),
         "doctor" => {
@@ -795,7 +799,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask <demo|test|doctor|fmu|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the README tables"
+                "usage: cargo xtask <demo|test|cycles|doctor|fmu|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the README tables"
             );
             std::process::exit(2);
         }

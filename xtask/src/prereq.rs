@@ -89,6 +89,11 @@ fn version_of(program: &str, args: &[&str]) -> Option<String> {
     text.lines().next().map(|l| l.trim().to_string())
 }
 
+/// cmake on PATH, else the pinned one in the test venv.
+pub fn find_cmake(venv: Option<&Path>) -> Option<PathBuf> {
+    which("cmake").or_else(|| venv.map(|v| v.join("bin/cmake")).filter(|p| p.is_file()))
+}
+
 /// Full path of `program` on PATH.
 pub fn which(program: &str) -> Option<PathBuf> {
     let path = std::env::var_os("PATH")?;
@@ -158,7 +163,7 @@ fn python() -> Check {
 fn cmake() -> Check {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
     let venv = manifest.parent().unwrap_or(manifest).join("target/venv");
-    let result = match crate::reference::cmake(Some(&venv)) {
+    let result = match find_cmake(Some(&venv)) {
         Some(p) => {
             let v = version_of(&p.to_string_lossy(), &["--version"]).unwrap_or_default();
             Ok(format!("{} ({v})", p.display()))

@@ -7,7 +7,7 @@
 //! environment variable `REFERENCE_FMUS`. Where the source or cmake is absent it says so in one
 //! line and the tests that need the FMUs skip.
 
-use crate::prereq::which;
+use crate::prereq::find_cmake;
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -22,11 +22,6 @@ fn source(root: &Path) -> PathBuf {
         .unwrap_or_else(|| root.join("../shared/reference-fmus"))
 }
 
-/// cmake on PATH, else the pinned one in the test venv.
-pub fn cmake(venv: Option<&Path>) -> Option<PathBuf> {
-    which("cmake").or_else(|| venv.map(|v| v.join("bin/cmake")).filter(|p| p.is_file()))
-}
-
 /// Build both FMI versions; returns `target/reference-fmus`, or None (with the one-line reason
 /// printed) where the source or cmake is absent.
 pub fn build(root: &Path, venv: Option<&Path>) -> Result<Option<PathBuf>> {
@@ -38,7 +33,7 @@ pub fn build(root: &Path, venv: Option<&Path>) -> Result<Option<PathBuf>> {
         );
         return Ok(None);
     }
-    let Some(cmake) = cmake(venv) else {
+    let Some(cmake) = find_cmake(venv) else {
         eprintln!(
             "xtask: SKIPPED the Reference FMU conformance tests: cmake not found (Debian: sudo apt-get install cmake)"
         );

@@ -6,7 +6,7 @@
 
 use std::any::Any;
 
-use fmu_core::engine::{Instance, SnapshotError};
+use fmu_core::engine::{Instance, Names, SnapshotError};
 use fmu_core::variables::Accessor;
 use fmu_core::{Model, ModelInfo, State, Status};
 
@@ -58,6 +58,18 @@ pub trait Engine: Send {
     fn into_logger(self: Box<Self>) -> Logger;
 }
 
+/// The fmi3 function names in the engine's messages.
+pub static NAMES: Names = Names {
+    prefix: "fmi3",
+    free_instance: "fmi3FreeInstance",
+    reset: "fmi3Reset",
+    set_fmu_state: "fmi3SetFMUState",
+    set_debug_logging: "fmi3SetDebugLogging",
+    setup_experiment: "fmi3EnterInitializationMode",
+    exit_initialization_mode: "fmi3ExitInitializationMode",
+    do_step: "fmi3DoStep",
+};
+
 /// The engine of model `M` with the table `info` (built by the FMU's dispatch on `n`).
 pub fn engine_of<M: Model>(
     logger: Logger,
@@ -68,7 +80,7 @@ pub fn engine_of<M: Model>(
 ) -> Box<dyn Engine> {
     Box::new(Instance::<M, Callback>::new(
         logger,
-        &crate::instance::NAMES,
+        &NAMES,
         id,
         info,
         token,

@@ -4,7 +4,6 @@
 //! (array serialization, nValues checked), `fmi3DoStep`'s out-arguments and FMU states that
 //! record `n`. Safe Rust; the C boundary is in `export`.
 
-use fmu_core::engine::Names;
 use fmu_core::variables::Accessor;
 use fmu_core::{State, Status};
 
@@ -12,18 +11,6 @@ use crate::Fmu3;
 use crate::engine::{Engine, Saved};
 use crate::layout::{Kind, Layout, Plan, Run, Var};
 use crate::log::Logger;
-
-/// The fmi3 function names in the engine's messages.
-pub static NAMES: Names = Names {
-    prefix: "fmi3",
-    free_instance: "fmi3FreeInstance",
-    reset: "fmi3Reset",
-    set_fmu_state: "fmi3SetFMUState",
-    set_debug_logging: "fmi3SetDebugLogging",
-    setup_experiment: "fmi3EnterInitializationMode",
-    exit_initialization_mode: "fmi3ExitInitializationMode",
-    do_step: "fmi3DoStep",
-};
 
 /// Allowed-state masks of the fmi3 functions over the engine's states (after the Reference
 /// FMUs' fmi3Functions.c, Co-Simulation without event mode). Configuration and
@@ -731,42 +718,5 @@ fn accessor(kind: Kind) -> Accessor {
         Kind::Float64 => Accessor::Real,
         Kind::Boolean => Accessor::Boolean,
         Kind::Int32 | Kind::Enumeration => Accessor::Integer,
-    }
-}
-
-/// The number of axes of an FMU: fixed, or the structural parameter `n`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Axes {
-    /// Fixed (arrays `<Dimension start="n"/>`, no structural parameter).
-    Fixed(usize),
-    /// The structural parameter `n` at VR 0 (UInt64, fixed), with start and [min, max].
-    Structural {
-        /// The start value.
-        start: usize,
-        /// The smallest allowed value.
-        min: usize,
-        /// The largest allowed value.
-        max: usize,
-    },
-}
-
-impl Axes {
-    /// The number of axes after instantiation.
-    pub const fn start(self) -> usize {
-        match self {
-            Axes::Fixed(n) => n,
-            Axes::Structural { start, .. } => start,
-        }
-    }
-    /// True for a structural parameter.
-    pub const fn is_structural(self) -> bool {
-        matches!(self, Axes::Structural { .. })
-    }
-    /// The allowed range of `n`.
-    pub const fn range(self) -> (usize, usize) {
-        match self {
-            Axes::Fixed(n) => (n, n),
-            Axes::Structural { min, max, .. } => (min, max),
-        }
     }
 }

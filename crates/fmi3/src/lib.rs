@@ -30,30 +30,10 @@ pub mod fuzz;
 pub mod instance;
 pub mod layout;
 pub mod log;
+mod model;
 pub mod testing;
 pub mod types;
 
 pub use engine::{Engine, engine_of};
-pub use instance::{Axes, Instance3, Mode};
-
-use fmu_core::{ModelInfo, Row};
-
-/// An FMI 3.0 Co-Simulation FMU: a table and an engine per number of axes.
-pub trait Fmu3: 'static {
-    /// The modelIdentifier (the FMI 2.0 one: `target/fmu/3.0/<id>.fmu`).
-    const MODEL_IDENTIFIER: &'static str;
-    /// The table rows; the FMI 3.0 variables in order (value references 1, 2, ..).
-    const ROWS: &'static [Row];
-    /// Fixed axes or the structural parameter `n`.
-    const AXES: Axes;
-    /// The model's flat table and facts for `n` axes (FMI 2.0 numbering).
-    fn info(n: usize) -> ModelInfo;
-    /// The engine for `n` axes with the table `info` (see [`engine_of`]).
-    fn engine(
-        n: usize,
-        logger: log::Logger,
-        info: ModelInfo,
-        token: String,
-        resource_dir: Option<std::path::PathBuf>,
-    ) -> Box<dyn Engine>;
-}
+pub use instance::{Instance3, Mode};
+pub use model::{Axes, Fmu3};

@@ -11,60 +11,18 @@
 //! fmi2Error with a message at the read of the outputs or at the step; a deserialized state
 //! with non-finite controller states is rejected.
 
-use fmi2::table::{self, count, family, scalar};
-use fmi2::{
-    Context, EnumItem, EnumType, Family, Model, ModelError, ModelInfo, Restored, Row, Store,
-    VarType, Variable,
-};
+use fmi2::table;
+use fmi2::{Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Restored, Store, Variable};
 
 use crate::laws::law::Output;
 use crate::laws::{LawError, LawOutput, Signals};
 
 pub mod registry;
 use registry::{Active, States};
+pub use registry::{ROWS, Vr};
 
 /// Number of actuators of the P-R-R manipulator (the `SyncController` FMU).
 pub const N: usize = 3;
-
-/// Value references for `N` axes, allocated by the table [`ROWS`] (a family `X` of `N`
-/// occupies `X.first .. X.first + N`).
-pub struct Vr<const N: usize>;
-
-impl<const N: usize> Vr<N> {
-    pub const Q_REF: Family = family(ROWS, N, "q_ref");
-    pub const V_REF: Family = family(ROWS, N, "v_ref");
-    pub const A_REF: Family = family(ROWS, N, "a_ref");
-    pub const Q: Family = family(ROWS, N, "q");
-    pub const V: Family = family(ROWS, N, "v");
-    pub const TAU: Family = family(ROWS, N, "tau");
-    pub const EPS: Family = family(ROWS, N, "eps");
-    pub const E: Family = family(ROWS, N, "e");
-    pub const CONTROLLER: u32 = scalar(ROWS, N, "controller");
-    pub const COUPLING: u32 = scalar(ROWS, N, "coupling");
-    pub const S: Family = family(ROWS, N, "s");
-    pub const Q_REF_MIN: u32 = scalar(ROWS, N, "q_ref_min");
-    pub const BETA: u32 = scalar(ROWS, N, "beta");
-    pub const LAMBDA: u32 = scalar(ROWS, N, "Lambda");
-    pub const KH: Family = family(ROWS, N, "KH");
-    pub const KC: Family = family(ROWS, N, "KC");
-    pub const KR: Family = family(ROWS, N, "Kr");
-    pub const KEPS: u32 = scalar(ROWS, N, "Keps");
-    pub const DELTA_H: u32 = scalar(ROWS, N, "DeltaH");
-    pub const DELTA_C: u32 = scalar(ROWS, N, "DeltaC");
-    pub const SAT_WIDTH: u32 = scalar(ROWS, N, "sat_width");
-    pub const TAU_MAX: u32 = scalar(ROWS, N, "tau_max");
-    pub const KP: Family = family(ROWS, N, "Kp");
-    pub const KI: Family = family(ROWS, N, "Ki");
-    pub const KD: Family = family(ROWS, N, "Kd");
-    pub const LAMBDA_A: u32 = scalar(ROWS, N, "Lambda_a");
-    pub const KA: Family = family(ROWS, N, "Ka");
-    pub const GAMMA_M: u32 = scalar(ROWS, N, "Gamma_m");
-    pub const GAMMA_B: u32 = scalar(ROWS, N, "Gamma_b");
-    pub const GAMMA_C: u32 = scalar(ROWS, N, "Gamma_c");
-    pub const V_SMOOTH: u32 = scalar(ROWS, N, "v_smooth");
-    /// The number of value references.
-    pub const COUNT: u32 = count(ROWS, N);
-}
 
 /// The value references of `SyncController` (n = 3) as plain numbers, from the table; the
 /// first of a family `X_1..X_3` is `X`.
@@ -207,49 +165,6 @@ impl<const N: usize> SyncControllerN<N> {
         a.advance(&mut self.states, &Self::signals(v), h)
     }
 }
-
-/// The rows every law shares: signals, outputs, the law's selector and the coupling of eps
-/// and e; the laws' own parameters follow ([`registry`]).
-#[rustfmt::skip]
-const COMMON_ROWS: &[Row] = {
-    use defaults as d;
-    use registry::gain;
-    &[
-        Row::real("q_ref").axes().input(d::Q_START).unit("m", "mm").describe("desired position q^d of joint {i}"),
-        Row::real("v_ref").axes().input(0.0).unit("m/s", "mm/s").describe("desired velocity of joint {i}"),
-        Row::real("a_ref").axes().input(0.0).unit("m/s2", "").describe("desired acceleration of joint {i}"),
-        Row::real("q").axes().input(d::Q_START).unit("m", "mm").describe("measured position of joint {i}"),
-        Row::real("v").axes().input(0.0).unit("m/s", "mm/s").describe("measured velocity of joint {i}"),
-        Row::real("tau").axes().output().unit("N", "").describe("actuator force of joint {i}, eq. (11) (or PID / adaptive)"),
-        Row::real("eps").axes().output().describe("synchronization error eps_{i} = s_{i} dq_{i} - s_{next} dq_{next}, eq. (6)"),
-        Row::real("e").axes().output().describe("coupled position error e_{i}, eq. (7)"),
-        Row::typed("controller", VarType::Enumeration("ControllerType")).fixed(1.0).describe("control law: synchronous (the paper, eq. 6-12), pid, adaptive (Slotine-Li, eq. 24-25)"),
-        Row::typed("coupling", VarType::Enumeration("CouplingType")).fixed(1.0).describe("coupling coefficients: inverse_reference s_i = 1/q_ref_i (eq. 23) or constant s_i"),
-        gain("s",         d::S,         -1e6, 1e6, "1/m",      "",     "constant coupling coefficient s_i (coupling = constant), nonzero").axes(),
-        gain("q_ref_min", d::Q_REF_MIN, 0.0, 1.0,  "m",        "mm",   "inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN"),
-    ]
-};
-
-/// The table, one row per variable or per family over the joints (`{i}`: the joint): the
-/// common rows, then each registered law's parameters in registration order. Value
-/// references are the rows' positions ([`Vr`]). Gains: every gain is >= 0 (the constant
-/// coupling coefficients may be negative, and must be nonzero); the upper bounds are about
-/// 1000 times the largest value a tuned set or a sweep of this project uses: beyond them the
-/// controller only saturates.
-pub const ROWS: &[Row] = &{
-    const LEN: usize = COMMON_ROWS.len() + registry::LAW_ROWS.len();
-    let mut a = [Row::real(""); LEN];
-    let mut k = 0;
-    while k < LEN {
-        a[k] = if k < COMMON_ROWS.len() {
-            COMMON_ROWS[k]
-        } else {
-            registry::LAW_ROWS[k - COMMON_ROWS.len()]
-        };
-        k += 1;
-    }
-    a
-};
 
 /// Value references of every parameter (the knowns of initialization mode besides inputs).
 fn parameters<const N: usize>() -> std::ops::Range<u32> {

@@ -6,7 +6,7 @@
 //! What the engine guarantees for every model, whatever the importer sends:
 //! - a value outside its declared [min, max] (or not an item of its enumeration), a NaN or
 //!   infinite Real, a call in the wrong state, a non-positive or non-finite step, a
-//!   communication point that is not the FMU's time (relative tolerance [`TIME_RTOL`] of the
+//!   communication point that is not the FMU's time (relative tolerance [`TIME_RTOL`](super::TIME_RTOL) of the
 //!   time, never of the step) are Error with a message, and change nothing;
 //! - no output is ever returned with OK unless it is finite: the last check of every
 //!   computation of the outputs (initialization, each read, the end of each step of a model
@@ -21,7 +21,7 @@
 //! run time (the FMI 3.0 controller's structural parameter `n`).
 
 use super::log::{Category, Logger, Sink};
-use super::snapshot::{self, SnapshotError};
+use super::snapshot::{self, Snapshot, SnapshotError, time_tolerance};
 use crate::model::{Context, Model, ModelError, ModelInfo, Restored, State, Status, Store};
 use crate::variables::{Accessor, Causality, Dependencies, EnumType, VarType, Variable};
 
@@ -44,38 +44,6 @@ pub struct Names {
     pub exit_initialization_mode: &'static str,
     /// DoStep.
     pub do_step: &'static str,
-}
-
-/// A saved FMU state (GetFMUstate).
-#[derive(Clone, Debug)]
-pub struct Snapshot<M> {
-    pub(crate) state: State,
-    pub(crate) time: f64,
-    pub(crate) values: Store,
-    pub(crate) model: M,
-    pub(crate) dirty: bool,
-    pub(crate) stop_time: Option<f64>,
-    pub(crate) start_time: f64,
-    pub(crate) last_successful_time: f64,
-    pub(crate) terminated: bool,
-}
-
-impl<M> Snapshot<M> {
-    /// The instance state it was saved in.
-    pub fn state(&self) -> State {
-        self.state
-    }
-}
-
-/// Relative tolerance on the communication point in DoStep (masters send e.g.
-/// 2.95000000000300 for 2.95): `|t - time| <= TIME_RTOL * max(|time|, 1 s)`. It scales with
-/// the FMU's time only, never with the step size (an instance at t = 0 refuses
-/// `DoStep(t = 1e-3, h = 1e6)`).
-pub const TIME_RTOL: f64 = 1e-9;
-
-/// The tolerance on a time near `time` (see [`TIME_RTOL`]).
-pub fn time_tolerance(time: f64) -> f64 {
-    TIME_RTOL * time.abs().max(1.0)
 }
 
 /// One instance of model `M`, logging through sink `S`.
@@ -682,7 +650,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     /// DoStep from `t` by `h` (s). Error if `h` is not positive and finite, `t` is not the
-    /// instance's time (within [`TIME_RTOL`]) or the step passes the stop time; Discard from
+    /// instance's time (within [`TIME_RTOL`](super::TIME_RTOL)) or the step passes the stop time; Discard from
     /// the model moves to `StepFailed`.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         let func = self.names.do_step;

@@ -13,6 +13,6 @@ pub mod instance;
 pub mod log;
 pub mod snapshot;
 
-pub use instance::{Instance, Names, Snapshot, TIME_RTOL, time_tolerance};
+pub use instance::{Instance, Names};
 pub use log::{Category, Logger, Silent, Sink};
-pub use snapshot::SnapshotError;
+pub use snapshot::{Snapshot, SnapshotError, TIME_RTOL, time_tolerance};

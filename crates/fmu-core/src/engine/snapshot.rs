@@ -4,9 +4,40 @@
 //! buffer crafted with a recomputed checksum is checked for content as well ([`check_times`]
 //! here, the values and the model states in `Instance::deserialize`).
 
-use super::instance::{Snapshot, time_tolerance};
 use crate::model::State;
 use crate::model::{Model, Store};
+
+/// A saved FMU state (GetFMUstate).
+#[derive(Clone, Debug)]
+pub struct Snapshot<M> {
+    pub(crate) state: State,
+    pub(crate) time: f64,
+    pub(crate) values: Store,
+    pub(crate) model: M,
+    pub(crate) dirty: bool,
+    pub(crate) stop_time: Option<f64>,
+    pub(crate) start_time: f64,
+    pub(crate) last_successful_time: f64,
+    pub(crate) terminated: bool,
+}
+
+impl<M> Snapshot<M> {
+    /// The instance state it was saved in.
+    pub fn state(&self) -> State {
+        self.state
+    }
+}
+
+/// Relative tolerance on the communication point in DoStep (masters send e.g.
+/// 2.95000000000300 for 2.95): `|t - time| <= TIME_RTOL * max(|time|, 1 s)`. It scales with
+/// the FMU's time only, never with the step size (an instance at t = 0 refuses
+/// `DoStep(t = 1e-3, h = 1e6)`).
+pub const TIME_RTOL: f64 = 1e-9;
+
+/// The tolerance on a time near `time` (see [`TIME_RTOL`]).
+pub fn time_tolerance(time: f64) -> f64 {
+    TIME_RTOL * time.abs().max(1.0)
+}
 
 const MAGIC: &[u8; 8] = b"RSFMI2ST";
 const FORMAT_VERSION: u32 = 2;

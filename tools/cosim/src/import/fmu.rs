@@ -11,7 +11,7 @@ use fmi2::schema::{CoSimulation, FmiModelDescription, ScalarVariable};
 
 use super::ImportError;
 use super::functions::{Binary, FunctionTable};
-use super::instance3::Binary3;
+use super::functions3::Binary3;
 use super::layout::Layout;
 use super::md3::ModelDescription3;
 

@@ -11,7 +11,7 @@ use std::path::Path;
 use libloading::os::unix::Library;
 
 use super::ImportError;
-use super::functions::{FunctionTable, check_strings, functions};
+use super::functions::{Binary, FunctionTable, check_strings, functions};
 
 type Status = c_int;
 type Inst = *mut c_void;
@@ -65,6 +65,9 @@ functions! {
     set_uint64: "fmi3SetUInt64" => Set3<u64>;
     set_boolean: "fmi3SetBoolean" => Set3<u8>;
 }
+
+/// A loaded FMI 3.0 binary and its function table.
+pub(crate) type Binary3 = Binary<Functions3>;
 
 impl FunctionTable for Functions3 {
     unsafe fn resolve_all(lib: &Library, so: &Path, fmu: &Path) -> Result<Self, ImportError> {

@@ -19,14 +19,11 @@ use fmi2::types::fmi2Status;
 
 use super::error::{FmiCallError, ImportError};
 use super::fmu::Fmu;
-use super::functions::Binary;
-use super::functions3::{Functions3, Get3, Set3};
+use super::functions3::{Binary3, Get3, Set3};
 use super::instance::StepOutcome;
 use super::layout::{Array, Layout, STORES, Slot};
 use super::logger::{LogMessage, LogSink, cosim_import_logger3, status_from_c};
 use super::md3::Type3;
-
-pub(crate) type Binary3 = Binary<Functions3>;
 
 /// A value for a structural parameter (set in configuration mode).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -11,7 +11,7 @@
 //! A point passes when `|a - e| <= atol + rtol |e|`, or when both are the same infinity, or
 //! both are NaN.
 
-use super::Results;
+use super::table::Results;
 
 /// Tolerances of a comparison: finite and not negative.
 #[derive(Clone, Copy, Debug, PartialEq)]

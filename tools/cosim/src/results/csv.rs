@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use super::{ColumnType, Recorder, ResultsError};
+use super::record::{ColumnType, Recorder, ResultsError};
 
 /// The longest a computed row waits in the writer's buffer before it reaches the file.
 pub const FLUSH_INTERVAL: Duration = Duration::from_secs(1);

@@ -3,7 +3,8 @@
 //! connects them element by element. The sizes are those of the configured instances, so a
 //! mismatch is found here, before the run. `y[i]` names one element as any scalar.
 
-use super::{Comp, SimError};
+use super::SimError;
+use super::simulation::Comp;
 use crate::ssp::System;
 
 /// The element names of array `var` of component `comp`; None if it is not an FMI 3.0 array.

@@ -6,75 +6,12 @@ use std::sync::Arc;
 
 use fmi2::schema::{FmiModelDescription, ScalarVariable};
 
+use super::plan::{Kind, Plan, Probe, Scratch, Transfer, kind_of};
 use super::schedule::{self, Link};
-use super::{Comp, Method, Options, SimError, Simulation};
+use super::simulation::{Comp, Structure};
+use super::{Method, Options, SimError, Simulation};
 use crate::import::{Fmu, Slave};
 use crate::ssp::{self, Connection, System};
-
-/// The FMI type a value travels as.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum Kind {
-    Real,
-    /// Integer and Enumeration.
-    Integer,
-    Boolean,
-}
-
-pub(super) fn kind_of(v: &ScalarVariable) -> Option<Kind> {
-    if v.real.is_some() {
-        Some(Kind::Real)
-    } else if v.integer.is_some() || v.enumeration.is_some() {
-        Some(Kind::Integer)
-    } else if v.boolean.is_some() {
-        Some(Kind::Boolean)
-    } else {
-        None
-    }
-}
-
-/// A batch of the exchange: read outputs `src_vrs` of component `src` and write them to the
-/// inputs `dst_vrs` of component `dst`, all of one kind.
-#[derive(Clone, Debug)]
-pub(super) struct Transfer {
-    pub src: usize,
-    pub dst: usize,
-    pub kind: Kind,
-    pub src_vrs: Vec<u32>,
-    pub dst_vrs: Vec<u32>,
-}
-
-/// The recorded outputs of one component, by kind (columns in this order: Real, Integer,
-/// Boolean, each in declaration order).
-#[derive(Clone, Debug, Default)]
-pub(super) struct Probe {
-    pub comp: usize,
-    pub real: Vec<u32>,
-    pub integer: Vec<u32>,
-    pub boolean: Vec<u32>,
-    /// `component.variable` of the columns.
-    pub names: Vec<String>,
-}
-
-/// What the loop does at each communication point.
-pub(super) struct Plan {
-    /// Stages of the feedthrough-ordered exchange; within a stage, transfers are independent.
-    /// Jacobi: one stage.
-    pub stages: Vec<Vec<Transfer>>,
-    /// Gauss-Seidel: the stepping order and, per component, the transfers into it.
-    pub order: Vec<usize>,
-    pub into: Vec<Vec<Transfer>>,
-    pub probes: Vec<Probe>,
-    /// Input signals from a table, set at every communication point.
-    pub inputs: Vec<super::values::BoundInput>,
-}
-
-/// Buffers of the hot loop (sized once: no allocation per step).
-pub(super) struct Scratch {
-    pub real: Vec<f64>,
-    pub integer: Vec<i32>,
-    pub boolean: Vec<bool>,
-    pub row: Vec<f64>,
-}
 
 /// A connection resolved to components and variables.
 struct Edge {
@@ -95,7 +32,7 @@ impl Simulation {
     ) -> Result<Simulation, SimError> {
         let grid = super::TimeGrid::new(opts.start, opts.stop, opts.step)?;
         let (comps, descriptions) = instantiate(system, fmus, &opts)?;
-        let structure = super::reuse::Structure::of(system);
+        let structure = Structure::of(system);
         let expanded = super::arrays::expand(system, &comps)?;
         let system = &expanded;
         let warnings = ssp::validate(system, &descriptions)?;

@@ -3,29 +3,9 @@
 //! of another binding of the same system, without loading, instantiating, validating and
 //! ordering again. Sweeps and tuning run many variants of one system this way.
 
+use super::simulation::Structure;
 use super::{SimError, Simulation};
 use crate::ssp::System;
-
-/// What must not change between the runs of one [`Simulation`]: the components (name and
-/// FMU) and the connections.
-#[derive(Clone, Debug, PartialEq)]
-pub(super) struct Structure {
-    components: Vec<(String, String)>,
-    connections: Vec<crate::ssp::Connection>,
-}
-
-impl Structure {
-    pub(super) fn of(system: &System) -> Structure {
-        Structure {
-            components: system
-                .components
-                .iter()
-                .map(|c| (c.name.clone(), c.source.clone()))
-                .collect(),
-            connections: system.connections.clone(),
-        }
-    }
-}
 
 impl Simulation {
     /// Prepare another run of this simulation with the parameter bindings of `system` (the

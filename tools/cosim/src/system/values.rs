@@ -3,7 +3,7 @@
 
 use fmi2::schema::{FmiModelDescription, ScalarVariable};
 
-use super::build::{Kind, kind_of};
+use super::plan::{BoundInput, Kind, kind_of};
 use super::{Options, SimError, Simulation};
 use crate::import::{Fmu, Scalar};
 use crate::ssp::{self, ParameterValue, System};
@@ -77,17 +77,6 @@ pub(super) fn structural_scalars(
             Some((vr, x))
         })
         .collect()
-}
-
-/// An input signal bound to a variable: column `col` of the input table.
-#[derive(Clone, Debug)]
-pub(super) struct BoundInput {
-    pub comp: usize,
-    pub vr: u32,
-    pub kind: Kind,
-    /// Interpolated linearly (continuous Real), else held from the last sample.
-    pub continuous: bool,
-    pub col: usize,
 }
 
 /// `component.variable=value` → parts.

@@ -1,0 +1,71 @@
+//! The settings of a run ([`Options`]) and the master algorithm ([`Method`]).
+
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use crate::input::InputTable;
+
+/// How the connections are evaluated within a communication step (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Propagate in direct-feedthrough order at each communication point, then step all.
+    #[default]
+    Ordered,
+    /// Step the components one after the other, inputs from the FMUs already at t+h.
+    GaussSeidel,
+    /// Read all outputs, then set all inputs: every connection delayed one step.
+    Jacobi,
+}
+
+impl Method {
+    /// The CLI names: `ordered`, `gauss-seidel`, `jacobi`.
+    pub fn parse(s: &str) -> Option<Method> {
+        Some(match s {
+            "ordered" => Method::Ordered,
+            "gauss-seidel" => Method::GaussSeidel,
+            "jacobi" => Method::Jacobi,
+            _ => return None,
+        })
+    }
+}
+
+/// Settings of a run.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Start time [s].
+    pub start: f64,
+    /// Stop time [s].
+    pub stop: f64,
+    /// Communication step [s].
+    pub step: f64,
+    /// The master algorithm.
+    pub method: Method,
+    /// `component.variable=value` overrides, applied after the SSP's parameter bindings and
+    /// checked as a binding is.
+    pub overrides: Vec<(String, String, String)>,
+    /// Switch logging on in every FMU (logEvents etc.).
+    pub fmu_logging: bool,
+    /// Apply the SSP's parameter bindings (false: the FMUs' start values, as fmpy's
+    /// `simulate_ssp` and fmucontainer do; `overrides` still apply).
+    pub apply_bindings: bool,
+    /// Input signals (an fmpy-format input CSV) set at every communication point.
+    pub inputs: Option<Arc<InputTable>>,
+    /// Set (e.g. by a signal handler) to stop the run at the next communication point.
+    pub interrupt: Option<Arc<AtomicBool>>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            start: 0.0,
+            stop: 1.0,
+            step: 1e-3,
+            method: Method::Ordered,
+            overrides: Vec::new(),
+            fmu_logging: false,
+            apply_bindings: true,
+            inputs: None,
+            interrupt: None,
+        }
+    }
+}

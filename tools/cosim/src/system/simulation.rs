@@ -1,0 +1,86 @@
+//! A co-simulation ready to run ([`Simulation`]): its components, its plan, its grid and its
+//! settings. It is built in `build`, run in `run`, fed in `values` and reused in `reuse`.
+
+use std::sync::Arc;
+
+use fmi2::schema::FmiModelDescription;
+
+use super::plan::{Plan, Scratch};
+use super::{Options, TimeGrid};
+use crate::import::Slave;
+use crate::ssp::System;
+
+/// One instantiated component.
+pub(super) struct Comp {
+    pub(super) name: String,
+    pub(super) inst: Slave,
+    /// The variables the master addresses (FMI 3.0: the instance's flat view).
+    pub(super) md: Arc<FmiModelDescription>,
+    /// The structural parameters it was configured with (FMI 3.0), by variable name.
+    pub(super) structural: Vec<(String, crate::ssp::ParameterValue)>,
+}
+
+/// A co-simulation ready to run.
+pub struct Simulation {
+    pub(super) comps: Vec<Comp>,
+    /// The exchange: stages of transfers (see [`Plan`]).
+    pub(super) plan: Plan,
+    pub(super) names: Vec<String>,
+    pub(super) grid: TimeGrid,
+    pub(super) opts: Options,
+    pub(super) warnings: Vec<String>,
+    pub(super) scratch: Scratch,
+    /// The components and connections it was built for (see [`Simulation::reset_for`]).
+    pub(super) structure: Structure,
+}
+
+impl Simulation {
+    /// The names of the recorded columns (`time` first).
+    pub fn column_names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The FMI type of each recorded column ([`Simulation::column_names`] order): how a CSV
+    /// writes it ([`crate::results::CsvWriter::create_typed`]).
+    pub fn column_types(&self) -> Vec<crate::results::ColumnType> {
+        use crate::results::ColumnType;
+        let mut types = vec![ColumnType::Real];
+        for p in &self.plan.probes {
+            types.extend(std::iter::repeat_n(ColumnType::Real, p.real.len()));
+            types.extend(std::iter::repeat_n(ColumnType::Integer, p.integer.len()));
+            types.extend(std::iter::repeat_n(ColumnType::Boolean, p.boolean.len()));
+        }
+        types
+    }
+
+    /// What validation accepted with a remark (e.g. unconnected inputs), one line each.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The communication points of the run.
+    pub fn grid(&self) -> TimeGrid {
+        self.grid
+    }
+}
+
+/// What must not change between the runs of one [`Simulation`]: the components (name and
+/// FMU) and the connections.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Structure {
+    components: Vec<(String, String)>,
+    connections: Vec<crate::ssp::Connection>,
+}
+
+impl Structure {
+    pub(super) fn of(system: &System) -> Structure {
+        Structure {
+            components: system
+                .components
+                .iter()
+                .map(|c| (c.name.clone(), c.source.clone()))
+                .collect(),
+            connections: system.connections.clone(),
+        }
+    }
+}
