@@ -8,156 +8,9 @@
 //! with model numbers is rejected.
 #![allow(non_snake_case)]
 
-use fmu_core::{
-    Context, Model, ModelError, ModelInfo, Restored, Row, Store, Variability, real_parameter,
-};
-use prr::{Trajectory, TrajectoryParam, TrajectoryParams};
+pub mod model;
 
-/// The joints the references are for.
-const AXES: usize = 3;
-
-/// The table: families over the joints (`{i}`) and the parameter block of `prr`'s flat list.
-/// Value references are the rows' positions.
-#[rustfmt::skip]
-pub const ROWS: &[Row] = &[
-    Row::real("q_ref").axes().output().unit("m", "mm").describe("desired position of joint {i}"),
-    Row::real("v_ref").axes().output().unit("m/s", "mm/s").describe("desired velocity of joint {i}"),
-    Row::real("a_ref").axes().output().unit("m/s2", "").describe("desired acceleration of joint {i}"),
-    Row::real("x_ref").output().unit("m", "mm").describe("desired platform position x"),
-    Row::real("y_ref").output().unit("m", "mm").describe("desired platform position y"),
-    Row::real("phi_ref").output().unit("rad", "deg").describe("desired platform attitude phi"),
-    Row::real("params").block(TrajectoryParam::COUNT as u32),
-];
-
-/// Value references, allocated by [`ROWS`].
-pub mod vr {
-    use super::{AXES, ROWS};
-    use fmu_core::table::{family, scalar};
-    pub const Q_REF: u32 = family(ROWS, AXES, "q_ref").first;
-    pub const V_REF: u32 = family(ROWS, AXES, "v_ref").first;
-    pub const A_REF: u32 = family(ROWS, AXES, "a_ref").first;
-    pub const X_REF: u32 = scalar(ROWS, AXES, "x_ref");
-    pub const Y_REF: u32 = scalar(ROWS, AXES, "y_ref");
-    pub const PHI_REF: u32 = scalar(ROWS, AXES, "phi_ref");
-    /// First parameter; parameter `p` is at `PARAMS + p.index()`.
-    pub const PARAMS: u32 = family(ROWS, AXES, "params").first;
-}
-
-/// The trajectory, built from the parameters (outputs are a function of time only).
-#[derive(Clone, Debug, Default)]
-pub struct PrrTrajectory {
-    traj: Option<Trajectory>,
-}
-
-fn build(v: &Store) -> Result<Trajectory, ModelError> {
-    let params = TrajectoryParams::from_fn(|name| {
-        let p = TrajectoryParam::from_name(name).expect("names come from TrajectoryParam itself");
-        v.real(vr::PARAMS + p.index() as u32)
-    })
-    .map_err(|e| ModelError::error(format!("PrrTrajectory: {e}")))?;
-    Trajectory::new(params).map_err(|e| ModelError::error(format!("PrrTrajectory: {e}")))
-}
-
-impl Model for PrrTrajectory {
-    const MODEL_IDENTIFIER: &'static str = "PrrTrajectory";
-
-    fn info() -> ModelInfo {
-        let none: [u32; 0] = [];
-        // At any start time the references follow from all parameters; the platform pose
-        // from the path parameters (waypoints, v_max, a_max) without the geometry.
-        let all: Vec<u32> = (0..TrajectoryParam::COUNT as u32)
-            .map(|i| vr::PARAMS + i)
-            .collect();
-        let path = &all[prr::params::GEOMETRY_PARAM_COUNT..];
-        let mut v = fmu_core::table::variables(ROWS, AXES);
-        for var in v.iter_mut() {
-            let knowns = if var.vr < vr::X_REF { &all[..] } else { path };
-            *var = var
-                .clone()
-                .depends_on(none)
-                .initial_depends_on(knowns.iter().copied());
-        }
-        for spec in TrajectoryParams::specs() {
-            let p = TrajectoryParam::from_name(spec.name)
-                .expect("spec names are TrajectoryParam names");
-            v.push(
-                real_parameter(
-                    spec.name,
-                    vr::PARAMS + p.index() as u32,
-                    spec.default,
-                    spec.unit,
-                    spec.description,
-                    Variability::Fixed,
-                )
-                .min(spec.min)
-                .max(spec.max),
-            );
-        }
-        ModelInfo {
-            model_name: "PrrTrajectory",
-            description: "The triangular path of Sun, Ren, Mills et al. (2006) as joint references of the P-R-R manipulator: straight segments, trapezoidal speed, phi with the same profile, analytic IK/J/J'X'; holds the last pose after the end",
-            author: "syncfmu developers",
-            version: env!("CARGO_PKG_VERSION"),
-            license: Some(env!("CARGO_PKG_LICENSE")),
-            copyright: None,
-            capabilities: fmu_core::Capabilities::ALL,
-            start_time: 0.0,
-            stop_time: Some(0.8),
-            step_size: 1e-3,
-            variables: v,
-            enum_types: vec![],
-        }
-    }
-
-    fn new(_values: &Store) -> Self {
-        PrrTrajectory::default()
-    }
-
-    fn initialize(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
-        self.traj = Some(build(ctx.values)?);
-        Ok(())
-    }
-
-    fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
-        // Parameters may still change while initializing; a restored instance builds it anew.
-        if ctx.initializing || self.traj.is_none() {
-            self.traj = Some(build(ctx.values)?);
-        }
-        let Some(traj) = &self.traj else {
-            return Err(ModelError::error("PrrTrajectory: not initialized"));
-        };
-        let s = traj
-            .sample(ctx.time)
-            .map_err(|e| ModelError::error(format!("PrrTrajectory: {e}")))?;
-        let v = &mut *ctx.values;
-        v.set_reals_at(vr::Q_REF, &s.q_ref.into());
-        v.set_reals_at(vr::V_REF, &s.v_ref.into());
-        v.set_reals_at(vr::A_REF, &s.a_ref.into());
-        v.set_real(vr::X_REF, s.x_ref.x);
-        v.set_real(vr::Y_REF, s.x_ref.y);
-        v.set_real(vr::PHI_REF, s.x_ref.z);
-        Ok(())
-    }
-
-    fn do_step(&mut self, _ctx: &mut Context, _h: f64) -> Result<(), ModelError> {
-        Ok(())
-    }
-
-    fn save(&self, _out: &mut Vec<f64>) {}
-
-    fn restore(&mut self, _values: &Store, d: &[f64], _at: &Restored) -> Result<(), String> {
-        // Outputs are a function of time and parameters: rebuilt at the next calculate.
-        self.traj = None;
-        if d.is_empty() {
-            Ok(())
-        } else {
-            Err(format!(
-                "{} numbers, but PrrTrajectory has no states",
-                d.len()
-            ))
-        }
-    }
-}
+pub use model::*;
 
 /// The FMI 3.0 FMU (`target/fmu/3.0/PrrTrajectory.fmu`): the FMI 2.0 FMU's model and table, with every
 /// family over the joints one array variable (`<Dimension start="3"/>`) and no structural
@@ -171,11 +24,11 @@ pub mod fmu3 {
 
     impl Fmu3 for PrrTrajectory3 {
         const MODEL_IDENTIFIER: &'static str = "PrrTrajectory";
-        const ROWS: &'static [Row] = crate::ROWS;
+        const ROWS: &'static [Row] = crate::model::ROWS;
         const AXES: Axes = Axes::Fixed(3);
 
         fn info(_n: usize) -> ModelInfo {
-            crate::PrrTrajectory::info()
+            crate::model::PrrTrajectory::info()
         }
 
         fn engine(
@@ -185,7 +38,7 @@ pub mod fmu3 {
             token: String,
             res: Option<std::path::PathBuf>,
         ) -> Box<dyn Engine> {
-            engine_of::<crate::PrrTrajectory>(logger, "PrrTrajectory", info, token, res)
+            engine_of::<crate::model::PrrTrajectory>(logger, "PrrTrajectory", info, token, res)
         }
     }
 }
@@ -193,5 +46,5 @@ pub mod fmu3 {
 // The C functions of both FMI versions (the tests call them in-process): the fmi2 ones are the
 // binary's symbols with the feature `fmi2`, the fmi3 ones with `fmi3` (none by default);
 // `cargo xtask fmu` builds each on its own.
-fmi2::export_fmu!(crate::PrrTrajectory, exported_if(feature = "fmi2"));
+fmi2::export_fmu!(crate::model::PrrTrajectory, exported_if(feature = "fmi2"));
 fmi3::export_fmu3!(crate::fmu3::PrrTrajectory3, exported_if(feature = "fmi3"));

@@ -11,7 +11,9 @@ use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{Entry, cargo, output, portable, root, write_zip};
+use crate::archive::{Entry, write_zip};
+use crate::cmd::{cargo, output, root};
+use crate::portable;
 
 /// The FMI version of an FMU.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]

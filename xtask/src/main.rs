@@ -6,59 +6,26 @@
 //!   Reference FMUs (built with cmake), Python tests (fmpy, fmutool) in a venv made from
 //!   tests/python/requirements.txt (with the Python package `cosim` built by maturin and
 //!   installed there first), and the `fmi`-crate importer test (where libclang exists)
+//! - `cycles`: no module of a workspace crate depends on itself through others (also in `test`)
 //! - `doctor`: one line per prerequisite of `test` (found where, or how to install it)
 //! - `md`:   only regenerate modelDescription/*.xml from the variable tables
 
 use anyhow::{Context, Result, bail};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use archive::{Entry, write_zip};
+use cmd::{cargo, root, run};
 use fmus::{FMUS, Fmi, Fmu};
 
+mod archive;
+mod cmd;
+mod cycles;
 mod fmus;
 mod memcheck;
 mod portable;
 mod prereq;
 mod reference;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_path_buf()
-}
-
-fn cargo() -> Command {
-    let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    c.current_dir(root());
-    c
-}
-
-fn run(cmd: &mut Command) -> Result<()> {
-    eprintln!("xtask: running {cmd:?}");
-    let st = cmd
-        .status()
-        .with_context(|| format!("could not start {cmd:?}"))?;
-    if !st.success() {
-        bail!("{cmd:?} failed with {st}");
-    }
-    Ok(())
-}
-
-fn output(cmd: &mut Command) -> Result<String> {
-    let out = cmd
-        .output()
-        .with_context(|| format!("could not start {cmd:?}"))?;
-    if !out.status.success() {
-        bail!(
-            "{cmd:?} failed with {}:\n{}",
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
-        );
-    }
-    Ok(String::from_utf8(out.stdout)?)
-}
 
 /// The docs page that holds the generated variable tables of the triangle's FMUs.
 const FMUS_DOC: &str = "docs/fmus.md";
@@ -100,52 +67,6 @@ fn model_descriptions() -> Result<bool> {
         }
     }
     Ok(changed)
-}
-
-/// One file of a zip archive the xtask writes (an FMU or an SSP).
-struct Entry {
-    name: String,
-    bytes: Vec<u8>,
-    executable: bool,
-}
-
-impl Entry {
-    fn file(name: impl Into<String>, bytes: Vec<u8>) -> Entry {
-        Entry {
-            name: name.into(),
-            bytes,
-            executable: false,
-        }
-    }
-    fn executable(name: impl Into<String>, bytes: Vec<u8>) -> Entry {
-        Entry {
-            executable: true,
-            ..Entry::file(name, bytes)
-        }
-    }
-}
-
-/// Write the archive `out` (deflated, fixed timestamps, so that equal inputs give equal bytes).
-fn write_zip(out: &Path, entries: Vec<Entry>) -> Result<()> {
-    std::fs::create_dir_all(out.parent().unwrap())?;
-    let file =
-        std::fs::File::create(out).with_context(|| format!("cannot create {}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    for e in entries {
-        let opts = if e.executable {
-            opts.unix_permissions(0o755)
-        } else {
-            opts
-        };
-        zip.start_file(e.name, opts)?;
-        zip.write_all(&e.bytes)?;
-    }
-    zip.finish()?;
-    eprintln!("xtask: wrote {}", out.display());
-    Ok(())
 }
 
 /// Build and pack every FMU; returns the packed FMI 2.0 FMUs.
@@ -472,6 +393,7 @@ fn python_package(venv: &Path) -> Result<()> {
 
 fn test() -> Result<()> {
     clippy()?;
+    cycles::run(&root())?;
     // The master's tests load the packed FMUs and the SSP: build them first.
     let (fmus, portable) = fmu_binaries()?;
     ssp(&fmus)?;
@@ -528,6 +450,7 @@ fn main() -> Result<()> {
         "fmu" => fmu().map(|_| ()),
         "md" => model_descriptions().map(|_| ()),
         "test" => test(),
+        "cycles" => cycles::run(&root()),
         "ssp" => fmu().and_then(|f| ssp(&f)).map(|_| ()),
         "demo" => demo(),
         "doctor" => {
@@ -542,7 +465,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask <demo|test|doctor|fmu|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
+                "usage: cargo xtask <demo|test|cycles|doctor|fmu|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
             );
             std::process::exit(2);
         }

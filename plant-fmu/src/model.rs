@@ -1,0 +1,296 @@
+//! The PrrPlant model: its table (value references in [`vr`]) and its equations, on the
+//! version-free core `fmu-core`; the crate root exports it for each FMI version.
+
+use fmu_core::{
+    Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Restored, Store, Variability,
+    Variable, real_parameter,
+};
+use nalgebra::Vector3;
+use prr::params::GEOMETRY_PARAM_COUNT;
+use prr::{Plant, PlantError, PlantParam, PlantParams, PlantState};
+
+/// The table and its axes, below the model and the value references ([`vr`]) that both
+/// read it.
+mod table {
+    use fmu_core::Row;
+    use prr::PlantParam;
+
+    /// The plant's axes (joints of the P-R-R).
+    pub(crate) const AXES: usize = 3;
+
+    /// The table: families over the axes (`{i}`) and the parameter block of `prr`'s flat list
+    /// (names, units, defaults, ranges from `prr`). Value references are the rows' positions.
+    #[rustfmt::skip]
+    pub const ROWS: &[Row] = &[
+        Row::real("tau").axes().input(0.0).unit("N", "").describe("actuator force command of axis {i} (saturated at tau_max_{i})"),
+        Row::real("q").axes().output().unit("m", "mm").describe("measured position of joint {i} (encoder, enc_res)"),
+        Row::real("v").axes().output().unit("m/s", "mm/s").describe("measured velocity of joint {i} (vel_mode)"),
+        Row::real("q_true").axes().output().unit("m", "mm").describe("true position of joint {i}"),
+        Row::real("x").output().unit("m", "mm").describe("true platform position x"),
+        Row::real("y").output().unit("m", "mm").describe("true platform position y"),
+        Row::real("phi").output().unit("rad", "deg").describe("true platform attitude phi"),
+        Row::real("params").block(PlantParam::COUNT as u32),
+    ];
+}
+
+use table::AXES;
+pub use table::ROWS;
+
+/// Value references, allocated by [`ROWS`].
+pub mod vr {
+    use super::table::{AXES, ROWS};
+    use fmu_core::table::{family, scalar};
+    pub const TAU: u32 = family(ROWS, AXES, "tau").first;
+    pub const Q: u32 = family(ROWS, AXES, "q").first;
+    pub const V: u32 = family(ROWS, AXES, "v").first;
+    pub const Q_TRUE: u32 = family(ROWS, AXES, "q_true").first;
+    pub const X: u32 = scalar(ROWS, AXES, "x");
+    pub const Y: u32 = scalar(ROWS, AXES, "y");
+    pub const PHI: u32 = scalar(ROWS, AXES, "phi");
+    /// First parameter; parameter `p` is at `PARAMS + p.index()`.
+    pub const PARAMS: u32 = family(ROWS, AXES, "params").first;
+}
+
+/// Parameters that are whole numbers, declared as Integer (`dist_axis`) or Enumeration
+/// (`vel_mode`, type [`VELOCITY_MODE`]).
+const INTEGER_PARAMS: [PlantParam; 2] = [PlantParam::VelMode, PlantParam::DistAxis];
+
+/// The declared type of `vel_mode`.
+pub const VELOCITY_MODE: &str = "VelocityMode";
+
+/// The value references of the parameters the outputs depend on in initialization: the
+/// geometry and (with `also`) more parameters.
+fn geometry_and(also: &[PlantParam]) -> Vec<u32> {
+    (0..GEOMETRY_PARAM_COUNT as u32)
+        .map(|i| vr::PARAMS + i)
+        .chain(also.iter().map(|p| param_vr(*p)))
+        .collect()
+}
+
+fn param_vr(p: PlantParam) -> u32 {
+    vr::PARAMS + p.index() as u32
+}
+
+/// The plant FMU's internal state: the plant, built from the parameters.
+#[derive(Clone, Debug, Default)]
+pub struct PrrPlant {
+    plant: Option<Plant>,
+}
+
+fn params_from(v: &Store) -> Result<PlantParams, ModelError> {
+    PlantParams::from_fn(|name| {
+        let p = PlantParam::from_name(name).expect("names come from PlantParam itself");
+        if INTEGER_PARAMS.contains(&p) {
+            v.int(param_vr(p)) as f64
+        } else {
+            v.real(param_vr(p))
+        }
+    })
+    .map_err(|e| ModelError::error(format!("PrrPlant: {e}")))
+}
+
+fn build(v: &Store, t0: f64) -> Result<Plant, ModelError> {
+    let params = params_from(v)?;
+    let mut plant = Plant::new(params)
+        .map_err(|e| ModelError::error(format!("PrrPlant: initial pose: {e}")))?;
+    plant
+        .reset_to(t0, params.initial_pose, Vector3::zeros())
+        .map_err(|e| ModelError::error(format!("PrrPlant: initial pose (x0, y0, phi0): {e}")))?;
+    Ok(plant)
+}
+
+impl Model for PrrPlant {
+    const MODEL_IDENTIFIER: &'static str = "PrrPlant";
+
+    fn info() -> ModelInfo {
+        use PlantParam::{EncRes, Phi0, X0, Y0};
+        let mut v = fmu_core::table::variables(ROWS, AXES);
+        let none: [u32; 0] = [];
+        let initial = |vr: u32| match vr {
+            _ if (vr::Q..vr::Q + 3).contains(&vr) => geometry_and(&[X0, Y0, Phi0, EncRes]),
+            // At rest at initialization: 0 whatever the parameters.
+            _ if (vr::V..vr::V + 3).contains(&vr) => vec![],
+            _ if (vr::Q_TRUE..vr::Q_TRUE + 3).contains(&vr) => geometry_and(&[X0, Y0, Phi0]),
+            vr::X => vec![param_vr(X0)],
+            vr::Y => vec![param_vr(Y0)],
+            _ => vec![param_vr(Phi0)],
+        };
+        for var in v.iter_mut().filter(|v| v.vr >= vr::Q) {
+            *var = var
+                .clone()
+                .depends_on(none)
+                .initial_depends_on(initial(var.vr));
+        }
+        for spec in PlantParams::specs() {
+            let p = PlantParam::from_name(spec.name).expect("spec names are PlantParam names");
+            let vr = param_vr(p);
+            let var = match p {
+                PlantParam::VelMode => Variable::enumeration(spec.name, vr, VELOCITY_MODE),
+                PlantParam::DistAxis => Variable::integer(spec.name, vr),
+                _ => real_parameter(
+                    spec.name,
+                    vr,
+                    spec.default,
+                    spec.unit,
+                    spec.description,
+                    Variability::Fixed,
+                ),
+            };
+            let var = var
+                .fixed(spec.default)
+                .describe(spec.description)
+                .min(spec.min)
+                .max(spec.max);
+            // An enumeration's range is its items.
+            v.push(if p == PlantParam::VelMode {
+                Variable {
+                    min: None,
+                    max: None,
+                    ..var
+                }
+            } else {
+                var
+            });
+        }
+        ModelInfo {
+            model_name: "PrrPlant",
+            description: "3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep",
+            author: "syncfmu developers",
+            version: env!("CARGO_PKG_VERSION"),
+            license: Some(env!("CARGO_PKG_LICENSE")),
+            copyright: None,
+            capabilities: fmu_core::Capabilities::ALL,
+            start_time: 0.0,
+            stop_time: Some(0.8),
+            step_size: 1e-3,
+            variables: v,
+            enum_types: vec![EnumType {
+                name: VELOCITY_MODE,
+                description: "how the measured joint velocity v_i is produced",
+                items: vec![
+                    EnumItem {
+                        name: "true_velocity",
+                        value: 0,
+                        description: "the true joint velocity at the end of the step",
+                    },
+                    EnumItem {
+                        name: "differenced",
+                        value: 1,
+                        description: "differenced encoder positions over the communication step",
+                    },
+                ],
+            }],
+        }
+    }
+
+    fn new(_values: &Store) -> Self {
+        PrrPlant::default()
+    }
+
+    fn initialize(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
+        self.plant = Some(build(ctx.values, ctx.time)?);
+        Ok(())
+    }
+
+    fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
+        if ctx.initializing {
+            // Parameters may still change; the outputs follow them.
+            self.plant = Some(build(ctx.values, ctx.time)?);
+        }
+        let Some(p) = &self.plant else {
+            return Err(ModelError::error("PrrPlant: not initialized"));
+        };
+        let v = &mut *ctx.values;
+        v.set_reals_at(vr::Q, &p.q_measured().into());
+        v.set_reals_at(vr::V, &p.v_measured().into());
+        v.set_reals_at(vr::Q_TRUE, &p.q_true().into());
+        let x = p.pose();
+        v.set_real(vr::X, x.x);
+        v.set_real(vr::Y, x.y);
+        v.set_real(vr::PHI, x.z);
+        Ok(())
+    }
+
+    fn do_step(&mut self, ctx: &mut Context, h: f64) -> Result<(), ModelError> {
+        let tau: [f64; 3] = ctx.values.reals_at(vr::TAU);
+        let Some(p) = &mut self.plant else {
+            return Err(ModelError::error("PrrPlant: not initialized"));
+        };
+        // An unreachable or near-singular pose ends the run: fmi2Discard with the time, pose
+        // and leg in the message. The state goes back to the start of the step, so that the
+        // outputs belong to fmi2LastSuccessfulTime (no NaN anywhere).
+        let t0 = ctx.time;
+        let before = *p.state();
+        p.step(t0, h, tau).map_err(|e| {
+            let _ = p.set_state(before);
+            step_error(e, t0, h)
+        })
+    }
+
+    fn save(&self, out: &mut Vec<f64>) {
+        if let Some(p) = &self.plant {
+            out.extend_from_slice(&p.state().to_array());
+        }
+    }
+
+    fn restore(&mut self, values: &Store, d: &[f64], at: &Restored) -> Result<(), String> {
+        if d.is_empty() {
+            if at.initialized() {
+                return Err(format!("no plant state in instance state {:?}", at.state));
+            }
+            self.plant = None;
+            return Ok(());
+        }
+        let state = PlantState::from_slice(d)
+            .ok_or_else(|| format!("{} numbers, expected {}", d.len(), prr::STATE_LEN))?;
+        // The plant's own time is the instance's (up to the master's rounding of t + h).
+        let off = (state.t - at.time).abs();
+        if off.is_nan() || off > fmu_core::engine::time_tolerance(at.time) {
+            return Err(format!(
+                "plant state time {} differs from the instance time {}",
+                state.t, at.time
+            ));
+        }
+        // The plant from the restored parameters (checked against their ranges).
+        let mut plant = build(values, state.t).map_err(|e| e.message)?;
+        plant.set_state(state).map_err(|e| e.to_string())?;
+        check_measurements(&plant, &state)?;
+        self.plant = Some(plant);
+        Ok(())
+    }
+}
+
+/// The status and message of a failed plant step from `t0` by `h`.
+fn step_error(e: PlantError, t0: f64, h: f64) -> ModelError {
+    match e {
+        PlantError::Kinematics { t, source, .. } => ModelError::discard(format!(
+            "PrrPlant: the step from t = {t0} s to t = {} s failed at t = {t:.6} s: {source}; the plant was rolled back to the start of the step, t = {t0} s (its outputs and fmi2LastSuccessfulTime)",
+            t0 + h
+        )),
+        // Refused before anything changed (bounded work per call): the instance goes on.
+        e @ PlantError::TooManySubsteps { .. } => {
+            ModelError::refused(format!("PrrPlant: fmi2DoStep(t = {t0}, h = {h}): {e}"))
+        }
+        e => ModelError::error(format!("PrrPlant: fmi2DoStep(t = {t0}, h = {h}): {e}")),
+    }
+}
+
+/// The measurements of a restored state must be the ones the plant takes at its time: the
+/// encoder reading of the pose, and in `true_velocity` mode the true joint velocity.
+fn check_measurements(plant: &Plant, saved: &PlantState) -> Result<(), String> {
+    let p = plant.params();
+    let q_meas = prr::quantize(&plant.q_true(), p.sensing.enc_res);
+    if q_meas != saved.q_meas {
+        return Err(format!(
+            "measured positions {:?} are not the encoder reading {:?} of the pose",
+            saved.q_meas.as_slice(),
+            q_meas.as_slice()
+        ));
+    }
+    if p.sensing.velocity == prr::VelocityMode::True && plant.qd_true() != saved.v_meas {
+        return Err(
+            "measured velocities differ from the true ones (vel_mode = true_velocity)".into(),
+        );
+    }
+    Ok(())
+}
