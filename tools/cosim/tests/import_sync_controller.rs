@@ -174,7 +174,7 @@ fn call_in_the_wrong_state_carries_illegal_call_sequence() {
     let err = inst.do_step(0.0, H).unwrap_err();
     assert_eq!(err.function, "fmi2DoStep");
     assert_eq!(err.instance, "early");
-    assert!(err.status >= cosim::import::Status::fmi2Error);
+    assert!(err.status >= cosim::import::Status::Error);
     assert!(err.fmu_said("illegal call sequence"), "{err}");
     let text = err.to_string();
     assert!(

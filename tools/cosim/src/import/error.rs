@@ -3,9 +3,9 @@
 use std::fmt;
 use std::path::PathBuf;
 
-use fmi2::types::fmi2Status;
 
 use super::logger::LogMessage;
+use super::status::Status;
 
 /// Loading or instantiating an FMU failed. Each message says what, where and what to do.
 #[derive(Debug, thiserror::Error)]
@@ -225,8 +225,8 @@ pub enum ImportError {
 pub struct FmiCallError {
     /// The FMI function, e.g. `fmi2DoStep`.
     pub function: &'static str,
-    /// The status the function returned (fmi2Error for a call the master refused).
-    pub status: fmi2Status,
+    /// The status the function returned (Error for a call the master refused).
+    pub status: Status,
     /// The instance name given to fmi2Instantiate.
     pub instance: String,
     /// The modelIdentifier of the FMU.
@@ -250,13 +250,9 @@ impl fmt::Display for FmiCallError {
             Some(d) if self.messages.is_empty() => write!(f, "failed: {d}")?,
             Some(d) => write!(f, "failed: {d}{}", messages_suffix(&self.messages))?,
             None => {
-                // FMI 3.0 calls report the status by its FMI 3.0 name (same numbering).
-                let status = format!("{:?}", self.status);
-                let status = if self.function.starts_with("fmi3") {
-                    status.replacen("fmi2", "fmi3", 1)
-                } else {
-                    status
-                };
+                // A call reports the status by the name of its FMI version.
+                let version = if self.function.starts_with("fmi3") { 3 } else { 2 };
+                let status = self.status.fmi_name(version);
                 write!(f, "returned {status}{}", messages_suffix(&self.messages))?
             }
         }

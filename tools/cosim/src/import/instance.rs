@@ -8,14 +8,15 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use fmi2::types::{
-    fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2False, fmi2Status,
+    fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2False,
     fmi2StatusKind, fmi2String, fmi2True, fmi2Type,
 };
 
 use super::error::{FmiCallError, ImportError};
 use super::fmu::Fmu;
 use super::functions::Binary;
-use super::logger::{LogMessage, LogSink, cosim_import_logger, status_from_c};
+use super::logger::{LogMessage, LogSink, cosim_import_logger};
+use super::status::{Status, StatusKind};
 
 unsafe extern "C" {
     // The C allocator for the FMU's allocateMemory/freeMemory callbacks (FMI 2.0 requires
@@ -139,6 +140,16 @@ impl fmt::Debug for Instance {
     }
 }
 
+/// The C value of `kind` in FMI 2.0 (fmi2StatusKind).
+fn fmi2_kind(kind: StatusKind) -> c_int {
+    (match kind {
+        StatusKind::DoStepStatus => fmi2StatusKind::fmi2DoStepStatus,
+        StatusKind::PendingStatus => fmi2StatusKind::fmi2PendingStatus,
+        StatusKind::LastSuccessfulTime => fmi2StatusKind::fmi2LastSuccessfulTime,
+        StatusKind::Terminated => fmi2StatusKind::fmi2Terminated,
+    }) as c_int
+}
+
 fn len_mismatch(what: &str, vrs: usize, values: usize) -> String {
     format!(
         "not called: {vrs} value references but {values} {what}; the slices must have the same length"
@@ -236,7 +247,7 @@ impl Instance {
     fn refused(&self, function: &'static str, detail: String) -> FmiCallError {
         FmiCallError {
             function,
-            status: fmi2Status::fmi2Error,
+            status: Status::Error,
             instance: self.name.clone(),
             model: self.fmu.model_identifier().to_string(),
             detail: Some(detail),
@@ -248,28 +259,28 @@ impl Instance {
     #[cold]
     #[inline(never)]
     fn failed(&mut self, function: &'static str, raw: c_int, mark: u64) -> FmiCallError {
-        let (status, detail) = match status_from_c(raw) {
-            Some(fmi2Status::fmi2Pending) => (
-                fmi2Status::fmi2Pending,
+        let (status, detail) = match Status::from_fmi2(raw) {
+            Some(Status::Pending) => (
+                Status::Pending,
                 Some(
                     "fmi2Pending: asynchronous steps are not supported by this master".to_string(),
                 ),
             ),
-            Some(fmi2Status::fmi2Discard) => (
-                fmi2Status::fmi2Discard,
+            Some(Status::Discard) => (
+                Status::Discard,
                 Some(format!(
                     "{function} returned fmi2Discard, which only fmi2DoStep may return"
                 )),
             ),
             Some(s) => (s, None),
             None => (
-                fmi2Status::fmi2Fatal,
+                Status::Fatal,
                 Some(format!("{function} returned the invalid fmi2Status {raw}")),
             ),
         };
         match status {
-            fmi2Status::fmi2Fatal => self.phase = Phase::Fatal,
-            fmi2Status::fmi2Error if self.phase != Phase::Fatal => self.phase = Phase::Error,
+            Status::Fatal => self.phase = Phase::Fatal,
+            Status::Error if self.phase != Phase::Fatal => self.phase = Phase::Error,
             _ => {}
         }
         FmiCallError {
@@ -289,14 +300,14 @@ impl Instance {
         function: &'static str,
         raw: c_int,
         mark: u64,
-    ) -> Result<fmi2Status, FmiCallError> {
+    ) -> Result<Status, FmiCallError> {
         match raw {
-            0 => Ok(fmi2Status::fmi2OK),
+            0 => Ok(Status::Ok),
             1 => {
                 tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "{function} returned fmi2Warning");
-                Ok(fmi2Status::fmi2Warning)
+                Ok(Status::Warning)
             }
-            2 => Ok(fmi2Status::fmi2Discard),
+            2 => Ok(Status::Discard),
             _ => Err(self.failed(function, raw, mark)),
         }
     }
@@ -545,7 +556,7 @@ impl Instance {
         // SAFETY: a live component; plain value arguments.
         let s = unsafe { (self.binary.fns.do_step)(self.c(), t, h, flag) };
         match self.finish("fmi2DoStep", s, mark)? {
-            fmi2Status::fmi2Discard => Ok(self.discarded(t)),
+            Status::Discard => Ok(self.discarded(t)),
             _ => {
                 self.phase = Phase::StepComplete;
                 Ok(StepOutcome::Completed)
@@ -612,13 +623,13 @@ impl Instance {
     }
 
     /// fmi2GetStatus(kind).
-    pub fn get_status(&mut self, kind: fmi2StatusKind) -> Result<fmi2Status, FmiCallError> {
+    pub fn get_status(&mut self, kind: StatusKind) -> Result<Status, FmiCallError> {
         let mark = self.sink.mark();
         let mut v: c_int = 0;
         // SAFETY: a live component; `v` is writable.
-        let s = unsafe { (self.binary.fns.get_status)(self.c(), kind as c_int, &mut v) };
+        let s = unsafe { (self.binary.fns.get_status)(self.c(), fmi2_kind(kind), &mut v) };
         self.check("fmi2GetStatus", s, mark)?;
-        status_from_c(v).ok_or_else(|| {
+        Status::from_fmi2(v).ok_or_else(|| {
             self.refused(
                 "fmi2GetStatus",
                 format!("the FMU answered the invalid fmi2Status {v}"),
@@ -627,39 +638,39 @@ impl Instance {
     }
 
     /// fmi2GetRealStatus(kind), e.g. fmi2LastSuccessfulTime.
-    pub fn get_real_status(&mut self, kind: fmi2StatusKind) -> Result<f64, FmiCallError> {
+    pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, FmiCallError> {
         let mark = self.sink.mark();
         let mut v = 0.0;
         // SAFETY: a live component; `v` is writable.
-        let s = unsafe { (self.binary.fns.get_real_status)(self.c(), kind as c_int, &mut v) };
+        let s = unsafe { (self.binary.fns.get_real_status)(self.c(), fmi2_kind(kind), &mut v) };
         self.check("fmi2GetRealStatus", s, mark).map(|_| v)
     }
 
     /// fmi2GetIntegerStatus(kind).
-    pub fn get_integer_status(&mut self, kind: fmi2StatusKind) -> Result<i32, FmiCallError> {
+    pub fn get_integer_status(&mut self, kind: StatusKind) -> Result<i32, FmiCallError> {
         let mark = self.sink.mark();
         let mut v = 0;
         // SAFETY: a live component; `v` is writable.
-        let s = unsafe { (self.binary.fns.get_integer_status)(self.c(), kind as c_int, &mut v) };
+        let s = unsafe { (self.binary.fns.get_integer_status)(self.c(), fmi2_kind(kind), &mut v) };
         self.check("fmi2GetIntegerStatus", s, mark).map(|_| v)
     }
 
     /// fmi2GetBooleanStatus(kind), e.g. fmi2Terminated.
-    pub fn get_boolean_status(&mut self, kind: fmi2StatusKind) -> Result<bool, FmiCallError> {
+    pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, FmiCallError> {
         let mark = self.sink.mark();
         let mut v = fmi2False;
         // SAFETY: a live component; `v` is writable.
-        let s = unsafe { (self.binary.fns.get_boolean_status)(self.c(), kind as c_int, &mut v) };
+        let s = unsafe { (self.binary.fns.get_boolean_status)(self.c(), fmi2_kind(kind), &mut v) };
         self.check("fmi2GetBooleanStatus", s, mark)
             .map(|_| v != fmi2False)
     }
 
     /// fmi2GetStringStatus(kind), e.g. fmi2PendingStatus.
-    pub fn get_string_status(&mut self, kind: fmi2StatusKind) -> Result<String, FmiCallError> {
+    pub fn get_string_status(&mut self, kind: StatusKind) -> Result<String, FmiCallError> {
         let mark = self.sink.mark();
         let mut v: fmi2String = std::ptr::null();
         // SAFETY: a live component; `v` is writable.
-        let s = unsafe { (self.binary.fns.get_string_status)(self.c(), kind as c_int, &mut v) };
+        let s = unsafe { (self.binary.fns.get_string_status)(self.c(), fmi2_kind(kind), &mut v) };
         self.check("fmi2GetStringStatus", s, mark)?;
         if v.is_null() {
             return Ok(String::new());

@@ -15,7 +15,6 @@ use std::ptr::NonNull;
 use std::sync::Arc;
 
 use fmi2::schema::{FmiModelDescription, xs_double};
-use fmi2::types::fmi2Status;
 
 use super::error::{FmiCallError, ImportError};
 use super::fmu::Fmu;
@@ -23,7 +22,8 @@ use super::functions::Binary;
 use super::functions3::{Functions3, Get3, Set3};
 use super::instance::StepOutcome;
 use super::layout::{Array, Layout, STORES, Slot};
-use super::logger::{LogMessage, LogSink, cosim_import_logger3, status_from_c};
+use super::logger::{LogMessage, LogSink, cosim_import_logger3};
+use super::status::Status;
 use super::md3::Type3;
 
 pub(crate) type Binary3 = Binary<Functions3>;
@@ -446,7 +446,7 @@ impl Instance3 {
     fn refused(&self, function: &'static str, detail: String) -> FmiCallError {
         FmiCallError {
             function,
-            status: fmi2Status::fmi2Error,
+            status: Status::Error,
             instance: self.name.clone(),
             model: self.fmu.model_identifier().to_string(),
             detail: Some(detail),
@@ -457,20 +457,20 @@ impl Instance3 {
     #[cold]
     #[inline(never)]
     fn failed(&mut self, function: &'static str, raw: c_int, mark: u64) -> FmiCallError {
-        let (status, detail) = match status_from_c(raw) {
-            Some(fmi2Status::fmi2Discard) => (
-                fmi2Status::fmi2Discard,
+        let (status, detail) = match Status::from_fmi3(raw) {
+            Some(Status::Discard) => (
+                Status::Discard,
                 Some(format!("{function} returned fmi3Discard")),
             ),
-            Some(s) if raw <= 4 => (s, None),
+            Some(s) => (s, None),
             _ => (
-                fmi2Status::fmi2Fatal,
+                Status::Fatal,
                 Some(format!("{function} returned the invalid fmi3Status {raw}")),
             ),
         };
         match status {
-            fmi2Status::fmi2Fatal => self.phase = Phase::Fatal,
-            fmi2Status::fmi2Error if self.phase != Phase::Fatal => self.phase = Phase::Error,
+            Status::Fatal => self.phase = Phase::Fatal,
+            Status::Error if self.phase != Phase::Fatal => self.phase = Phase::Error,
             _ => {}
         }
         FmiCallError {

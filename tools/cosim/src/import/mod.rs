@@ -31,9 +31,9 @@ mod layout;
 mod logger;
 pub mod md3;
 mod slave;
+mod status;
 
 pub use error::{FmiCallError, ImportError};
-pub use fmi2::types::{fmi2Status as Status, fmi2StatusKind as StatusKind};
 pub use fmu::{Fmu, PLATFORM, PLATFORM3};
 pub use functions::SYMBOLS;
 pub use functions3::SYMBOLS3;
@@ -42,3 +42,4 @@ pub use instance3::{Instance3, Scalar};
 pub use layout::Layout;
 pub use logger::{LOG_CAPACITY, LogMessage};
 pub use slave::Slave;
+pub use status::{Status, StatusKind};
