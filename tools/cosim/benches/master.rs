@@ -190,7 +190,8 @@ fn hot_calls<I>(
     t0.elapsed().as_secs_f64()
 }
 
-/// `Instance` directly against `Slave::V2`: what the version dispatch costs per call.
+/// `Instance` directly against a `Slave` of the same FMU: what the dispatch through the
+/// `FmiInstance` trait costs per call.
 fn dispatch(reps: usize) {
     let fmu = Fmu::load(Path::new(env!("PASSTHROUGH_FMU"))).unwrap();
     let mut direct = Instance::instantiate(&fmu, "direct", false).unwrap();
@@ -198,7 +199,7 @@ fn dispatch(reps: usize) {
     direct.enter_initialization_mode().unwrap();
     direct.exit_initialization_mode().unwrap();
     let mut slave = Slave::instantiate(&fmu, "slave", false).unwrap();
-    assert!(matches!(slave, Slave::V2(_)), "Passthrough is FMI 2.0");
+    assert_eq!(slave.fmi_version(), 2, "Passthrough is FMI 2.0");
     slave.setup_experiment(0.0, None).unwrap();
     slave.enter_initialization_mode().unwrap();
     slave.exit_initialization_mode().unwrap();

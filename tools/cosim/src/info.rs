@@ -3,7 +3,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::Result;
-use cosim::import::md3::{Dimension, ModelDescription3, Type3, Variable3};
+use cosim::import::description::fmi3::{Dimension, ModelDescription3, Type3, Variable3};
 use cosim::import::{Fmu, Layout};
 use cosim::ssp::SspArchive;
 

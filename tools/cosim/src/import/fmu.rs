@@ -11,9 +11,9 @@ use fmi2::schema::{CoSimulation, FmiModelDescription, ScalarVariable};
 
 use super::ImportError;
 use super::functions::{Binary, FunctionTable};
-use super::instance3::Binary3;
-use super::layout::Layout;
-use super::md3::ModelDescription3;
+use super::description::fmi3::ModelDescription3;
+use super::instance::fmi3::Binary3;
+use super::instance::layout::Layout;
 
 /// The binaries folder of this platform, as the FMI 2.0 standard names it.
 pub const PLATFORM: &str = "linux64";
@@ -327,7 +327,7 @@ impl Fmu {
             Version::V3 { .. } => Err(ImportError::WrongVersion {
                 path: self.inner.path.clone(),
                 version: "3.0",
-                what: "instantiate it as an Instance3 (or a Slave), not as an FMI 2.0 Instance",
+                what: "instantiate it as an Fmi3Instance (or a Slave), not as an FMI 2.0 Instance",
             }),
         }
     }
@@ -339,7 +339,7 @@ impl Fmu {
             Version::V2(_) => Err(ImportError::WrongVersion {
                 path: self.inner.path.clone(),
                 version: "2.0",
-                what: "instantiate it as an Instance (or a Slave), not as an FMI 3.0 Instance3",
+                what: "instantiate it as an Instance (or a Slave), not as an FMI 3.0 Fmi3Instance",
             }),
         }
     }

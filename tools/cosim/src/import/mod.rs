@@ -1,45 +1,58 @@
-//! FMU import: load an FMI 2.0 or FMI 3.0 Co-Simulation FMU and drive it through a safe
-//! [`Instance`] (FMI 2.0), [`Instance3`] (FMI 3.0) or [`Slave`] (either: what the master uses).
+//! FMU import: load an FMI 2.0 or FMI 3.0 Co-Simulation FMU and drive it through one
+//! version-free interface, [`FmiInstance`]; the master holds a [`Slave`] (a boxed
+//! [`FmiInstance`]) and never names an FMI version.
 //!
-//! - [`Fmu::load`] unzips the archive into a temporary directory (removed when the last
-//!   [`Fmu`]/[`Instance`] using it is dropped), reads `modelDescription.xml` with the project's
-//!   [`fmi2::schema`] types, loads `binaries/linux64/<modelIdentifier>.so` with
-//!   `RTLD_LOCAL | RTLD_NOW` and resolves all 34 fmi2 Co-Simulation functions once.
-//! - [`Instance::instantiate`] creates an instance; every FMI call is a method returning
-//!   `Result<_, FmiCallError>`, whose error names the function, the status, the instance and
-//!   carries the FMU's own log messages of that call.
-//! - The logger callback is C (`logger.c`: a variadic function, which stable Rust cannot
-//!   define); it formats the message and hands it to `logger`, which forwards it to `tracing`
-//!   and keeps the last [`LOG_CAPACITY`] messages of each instance.
-//! - FMI 3.0 ([`md3`], [`Layout`], [`Instance3`]): the modelDescription is read with
-//!   [`fmi_schema::fmi3`], arrays and structural parameters included, into the master's view
-//!   ([`md3::ModelDescription3`]); `binaries/x86_64-linux/<modelIdentifier>.so` is loaded and the
-//!   fmi3 functions the master calls are resolved; every scalar and array element is one flat
-//!   variable of an FMI 2.0-style description, so SSP validation, connections, recording and
-//!   `--set` work on both versions alike. Its logger callback is not variadic: plain Rust.
+//! The master's own types:
+//! - [`Status`] (Ok, Warning, Discard, Error, Fatal, Pending: the union of both versions'
+//!   statuses) and [`StatusKind`]; each adapter converts the raw C values of its version, and
+//!   an [`FmiCallError`] names the function and the status as that version calls them
+//!   (`fmi2DoStep returned fmi2Discard`, `fmi3SetUInt64 returned fmi3Error`).
+//! - [`StepOutcome`] (a completed or discarded step), [`Scalar`] (a structural parameter's
+//!   value) and the errors [`ImportError`] and [`FmiCallError`], which carries the FMU's own log
+//!   messages of the failed call.
+//! - Variables are addressed by flat value reference and described, for both versions, by an
+//!   FMI 2.0-style [`fmi2::schema::FmiModelDescription`] ([`FmiInstance::description`]).
+//!
+//! One trait, two adapters ([`instance`]):
+//! - [`instance::fmi2`] ([`Instance`]): FMI 2.0, one fmi2 call per master call, plus the fmi2
+//!   functions the master does not need itself (FMU state, derivatives, status queries).
+//! - [`instance::fmi3`] ([`Fmi3Instance`]): FMI 3.0. The modelDescription is read with
+//!   [`fmi_schema::fmi3`], arrays and structural parameters included, into the view of
+//!   [`description::fmi3`]; every scalar and array element is one flat variable of the
+//!   instance's [`Layout`], and each master call becomes one typed fmi3 call per FMI type
+//!   involved, on whole arrays. So SSP validation, connections, recording and `--set` work on
+//!   both versions alike.
+//! - What both share is written once in [`instance`]: the instance name check, the error of a
+//!   refused call and of a failed one (with the FMU's messages of that call), the warning log
+//!   and the argument checks.
+//!
+//! Loading ([`Fmu::load`]) unzips the archive into a temporary directory (removed when the last
+//! [`Fmu`] or instance using it is dropped), reads `modelDescription.xml`, loads
+//! `binaries/<platform>/<modelIdentifier>.so` with `RTLD_LOCAL | RTLD_NOW` and resolves the
+//! functions of its version once (`functions.rs`, `functions3.rs`). The FMI 2.0 logger callback
+//! is C (`logger.c`: a variadic function, which stable Rust cannot define); it formats the
+//! message and hands it to `logger`, which forwards it to `tracing` and keeps the last
+//! [`LOG_CAPACITY`] messages of each instance; the FMI 3.0 callback is plain Rust.
 //!
 //! All `unsafe` code of the master lives in this module.
 #![allow(unsafe_code)] // the FMI boundary: every unsafe block has a `// SAFETY:` comment
 
+pub mod description;
 mod error;
 mod fmu;
 mod functions;
 mod functions3;
-mod instance;
-mod instance3;
-mod layout;
+pub mod instance;
 mod logger;
-pub mod md3;
-mod slave;
 mod status;
 
 pub use error::{FmiCallError, ImportError};
 pub use fmu::{Fmu, PLATFORM, PLATFORM3};
 pub use functions::SYMBOLS;
 pub use functions3::SYMBOLS3;
-pub use instance::{FmuState, Instance, StepOutcome};
-pub use instance3::{Instance3, Scalar};
-pub use layout::Layout;
+pub use instance::fmi2::{FmuState, Instance};
+pub use instance::fmi3::Instance as Fmi3Instance;
+pub use instance::layout::Layout;
+pub use instance::{FmiInstance, Scalar, Slave, StepOutcome};
 pub use logger::{LOG_CAPACITY, LogMessage};
-pub use slave::Slave;
 pub use status::{Status, StatusKind};

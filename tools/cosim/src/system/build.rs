@@ -162,10 +162,7 @@ fn instantiate(
         })?;
         let values = super::values::structural_scalars(fmu, &structural);
         inst.configure(&values).map_err(SimError::fmi(opts.start))?;
-        let md = match &inst {
-            Slave::V2(_) => fmu.model_description().clone(),
-            Slave::V3(_) => inst.description().clone(),
-        };
+        let md = inst.description().clone();
         descriptions.insert(c.name.clone(), md.clone());
         comps.push(Comp {
             name: c.name.clone(),

@@ -17,7 +17,7 @@ use fmi2::schema::{
     RealXml, ScalarVariable, StringXml, Unknown, UnknownList, VariableKind, xs_double,
 };
 
-use super::md3::{Dimension, ModelDescription3, Type3, Variable3};
+use crate::import::description::fmi3::{Dimension, ModelDescription3, Type3, Variable3};
 
 /// The typed stores of an instance (the FMI 3.0 types with a get/set pair the master uses).
 pub(crate) const STORES: [Type3; 11] = [

@@ -1,4 +1,4 @@
-//! [`Instance3`]: one instantiated FMI 3.0 Co-Simulation FMU, driven through its scalar view
+//! The FMI 3.0 adapter: [`Instance`], one instantiated FMI 3.0 Co-Simulation FMU, driven through its scalar view
 //! ([`Layout`]): the master gets and sets flat value references (scalars and array elements)
 //! with the same Real/Integer/Boolean calls as for FMI 2.0; each call becomes one typed fmi3
 //! call per FMI type involved, on whole arrays.
@@ -9,35 +9,24 @@
 //! Every buffer is sized when the layout is made: gets and sets do not allocate.
 
 use std::collections::HashMap;
-use std::ffi::{CString, c_int, c_void};
+use std::ffi::{c_int, c_void};
 use std::fmt;
 use std::ptr::NonNull;
 use std::sync::Arc;
 
 use fmi2::schema::{FmiModelDescription, xs_double};
 
-use super::error::{FmiCallError, ImportError};
-use super::fmu::Fmu;
-use super::functions::Binary;
-use super::functions3::{Functions3, Get3, Set3};
-use super::instance::StepOutcome;
 use super::layout::{Array, Layout, STORES, Slot};
-use super::logger::{LogMessage, LogSink, cosim_import_logger3};
-use super::status::Status;
-use super::md3::Type3;
+use super::{Base, FmiInstance, Scalar, StepOutcome, c_name, len_mismatch};
+use crate::import::description::fmi3::Type3;
+use crate::import::error::{FmiCallError, ImportError};
+use crate::import::fmu::Fmu;
+use crate::import::functions::Binary;
+use crate::import::functions3::{Functions3, Get3, Set3};
+use crate::import::logger::{LogMessage, cosim_import_logger3};
+use crate::import::status::Status;
 
 pub(crate) type Binary3 = Binary<Functions3>;
-
-/// A value for a structural parameter (set in configuration mode).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Scalar {
-    /// A Float32/Float64 value.
-    Real(f64),
-    /// An integer value.
-    Integer(i64),
-    /// A Boolean value.
-    Boolean(bool),
-}
 
 /// Where the instance is in the FMI 3.0 Co-Simulation state machine, as far as the master
 /// knows (used by `Drop` to call fmi3Terminate only where it is allowed).
@@ -325,12 +314,10 @@ fn kind_of_store(st: usize) -> Option<Kind> {
 
 /// One FMI 3.0 Co-Simulation instance. Owns the instance, the logger environment and a handle
 /// on the loaded library and unpacked FMU. All calls take `&mut self`. `Send`, not `Sync`.
-pub struct Instance3 {
+pub struct Instance {
     instance: NonNull<c_void>,
     binary: Arc<Binary3>,
-    fmu: Fmu,
-    sink: Box<LogSink>,
-    name: String,
+    base: Base,
     phase: Phase,
     layout: Arc<Layout>,
     stores: Stores,
@@ -341,19 +328,19 @@ pub struct Instance3 {
 // SAFETY: FMI 3.0 lets a master call one instance from any thread as long as calls are not
 // concurrent, which `&mut self` on every call guarantees; the LogSink is `Sync`, the raw
 // pointers are owned by this value and not shared.
-unsafe impl Send for Instance3 {}
+unsafe impl Send for Instance {}
 
-impl fmt::Debug for Instance3 {
+impl fmt::Debug for Instance {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Instance3")
-            .field("name", &self.name)
-            .field("model", &self.fmu.model_identifier())
+        f.debug_struct("fmi3::Instance")
+            .field("name", &self.base.name)
+            .field("model", &self.base.fmu.model_identifier())
             .field("phase", &self.phase)
             .finish()
     }
 }
 
-impl Instance3 {
+impl Instance {
     /// fmi3InstantiateCoSimulation (no event mode, no early return, no intermediate update),
     /// with the FMU's resources directory as resourcePath. A NULL result is an error carrying
     /// what the FMU logged.
@@ -361,18 +348,13 @@ impl Instance3 {
         fmu: &Fmu,
         instance_name: &str,
         logging_on: bool,
-    ) -> Result<Instance3, ImportError> {
-        if instance_name.is_empty() || instance_name.contains('\0') {
-            return Err(ImportError::InvalidInstanceName {
-                name: instance_name.to_string(),
-            });
-        }
-        let name_c = CString::new(instance_name).expect("checked: no NUL");
+    ) -> Result<Instance, ImportError> {
+        let name_c = c_name(instance_name)?;
         let (binary, layout) = fmu.fmi3_for_instance()?;
-        let sink = LogSink::new(instance_name, fmu.model_identifier());
+        let base = Base::new(instance_name, fmu);
         // SAFETY: the fmi3InstantiateCoSimulation signature; every string is a valid
         // NUL-terminated C string alive for the call; the environment (the boxed LogSink) is
-        // kept alive by the Instance3 until after fmi3FreeInstance.
+        // kept alive by the Instance until after fmi3FreeInstance.
         let c = unsafe {
             (binary.fns.instantiate)(
                 name_c.as_ptr(),
@@ -384,7 +366,7 @@ impl Instance3 {
                 false,
                 std::ptr::null(),
                 0,
-                sink.as_env(),
+                base.sink.as_env(),
                 Some(cosim_import_logger3),
                 None,
             )
@@ -394,15 +376,13 @@ impl Instance3 {
                 function: "fmi3InstantiateCoSimulation",
                 model: fmu.model_identifier().to_string(),
                 instance: instance_name.to_string(),
-                messages: sink.all(),
+                messages: base.sink.all(),
             });
         };
-        Ok(Instance3 {
+        Ok(Instance {
             instance,
             binary,
-            fmu: fmu.clone(),
-            sink,
-            name: instance_name.to_string(),
+            base,
             phase: Phase::Instantiated,
             stores: Stores::new(&layout),
             layout,
@@ -411,47 +391,14 @@ impl Instance3 {
         })
     }
 
-    /// The instance name.
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-
-    /// The FMU this is an instance of.
-    pub fn fmu(&self) -> &Fmu {
-        &self.fmu
-    }
-
-    /// The scalar view of this instance (its array sizes follow its structural parameters).
-    pub fn layout(&self) -> &Layout {
-        &self.layout
-    }
-
-    /// The flat variables as a description (value reference = flat index).
-    pub fn description(&self) -> &FmiModelDescription {
-        &self.layout.description
-    }
-
-    /// The last messages the FMU logged for this instance.
-    pub fn log_messages(&self) -> Vec<LogMessage> {
-        self.sink.all()
-    }
-
     #[inline]
     fn c(&self) -> *mut c_void {
         self.instance.as_ptr()
     }
 
-    #[cold]
-    #[inline(never)]
+    #[inline]
     fn refused(&self, function: &'static str, detail: String) -> FmiCallError {
-        FmiCallError {
-            function,
-            status: Status::Error,
-            instance: self.name.clone(),
-            model: self.fmu.model_identifier().to_string(),
-            detail: Some(detail),
-            messages: Vec::new(),
-        }
+        self.base.refused(function, detail)
     }
 
     #[cold]
@@ -473,14 +420,7 @@ impl Instance3 {
             Status::Error if self.phase != Phase::Fatal => self.phase = Phase::Error,
             _ => {}
         }
-        FmiCallError {
-            function,
-            status,
-            instance: self.name.clone(),
-            model: self.fmu.model_identifier().to_string(),
-            detail,
-            messages: self.sink.since_or_recent(mark),
-        }
+        self.base.failed(function, status, detail, mark)
     }
 
     #[inline]
@@ -488,7 +428,7 @@ impl Instance3 {
         match raw {
             0 => Ok(()),
             1 => {
-                tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "{function} returned fmi3Warning");
+                self.base.warned(function, 3);
                 Ok(())
             }
             _ => Err(self.failed(function, raw, mark)),
@@ -499,76 +439,12 @@ impl Instance3 {
 
     /// fmi3SetDebugLogging for all categories.
     pub fn set_debug_logging(&mut self, logging_on: bool) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live instance; no categories (NULL with 0).
         let s = unsafe {
             (self.binary.fns.set_debug_logging)(self.c(), logging_on, 0, std::ptr::null())
         };
         self.check("fmi3SetDebugLogging", s, mark)
-    }
-
-    /// Set structural parameters (value reference in the FMU, value) in configuration mode:
-    /// fmi3EnterConfigurationMode, the typed sets, fmi3ExitConfigurationMode; then the
-    /// layout follows the new array sizes. Nothing is called for an empty list.
-    pub fn configure(&mut self, values: &[(u32, Scalar)]) -> Result<(), FmiCallError> {
-        const F: &str = "fmi3EnterConfigurationMode";
-        if values.is_empty() {
-            // No structural parameter changes, but arrays sized by one may still declare
-            // fewer start values than elements (one `start` for all n): read them from the FMU.
-            let missing = self
-                .stores
-                .f64
-                .arrays
-                .iter()
-                .any(|a| a.start.is_none() && a.len > 0);
-            if missing {
-                let mut layout = (*self.layout).clone();
-                self.read_resized_starts(&mut layout);
-                self.layout = Arc::new(layout);
-            }
-            return Ok(());
-        }
-        let fmu = self.fmu.clone();
-        let md = fmu
-            .model_description3()
-            .expect("an Instance3 is of an FMI 3.0 FMU");
-        let mut sizes = HashMap::new();
-        for &(vr, x) in values {
-            let v = md.by_vr(vr).ok_or_else(|| {
-                self.refused(
-                    F,
-                    format!("not called: no variable has value reference {vr}"),
-                )
-            })?;
-            if let (Scalar::Integer(i), true) = (x, v.ty.is_integer()) {
-                if let Ok(u) = u64::try_from(i) {
-                    sizes.insert(vr, u);
-                }
-            }
-        }
-        let mark = self.sink.mark();
-        // SAFETY: a live instance.
-        let s = unsafe { (self.binary.fns.enter_configuration_mode)(self.c()) };
-        self.check(F, s, mark)?;
-        for &(vr, x) in values {
-            let ty = md.by_vr(vr).expect("checked above").ty;
-            self.set_one(vr, ty, x)?;
-        }
-        let mark = self.sink.mark();
-        // SAFETY: a live instance in configuration mode.
-        let s = unsafe { (self.binary.fns.exit_configuration_mode)(self.c()) };
-        self.check("fmi3ExitConfigurationMode", s, mark)?;
-        let mut layout = Layout::new(md, &sizes).map_err(|e| {
-            self.refused(
-                "fmi3ExitConfigurationMode",
-                format!("the array sizes after configuration: {e}"),
-            )
-        })?;
-        self.stores = Stores::new(&layout);
-        self.read_resized_starts(&mut layout);
-        self.layout = Arc::new(layout);
-        self.structural = values.to_vec();
-        Ok(())
     }
 
     /// Float64 parameters and inputs whose declared start values no longer fit their size:
@@ -615,7 +491,7 @@ impl Instance3 {
     fn set_one(&mut self, vr: u32, ty: Type3, x: Scalar) -> Result<(), FmiCallError> {
         let fns = self.binary.fns;
         let c = self.c();
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let name = ty.name();
         let bad = || format!("not called: {x:?} is not a value of type {name}");
         macro_rules! call {
@@ -691,116 +567,13 @@ impl Instance3 {
         self.check(f, s, mark)
     }
 
-    /// The start and stop time for fmi3EnterInitializationMode (FMI 3.0 has no
-    /// setupExperiment: the master keeps them until then).
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) {
-        self.experiment = (start, stop);
-    }
-
-    /// fmi3EnterInitializationMode(no tolerance, start, stop) with the times of
-    /// [`Instance3::setup_experiment`].
-    pub fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        let (start, stop) = self.experiment;
-        let mark = self.sink.mark();
-        // SAFETY: a live instance; plain value arguments.
-        let s = unsafe {
-            (self.binary.fns.enter_initialization_mode)(
-                self.c(),
-                false,
-                0.0,
-                start,
-                stop.is_some(),
-                stop.unwrap_or(0.0),
-            )
-        };
-        self.check("fmi3EnterInitializationMode", s, mark)?;
-        self.phase = Phase::InitializationMode;
-        Ok(())
-    }
-
-    /// fmi3ExitInitializationMode (without event mode the instance is then in step mode).
-    pub fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
-        // SAFETY: a live instance.
-        let s = unsafe { (self.binary.fns.exit_initialization_mode)(self.c()) };
-        self.check("fmi3ExitInitializationMode", s, mark)?;
-        self.phase = Phase::StepMode;
-        Ok(())
-    }
-
-    /// fmi3Terminate.
-    pub fn terminate(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
-        // SAFETY: a live instance.
-        let s = unsafe { (self.binary.fns.terminate)(self.c()) };
-        self.check("fmi3Terminate", s, mark)?;
-        self.phase = Phase::Terminated;
-        Ok(())
-    }
-
-    /// fmi3Reset, then the structural parameters of [`Instance3::configure`] again: the same
-    /// configuration with the start values, as after instantiation and configuration.
-    pub fn reset(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
-        // SAFETY: a live instance.
-        let s = unsafe { (self.binary.fns.reset)(self.c()) };
-        self.check("fmi3Reset", s, mark)?;
-        self.phase = Phase::Instantiated;
-        let structural = std::mem::take(&mut self.structural);
-        self.stores = Stores::new(&self.layout);
-        self.configure(&structural)
-    }
-
-    /// fmi3DoStep(t, h, noSetFMUStatePriorToCurrentPoint = false). terminateSimulation is
-    /// [`StepOutcome::Discarded`] with `terminated: true` (also with fmi3OK: the FMU computed
-    /// up to lastSuccessfulTime and asks to end); fmi3Discard without it is `terminated:
-    /// false`. An early return (the master does not allow one) is an error.
-    #[inline]
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiCallError> {
-        let (mut event, mut terminate, mut early) = (0u8, 0u8, 0u8);
-        let mut last = f64::NAN;
-        let mark = self.sink.mark();
-        // SAFETY: a live instance; the four out-arguments are writable.
-        let s = unsafe {
-            (self.binary.fns.do_step)(
-                self.c(),
-                t,
-                h,
-                false,
-                &mut event,
-                &mut terminate,
-                &mut early,
-                &mut last,
-            )
-        };
-        let last = last.is_finite().then_some(last);
-        match s {
-            0 | 1 if terminate != 0 => Ok(self.ended(t, last, true)),
-            0 | 1 if early != 0 && last.is_none_or(|l| l < t + h) => Err(self.refused(
-                "fmi3DoStep",
-                format!(
-                    "the FMU returned early (earlyReturn = true, lastSuccessfulTime = {}) from the step at t = {t}, although it was instantiated with earlyReturnAllowed = false",
-                    last.map_or("unknown".into(), |l| l.to_string())
-                ),
-            )),
-            0 | 1 => {
-                if s == 1 {
-                    tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "fmi3DoStep returned fmi3Warning");
-                }
-                Ok(StepOutcome::Completed)
-            }
-            2 => Ok(self.ended(t, last, terminate != 0)),
-            _ => Err(self.failed("fmi3DoStep", s, mark)),
-        }
-    }
-
     #[cold]
     fn ended(&mut self, t: f64, last: Option<f64>, terminated: bool) -> StepOutcome {
         let at = last.map_or("unknown".to_string(), |l| format!("t = {l}"));
         if terminated {
-            tracing::info!(target: "cosim::import", instance = self.name.as_str(), "fmi3DoStep at t = {t}: the FMU ends the simulation (terminateSimulation), last successful time {at}");
+            tracing::info!(target: "cosim::import", instance = self.base.name.as_str(), "fmi3DoStep at t = {t}: the FMU ends the simulation (terminateSimulation), last successful time {at}");
         } else {
-            tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "fmi3DoStep at t = {t}: the FMU could not complete the step (fmi3Discard), last successful time {at}");
+            tracing::warn!(target: "cosim::import", instance = self.base.name.as_str(), "fmi3DoStep at t = {t}: the FMU could not complete the step (fmi3Discard), last successful time {at}");
         }
         StepOutcome::Discarded {
             terminated,
@@ -819,7 +592,7 @@ impl Instance3 {
         kind: Kind,
     ) -> Result<(), FmiCallError> {
         if vrs.len() != n {
-            return Err(self.refused(function, format!("not called: {} value references but {n} values; the slices must have the same length", vrs.len())));
+            return Err(self.refused(function, len_mismatch("values", vrs.len(), n)));
         }
         let slots = &self.layout.slots;
         for &vr in vrs {
@@ -865,11 +638,211 @@ impl Instance3 {
             }
         }
     }
+}
+
+/// The master's calls: FMI 3.0 through the instance's scalar view.
+impl FmiInstance for Instance {
+    fn fmi_version(&self) -> u8 {
+        3
+    }
+
+    /// The instance name.
+    fn name(&self) -> &str {
+        &self.base.name
+    }
+
+    /// The FMU this is an instance of.
+    fn fmu(&self) -> &Fmu {
+        &self.base.fmu
+    }
+
+    /// The scalar view of this instance (its array sizes follow its structural parameters).
+    fn layout(&self) -> Option<&Layout> {
+        Some(&self.layout)
+    }
+
+    /// The flat variables as a description (value reference = flat index).
+    fn description(&self) -> &FmiModelDescription {
+        &self.layout.description
+    }
+
+    /// The last messages the FMU logged for this instance.
+    fn log_messages(&self) -> Vec<LogMessage> {
+        self.base.sink.all()
+    }
+
+    /// Set structural parameters (value reference in the FMU, value) in configuration mode:
+    /// fmi3EnterConfigurationMode, the typed sets, fmi3ExitConfigurationMode; then the
+    /// layout follows the new array sizes. Nothing is called for an empty list.
+    fn configure(&mut self, values: &[(u32, Scalar)]) -> Result<(), FmiCallError> {
+        const F: &str = "fmi3EnterConfigurationMode";
+        if values.is_empty() {
+            // No structural parameter changes, but arrays sized by one may still declare
+            // fewer start values than elements (one `start` for all n): read them from the FMU.
+            let missing = self
+                .stores
+                .f64
+                .arrays
+                .iter()
+                .any(|a| a.start.is_none() && a.len > 0);
+            if missing {
+                let mut layout = (*self.layout).clone();
+                self.read_resized_starts(&mut layout);
+                self.layout = Arc::new(layout);
+            }
+            return Ok(());
+        }
+        let fmu = self.base.fmu.clone();
+        let md = fmu
+            .model_description3()
+            .expect("an Instance is of an FMI 3.0 FMU");
+        let mut sizes = HashMap::new();
+        for &(vr, x) in values {
+            let v = md.by_vr(vr).ok_or_else(|| {
+                self.refused(
+                    F,
+                    format!("not called: no variable has value reference {vr}"),
+                )
+            })?;
+            if let (Scalar::Integer(i), true) = (x, v.ty.is_integer()) {
+                if let Ok(u) = u64::try_from(i) {
+                    sizes.insert(vr, u);
+                }
+            }
+        }
+        let mark = self.base.mark();
+        // SAFETY: a live instance.
+        let s = unsafe { (self.binary.fns.enter_configuration_mode)(self.c()) };
+        self.check(F, s, mark)?;
+        for &(vr, x) in values {
+            let ty = md.by_vr(vr).expect("checked above").ty;
+            self.set_one(vr, ty, x)?;
+        }
+        let mark = self.base.mark();
+        // SAFETY: a live instance in configuration mode.
+        let s = unsafe { (self.binary.fns.exit_configuration_mode)(self.c()) };
+        self.check("fmi3ExitConfigurationMode", s, mark)?;
+        let mut layout = Layout::new(md, &sizes).map_err(|e| {
+            self.refused(
+                "fmi3ExitConfigurationMode",
+                format!("the array sizes after configuration: {e}"),
+            )
+        })?;
+        self.stores = Stores::new(&layout);
+        self.read_resized_starts(&mut layout);
+        self.layout = Arc::new(layout);
+        self.structural = values.to_vec();
+        Ok(())
+    }
+
+    /// The start and stop time for fmi3EnterInitializationMode (FMI 3.0 has no
+    /// setupExperiment: the master keeps them until then).
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmiCallError> {
+        self.experiment = (start, stop);
+        Ok(())
+    }
+
+    /// fmi3EnterInitializationMode(no tolerance, start, stop) with the times of
+    /// [`Instance::setup_experiment`].
+    fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
+        let (start, stop) = self.experiment;
+        let mark = self.base.mark();
+        // SAFETY: a live instance; plain value arguments.
+        let s = unsafe {
+            (self.binary.fns.enter_initialization_mode)(
+                self.c(),
+                false,
+                0.0,
+                start,
+                stop.is_some(),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi3EnterInitializationMode", s, mark)?;
+        self.phase = Phase::InitializationMode;
+        Ok(())
+    }
+
+    /// fmi3ExitInitializationMode (without event mode the instance is then in step mode).
+    fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.base.mark();
+        // SAFETY: a live instance.
+        let s = unsafe { (self.binary.fns.exit_initialization_mode)(self.c()) };
+        self.check("fmi3ExitInitializationMode", s, mark)?;
+        self.phase = Phase::StepMode;
+        Ok(())
+    }
+
+    /// fmi3Terminate.
+    fn terminate(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.base.mark();
+        // SAFETY: a live instance.
+        let s = unsafe { (self.binary.fns.terminate)(self.c()) };
+        self.check("fmi3Terminate", s, mark)?;
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// fmi3Reset, then the structural parameters of [`Instance::configure`] again: the same
+    /// configuration with the start values, as after instantiation and configuration.
+    fn reset(&mut self) -> Result<(), FmiCallError> {
+        let mark = self.base.mark();
+        // SAFETY: a live instance.
+        let s = unsafe { (self.binary.fns.reset)(self.c()) };
+        self.check("fmi3Reset", s, mark)?;
+        self.phase = Phase::Instantiated;
+        let structural = std::mem::take(&mut self.structural);
+        self.stores = Stores::new(&self.layout);
+        self.configure(&structural)
+    }
+
+    /// fmi3DoStep(t, h, noSetFMUStatePriorToCurrentPoint = false). terminateSimulation is
+    /// [`StepOutcome::Discarded`] with `terminated: true` (also with fmi3OK: the FMU computed
+    /// up to lastSuccessfulTime and asks to end); fmi3Discard without it is `terminated:
+    /// false`. An early return (the master does not allow one) is an error.
+    #[inline]
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiCallError> {
+        let (mut event, mut terminate, mut early) = (0u8, 0u8, 0u8);
+        let mut last = f64::NAN;
+        let mark = self.base.mark();
+        // SAFETY: a live instance; the four out-arguments are writable.
+        let s = unsafe {
+            (self.binary.fns.do_step)(
+                self.c(),
+                t,
+                h,
+                false,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        let last = last.is_finite().then_some(last);
+        match s {
+            0 | 1 if terminate != 0 => Ok(self.ended(t, last, true)),
+            0 | 1 if early != 0 && last.is_none_or(|l| l < t + h) => Err(self.refused(
+                "fmi3DoStep",
+                format!(
+                    "the FMU returned early (earlyReturn = true, lastSuccessfulTime = {}) from the step at t = {t}, although it was instantiated with earlyReturnAllowed = false",
+                    last.map_or("unknown".into(), |l| l.to_string())
+                ),
+            )),
+            0 | 1 => {
+                if s == 1 {
+                    self.base.warned("fmi3DoStep", 3);
+                }
+                Ok(StepOutcome::Completed)
+            }
+            2 => Ok(self.ended(t, last, terminate != 0)),
+            _ => Err(self.failed("fmi3DoStep", s, mark)),
+        }
+    }
 
     /// The Float64/Float32 variables `vrs` (flat) into `values`.
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiCallError> {
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiCallError> {
         self.precheck("fmi3GetFloat64", vrs, values.len(), Kind::Real)?;
-        let (c, fns, mark) = (self.c(), self.binary.fns, self.sink.mark());
+        let (c, fns, mark) = (self.c(), self.binary.fns, self.base.mark());
         let (s, slots) = (&mut self.stores, &self.layout.slots);
         let r = s
             .f64
@@ -886,9 +859,9 @@ impl Instance3 {
     }
 
     /// Set the Float64/Float32 variables `vrs` (flat); a Float32 gets the nearest f32.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiCallError> {
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiCallError> {
         self.precheck("fmi3SetFloat64", vrs, values.len(), Kind::Real)?;
-        let (c, fns, mark) = (self.c(), self.binary.fns, self.sink.mark());
+        let (c, fns, mark) = (self.c(), self.binary.fns, self.base.mark());
         let (s, slots) = (&mut self.stores, &self.layout.slots);
         let r = s
             .f64
@@ -920,9 +893,9 @@ impl Instance3 {
 
     /// The integer and Enumeration variables `vrs` (flat) into `values`; a value outside
     /// the 32-bit range is an error.
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiCallError> {
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiCallError> {
         self.precheck("fmi3GetInt32", vrs, values.len(), Kind::Integer)?;
-        let (c, fns, mark) = (self.c(), self.binary.fns, self.sink.mark());
+        let (c, fns, mark) = (self.c(), self.binary.fns, self.base.mark());
         let (s, slots) = (&mut self.stores, &self.layout.slots);
         macro_rules! get {
             ($store:ident, $f:ident, $st:expr, $name:literal) => {
@@ -946,9 +919,9 @@ impl Instance3 {
 
     /// Set the integer and Enumeration variables `vrs` (flat); a value outside the
     /// variable's type (e.g. -1 for a UInt8) is an error.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiCallError> {
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiCallError> {
         self.precheck("fmi3SetInt32", vrs, values.len(), Kind::Integer)?;
-        let (c, fns, mark) = (self.c(), self.binary.fns, self.sink.mark());
+        let (c, fns, mark) = (self.c(), self.binary.fns, self.base.mark());
         let (s, slots) = (&mut self.stores, &self.layout.slots);
         macro_rules! set {
             ($store:ident, $g:ident, $f:ident, $st:expr, $name:literal) => {
@@ -971,9 +944,9 @@ impl Instance3 {
     }
 
     /// The Boolean variables `vrs` (flat) into `values`.
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError> {
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError> {
         self.precheck("fmi3GetBoolean", vrs, values.len(), Kind::Boolean)?;
-        let (c, fns, mark) = (self.c(), self.binary.fns, self.sink.mark());
+        let (c, fns, mark) = (self.c(), self.binary.fns, self.base.mark());
         let (s, slots) = (&mut self.stores, &self.layout.slots);
         s.boolean
             .get(c, fns.get_boolean, slots, 10, vrs, values, |x| Some(x != 0))
@@ -981,9 +954,9 @@ impl Instance3 {
     }
 
     /// Set the Boolean variables `vrs` (flat).
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError> {
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError> {
         self.precheck("fmi3SetBoolean", vrs, values.len(), Kind::Boolean)?;
-        let (c, fns, mark) = (self.c(), self.binary.fns, self.sink.mark());
+        let (c, fns, mark) = (self.c(), self.binary.fns, self.base.mark());
         let (s, slots) = (&mut self.stores, &self.layout.slots);
         s.boolean
             .set(
@@ -999,7 +972,7 @@ impl Instance3 {
     }
 
     /// FMI 3.0 String variables are not supported: always an error saying so.
-    pub fn set_string(&mut self, vrs: &[u32], _values: &[&str]) -> Result<(), FmiCallError> {
+    fn set_string(&mut self, vrs: &[u32], _values: &[&str]) -> Result<(), FmiCallError> {
         let name = vrs
             .first()
             .and_then(|vr| {
@@ -1017,7 +990,7 @@ impl Instance3 {
     }
 }
 
-impl Drop for Instance3 {
+impl Drop for Instance {
     fn drop(&mut self) {
         let c = self.c();
         let fns = self.binary.fns;
@@ -1025,7 +998,7 @@ impl Drop for Instance3 {
             // SAFETY: a live instance in a state where fmi3Terminate is allowed.
             let s = unsafe { (fns.terminate)(c) };
             if s != 0 {
-                tracing::debug!(target: "cosim::import", instance = self.name.as_str(), "fmi3Terminate returned {s} on drop");
+                tracing::debug!(target: "cosim::import", instance = self.base.name.as_str(), "fmi3Terminate returned {s} on drop");
             }
         }
         // SAFETY: the instance was returned by fmi3InstantiateCoSimulation of this binary and

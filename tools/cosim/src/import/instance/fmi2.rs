@@ -1,4 +1,6 @@
-//! [`Instance`]: one instantiated FMU component with a safe, non-allocating call API.
+//! The FMI 2.0 adapter: [`Instance`], one instantiated FMI 2.0 Co-Simulation component with a
+//! safe, non-allocating call API (every fmi2 function the master may use), and its
+//! [`FmiInstance`] implementation.
 
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::fmt;
@@ -12,11 +14,14 @@ use fmi2::types::{
     fmi2StatusKind, fmi2String, fmi2True, fmi2Type,
 };
 
-use super::error::{FmiCallError, ImportError};
-use super::fmu::Fmu;
-use super::functions::Binary;
-use super::logger::{LogMessage, LogSink, cosim_import_logger};
-use super::status::{Status, StatusKind};
+use fmi2::schema::FmiModelDescription;
+
+use super::{Base, FmiInstance, Scalar, StepOutcome, c_name, len_mismatch};
+use crate::import::error::{FmiCallError, ImportError};
+use crate::import::fmu::Fmu;
+use crate::import::functions::Binary;
+use crate::import::logger::{LogMessage, cosim_import_logger};
+use crate::import::status::{Status, StatusKind};
 
 unsafe extern "C" {
     // The C allocator for the FMU's allocateMemory/freeMemory callbacks (FMI 2.0 requires
@@ -41,29 +46,6 @@ enum Phase {
     Terminated,
     Error,
     Fatal,
-}
-
-/// The outcome of [`Instance::do_step`] that is not an error.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum StepOutcome {
-    /// fmi2OK (or fmi2Warning, logged).
-    Completed,
-    /// fmi2Discard: the FMU could not complete the step. `terminated` is the answer of
-    /// fmi2GetBooleanStatus(fmi2Terminated) (false if the FMU gave none: see the warning log);
-    /// `last_successful_time` that of fmi2GetRealStatus(fmi2LastSuccessfulTime).
-    Discarded {
-        /// The answer of `fmi2GetBooleanStatus(fmi2Terminated)`: the FMU cannot continue.
-        terminated: bool,
-        /// The answer of `fmi2GetRealStatus(fmi2LastSuccessfulTime)` in s, if the FMU gave one.
-        last_successful_time: Option<f64>,
-    },
-}
-
-impl StepOutcome {
-    /// True for [`StepOutcome::Completed`].
-    pub fn is_completed(&self) -> bool {
-        matches!(self, StepOutcome::Completed)
-    }
 }
 
 /// A snapshot of an instance's state (fmi2FMUstate). It belongs to the instance that made it
@@ -98,7 +80,7 @@ macro_rules! accessor {
             if vrs.len() != values.len() {
                 return Err(self.refused($fname, len_mismatch("values", vrs.len(), values.len())));
             }
-            let mark = self.sink.mark();
+            let mark = self.base.mark();
             // SAFETY: a live component; `values` has `vrs.len()` elements of the FMI type
             // (fmi2Real = f64, fmi2Integer = c_int = i32), readable or writable as the function needs.
             let s = unsafe { (self.binary.fns.$field)(self.c(), vrs.as_ptr(), vrs.len(), values.$ptr()) };
@@ -116,10 +98,8 @@ pub struct Instance {
     // Drop order: after fmi2FreeInstance (in Drop::drop) the library is released, then the
     // FMU directory, then the logger environment and callbacks the FMU may have pointed to.
     binary: Arc<Binary>,
-    fmu: Fmu,
-    sink: Box<LogSink>,
+    base: Base,
     _callbacks: Box<fmi2CallbackFunctions>,
-    name: String,
     id: u64,
     phase: Phase,
     states: Vec<fmi2FMUstate>,
@@ -133,8 +113,8 @@ unsafe impl Send for Instance {}
 impl fmt::Debug for Instance {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("Instance")
-            .field("name", &self.name)
-            .field("model", &self.fmu.model_identifier())
+            .field("name", &self.base.name)
+            .field("model", &self.base.fmu.model_identifier())
             .field("phase", &self.phase)
             .finish()
     }
@@ -150,12 +130,6 @@ fn fmi2_kind(kind: StatusKind) -> c_int {
     }) as c_int
 }
 
-fn len_mismatch(what: &str, vrs: usize, values: usize) -> String {
-    format!(
-        "not called: {vrs} value references but {values} {what}; the slices must have the same length"
-    )
-}
-
 impl Instance {
     /// fmi2Instantiate as a Co-Simulation instance named `instance_name`, with the FMU's
     /// resources directory as fmuResourceLocation. A NULL result is an error carrying what the
@@ -165,20 +139,15 @@ impl Instance {
         instance_name: &str,
         logging_on: bool,
     ) -> Result<Instance, ImportError> {
-        if instance_name.is_empty() || instance_name.contains('\0') {
-            return Err(ImportError::InvalidInstanceName {
-                name: instance_name.to_string(),
-            });
-        }
-        let name_c = CString::new(instance_name).expect("checked: no NUL");
+        let name_c = c_name(instance_name)?;
         let binary = fmu.binary_for_instance()?;
-        let sink = LogSink::new(instance_name, fmu.model_identifier());
+        let base = Base::new(instance_name, fmu);
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(cosim_import_logger),
             allocateMemory: Some(calloc),
             freeMemory: Some(free),
             stepFinished: None,
-            componentEnvironment: sink.as_env(),
+            componentEnvironment: base.sink.as_env(),
         });
         // SAFETY: `instantiate` has the fmi2Instantiate signature; every string is a valid
         // NUL-terminated C string alive for the call (the FMU copies what it keeps), and the
@@ -200,16 +169,14 @@ impl Instance {
                 function: "fmi2Instantiate",
                 model: fmu.model_identifier().to_string(),
                 instance: instance_name.to_string(),
-                messages: sink.all(),
+                messages: base.sink.all(),
             });
         };
         Ok(Instance {
             component,
             binary,
-            fmu: fmu.clone(),
-            sink,
+            base,
             _callbacks: callbacks,
-            name: instance_name.to_string(),
             id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
             phase: Phase::Instantiated,
             states: Vec::new(),
@@ -218,12 +185,12 @@ impl Instance {
 
     /// The instance name.
     pub fn name(&self) -> &str {
-        &self.name
+        &self.base.name
     }
 
     /// The FMU this is an instance of.
     pub fn fmu(&self) -> &Fmu {
-        &self.fmu
+        &self.base.fmu
     }
 
     /// The shared object this instance runs in (a private copy for once-per-process FMUs).
@@ -233,7 +200,7 @@ impl Instance {
 
     /// The last messages the FMU logged for this instance (at most [`super::LOG_CAPACITY`]).
     pub fn log_messages(&self) -> Vec<LogMessage> {
-        self.sink.all()
+        self.base.sink.all()
     }
 
     #[inline]
@@ -241,18 +208,9 @@ impl Instance {
         self.component.as_ptr()
     }
 
-    /// The error of a call the master refused to make (bad arguments, unsupported feature).
-    #[cold]
-    #[inline(never)]
+    #[inline]
     fn refused(&self, function: &'static str, detail: String) -> FmiCallError {
-        FmiCallError {
-            function,
-            status: Status::Error,
-            instance: self.name.clone(),
-            model: self.fmu.model_identifier().to_string(),
-            detail: Some(detail),
-            messages: Vec::new(),
-        }
+        self.base.refused(function, detail)
     }
 
     /// The error of a call that returned `raw` (not OK/Warning, or Discard outside DoStep).
@@ -283,14 +241,7 @@ impl Instance {
             Status::Error if self.phase != Phase::Fatal => self.phase = Phase::Error,
             _ => {}
         }
-        FmiCallError {
-            function,
-            status,
-            instance: self.name.clone(),
-            model: self.fmu.model_identifier().to_string(),
-            detail,
-            messages: self.sink.since_or_recent(mark),
-        }
+        self.base.failed(function, status, detail, mark)
     }
 
     /// OK and Warning (logged) are success; Discard is returned for do_step to handle.
@@ -304,7 +255,7 @@ impl Instance {
         match raw {
             0 => Ok(Status::Ok),
             1 => {
-                tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "{function} returned fmi2Warning");
+                self.base.warned(function, 2);
                 Ok(Status::Warning)
             }
             2 => Ok(Status::Discard),
@@ -339,7 +290,7 @@ impl Instance {
             }
         };
         let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `ptrs` holds `ptrs.len()` valid C strings alive for the call.
         let s = unsafe {
             (self.binary.fns.set_debug_logging)(
@@ -368,7 +319,7 @@ impl Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let flag = |o: Option<f64>| if o.is_some() { fmi2True } else { fmi2False };
         // SAFETY: a live component; plain value arguments.
         let s = unsafe {
@@ -386,7 +337,7 @@ impl Instance {
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component.
         let s = unsafe { (self.binary.fns.enter_initialization_mode)(self.c()) };
         self.check("fmi2EnterInitializationMode", s, mark)?;
@@ -396,7 +347,7 @@ impl Instance {
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component.
         let s = unsafe { (self.binary.fns.exit_initialization_mode)(self.c()) };
         self.check("fmi2ExitInitializationMode", s, mark)?;
@@ -406,7 +357,7 @@ impl Instance {
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component.
         let s = unsafe { (self.binary.fns.terminate)(self.c()) };
         self.check("fmi2Terminate", s, mark)?;
@@ -416,7 +367,7 @@ impl Instance {
 
     /// fmi2Reset: back to *instantiated* with start values.
     pub fn reset(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component.
         let s = unsafe { (self.binary.fns.reset)(self.c()) };
         self.check("fmi2Reset", s, mark)?;
@@ -456,7 +407,7 @@ impl Instance {
             for (b, &v) in buf.iter_mut().zip(val) {
                 *b = if v { fmi2True } else { fmi2False };
             }
-            let mark = self.sink.mark();
+            let mark = self.base.mark();
             // SAFETY: a live component; `vr` and the first `vr.len()` entries of `buf` are valid.
             let s = unsafe {
                 (self.binary.fns.set_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_ptr())
@@ -476,7 +427,7 @@ impl Instance {
         }
         let mut buf: [fmi2Boolean; BOOL_CHUNK] = [fmi2False; BOOL_CHUNK];
         for (vr, out) in vrs.chunks(BOOL_CHUNK).zip(values.chunks_mut(BOOL_CHUNK)) {
-            let mark = self.sink.mark();
+            let mark = self.base.mark();
             // SAFETY: a live component; `buf` is writable for `vr.len()` <= BOOL_CHUNK entries.
             let s = unsafe {
                 (self.binary.fns.get_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_mut_ptr())
@@ -500,7 +451,7 @@ impl Instance {
             Err(_) => return Err(self.refused(F, "not called: a value contains a NUL byte".into())),
         };
         let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `ptrs` holds `vrs.len()` C strings alive for the call.
         let s = unsafe {
             (self.binary.fns.set_string)(self.c(), vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
@@ -511,7 +462,7 @@ impl Instance {
     /// fmi2GetString (copies the strings; a NULL string reads as empty).
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmiCallError> {
         let mut ptrs: Vec<fmi2String> = vec![std::ptr::null(); vrs.len()];
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `ptrs` is writable for `vrs.len()` entries.
         let s = unsafe {
             (self.binary.fns.get_string)(self.c(), vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr())
@@ -547,7 +498,7 @@ impl Instance {
         h: f64,
         no_set_fmu_state_prior: bool,
     ) -> Result<StepOutcome, FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let flag = if no_set_fmu_state_prior {
             fmi2True
         } else {
@@ -589,7 +540,7 @@ impl Instance {
         if !ok(s1) || !ok(s2) {
             tracing::warn!(
                 target: "cosim::import",
-                instance = self.name.as_str(),
+                instance = self.base.name.as_str(),
                 "fmi2DoStep at t = {t} was discarded and the FMU did not answer fmi2GetBooleanStatus(fmi2Terminated) \
                  (status {s1}) or fmi2GetRealStatus(fmi2LastSuccessfulTime) (status {s2})"
             );
@@ -607,16 +558,16 @@ impl Instance {
         };
         let last = last_successful_time.map_or("unknown".to_string(), |l| format!("t = {l}"));
         if terminated {
-            tracing::info!(target: "cosim::import", instance = self.name.as_str(), "fmi2DoStep at t = {t}: the FMU ends the simulation (fmi2Terminated), last successful time {last}");
+            tracing::info!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2DoStep at t = {t}: the FMU ends the simulation (fmi2Terminated), last successful time {last}");
         } else {
-            tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "fmi2DoStep at t = {t}: the FMU could not complete the step (fmi2Discard), last successful time {last}");
+            tracing::warn!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2DoStep at t = {t}: the FMU could not complete the step (fmi2Discard), last successful time {last}");
         }
         outcome
     }
 
     /// fmi2CancelStep.
     pub fn cancel_step(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component.
         let s = unsafe { (self.binary.fns.cancel_step)(self.c()) };
         self.check("fmi2CancelStep", s, mark)
@@ -624,7 +575,7 @@ impl Instance {
 
     /// fmi2GetStatus(kind).
     pub fn get_status(&mut self, kind: StatusKind) -> Result<Status, FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let mut v: c_int = 0;
         // SAFETY: a live component; `v` is writable.
         let s = unsafe { (self.binary.fns.get_status)(self.c(), fmi2_kind(kind), &mut v) };
@@ -639,7 +590,7 @@ impl Instance {
 
     /// fmi2GetRealStatus(kind), e.g. fmi2LastSuccessfulTime.
     pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let mut v = 0.0;
         // SAFETY: a live component; `v` is writable.
         let s = unsafe { (self.binary.fns.get_real_status)(self.c(), fmi2_kind(kind), &mut v) };
@@ -648,7 +599,7 @@ impl Instance {
 
     /// fmi2GetIntegerStatus(kind).
     pub fn get_integer_status(&mut self, kind: StatusKind) -> Result<i32, FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let mut v = 0;
         // SAFETY: a live component; `v` is writable.
         let s = unsafe { (self.binary.fns.get_integer_status)(self.c(), fmi2_kind(kind), &mut v) };
@@ -657,7 +608,7 @@ impl Instance {
 
     /// fmi2GetBooleanStatus(kind), e.g. fmi2Terminated.
     pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let mut v = fmi2False;
         // SAFETY: a live component; `v` is writable.
         let s = unsafe { (self.binary.fns.get_boolean_status)(self.c(), fmi2_kind(kind), &mut v) };
@@ -667,7 +618,7 @@ impl Instance {
 
     /// fmi2GetStringStatus(kind), e.g. fmi2PendingStatus.
     pub fn get_string_status(&mut self, kind: StatusKind) -> Result<String, FmiCallError> {
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         let mut v: fmi2String = std::ptr::null();
         // SAFETY: a live component; `v` is writable.
         let s = unsafe { (self.binary.fns.get_string_status)(self.c(), fmi2_kind(kind), &mut v) };
@@ -696,13 +647,13 @@ impl Instance {
                 "not called: known/dv_known or unknown/dv_unknown differ in length".into(),
             ));
         }
-        if self.fmu.co_simulation().provides_directional_derivative != Some(true) {
+        if self.base.fmu.co_simulation().provides_directional_derivative != Some(true) {
             return Err(self.refused(
                 F,
                 "not called: the FMU declares providesDirectionalDerivative=\"false\"".into(),
             ));
         }
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; each pointer is valid for the length passed with it.
         let s = unsafe {
             (self.binary.fns.get_directional_derivative)(
@@ -732,7 +683,7 @@ impl Instance {
                 "not called: vrs, orders and values differ in length".into(),
             ));
         }
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; all slices have `vrs.len()` elements.
         let s = unsafe {
             (self.binary.fns.set_real_input_derivatives)(
@@ -760,7 +711,7 @@ impl Instance {
                 "not called: vrs, orders and values differ in length".into(),
             ));
         }
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; all slices have `vrs.len()` elements, `values` writable.
         let s = unsafe {
             (self.binary.fns.get_real_output_derivatives)(
@@ -810,11 +761,11 @@ impl Instance {
         const F: &str = "fmi2GetFMUstate";
         self.require(
             F,
-            self.fmu.co_simulation().can_get_and_set_fmu_state,
+            self.base.fmu.co_simulation().can_get_and_set_fmu_state,
             "canGetAndSetFMUstate",
         )?;
         let mut p: fmi2FMUstate = std::ptr::null_mut();
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `p` is writable and NULL (asks for a new state).
         let s = unsafe { (self.binary.fns.get_fmu_state)(self.c(), &mut p) };
         self.check(F, s, mark)?;
@@ -834,7 +785,7 @@ impl Instance {
         self.check_owner(F, state)?;
         let old = state.ptr.as_ptr();
         let mut p = old;
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `p` is a state of this instance, not freed (it is tracked).
         let s = unsafe { (self.binary.fns.get_fmu_state)(self.c(), &mut p) };
         self.check(F, s, mark)?;
@@ -854,7 +805,7 @@ impl Instance {
     pub fn set_state(&mut self, state: &FmuState) -> Result<(), FmiCallError> {
         const F: &str = "fmi2SetFMUstate";
         self.check_owner(F, state)?;
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; the state was made by this instance and not freed.
         let s = unsafe { (self.binary.fns.set_fmu_state)(self.c(), state.ptr.as_ptr()) };
         self.check(F, s, mark)
@@ -868,7 +819,7 @@ impl Instance {
         if let Some(i) = self.states.iter().position(|x| *x == p) {
             self.states.swap_remove(i);
         }
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `p` is a state of this instance, now untracked, freed once.
         let s = unsafe { (self.binary.fns.free_fmu_state)(self.c(), &mut p) };
         self.check(F, s, mark)
@@ -879,19 +830,19 @@ impl Instance {
         const F: &str = "fmi2SerializeFMUstate";
         self.require(
             F,
-            self.fmu.co_simulation().can_serialize_fmu_state,
+            self.base.fmu.co_simulation().can_serialize_fmu_state,
             "canSerializeFMUstate",
         )?;
         self.check_owner(F, state)?;
         let mut size = 0usize;
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; a state of this instance; `size` is writable.
         let s = unsafe {
             (self.binary.fns.serialized_fmu_state_size)(self.c(), state.ptr.as_ptr(), &mut size)
         };
         self.check("fmi2SerializedFMUstateSize", s, mark)?;
         let mut bytes = vec![0u8; size];
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `bytes` is writable for `size` bytes (fmi2Byte is a C char).
         let s = unsafe {
             (self.binary.fns.serialize_fmu_state)(
@@ -910,11 +861,11 @@ impl Instance {
         const F: &str = "fmi2DeSerializeFMUstate";
         self.require(
             F,
-            self.fmu.co_simulation().can_serialize_fmu_state,
+            self.base.fmu.co_simulation().can_serialize_fmu_state,
             "canSerializeFMUstate",
         )?;
         let mut p: fmi2FMUstate = std::ptr::null_mut();
-        let mark = self.sink.mark();
+        let mark = self.base.mark();
         // SAFETY: a live component; `bytes` is readable for its length; `p` writable and NULL.
         let s = unsafe {
             (self.binary.fns.deserialize_fmu_state)(
@@ -946,14 +897,14 @@ impl Drop for Instance {
                 // SAFETY: a live component; each tracked state was made by it and not freed.
                 let s = unsafe { (fns.free_fmu_state)(c, &mut p) };
                 if s != 0 {
-                    tracing::debug!(target: "cosim::import", instance = self.name.as_str(), "fmi2FreeFMUstate returned {s} on drop");
+                    tracing::debug!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2FreeFMUstate returned {s} on drop");
                 }
             }
             if matches!(self.phase, Phase::StepComplete | Phase::StepFailed) {
                 // SAFETY: a live component in a state where fmi2Terminate is allowed.
                 let s = unsafe { (fns.terminate)(c) };
                 if s != 0 {
-                    tracing::debug!(target: "cosim::import", instance = self.name.as_str(), "fmi2Terminate returned {s} on drop");
+                    tracing::debug!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2Terminate returned {s} on drop");
                 }
             }
         }
@@ -961,5 +912,97 @@ impl Drop for Instance {
         // exactly once; the library, the callbacks and the environment are still alive (fields
         // are dropped after this).
         unsafe { (fns.free_instance)(c) };
+    }
+}
+
+/// The master's calls: FMI 2.0 maps them one to one onto the fmi2 functions.
+impl FmiInstance for Instance {
+    fn fmi_version(&self) -> u8 {
+        2
+    }
+
+    fn name(&self) -> &str {
+        &self.base.name
+    }
+
+    fn fmu(&self) -> &Fmu {
+        &self.base.fmu
+    }
+
+    fn description(&self) -> &FmiModelDescription {
+        self.base.fmu.model_description()
+    }
+
+    fn log_messages(&self) -> Vec<LogMessage> {
+        self.base.sink.all()
+    }
+
+    fn configure(&mut self, values: &[(u32, Scalar)]) -> Result<(), FmiCallError> {
+        if values.is_empty() {
+            return Ok(());
+        }
+        Err(self.refused(
+            "configure",
+            "FMI 2.0 FMUs have no structural parameters".into(),
+        ))
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmiCallError> {
+        Instance::setup_experiment(self, start, stop)
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
+        Instance::enter_initialization_mode(self)
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError> {
+        Instance::exit_initialization_mode(self)
+    }
+
+    fn terminate(&mut self) -> Result<(), FmiCallError> {
+        Instance::terminate(self)
+    }
+
+    fn reset(&mut self) -> Result<(), FmiCallError> {
+        Instance::reset(self)
+    }
+
+    #[inline]
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiCallError> {
+        Instance::do_step(self, t, h)
+    }
+
+    #[inline]
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiCallError> {
+        Instance::get_real(self, vrs, values)
+    }
+
+    #[inline]
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiCallError> {
+        Instance::set_real(self, vrs, values)
+    }
+
+    #[inline]
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiCallError> {
+        Instance::get_integer(self, vrs, values)
+    }
+
+    #[inline]
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiCallError> {
+        Instance::set_integer(self, vrs, values)
+    }
+
+    #[inline]
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError> {
+        Instance::get_boolean(self, vrs, values)
+    }
+
+    #[inline]
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError> {
+        Instance::set_boolean(self, vrs, values)
+    }
+
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiCallError> {
+        Instance::set_string(self, vrs, values)
     }
 }

@@ -1,0 +1,246 @@
+//! The master's instance interface: [`FmiInstance`], the calls the master makes on an FMU
+//! instance whatever its FMI version, and [`Slave`], the instance the master holds (a boxed
+//! [`FmiInstance`]). Two adapters implement it: [`fmi2`] (FMI 2.0, one fmi2 call per master
+//! call) and [`fmi3`] (FMI 3.0: the master's flat value references are mapped onto the
+//! FMU's typed scalars and arrays through its [`Layout`]). What both adapters share lives
+//! here: the instance name check, the error of a refused call and of a failed call (with the
+//! FMU's log messages of that call), and the argument checks.
+//!
+//! Hot path: a master call is one indirect call into the adapter; no call allocates unless it
+//! returns an error.
+
+pub mod fmi2;
+pub mod fmi3;
+pub mod layout;
+
+use std::ffi::CString;
+use std::fmt;
+use std::ops::{Deref, DerefMut};
+
+use ::fmi2::schema::FmiModelDescription;
+
+use super::error::{FmiCallError, ImportError};
+use super::fmu::Fmu;
+use super::logger::{LogMessage, LogSink};
+use super::status::Status;
+use layout::Layout;
+
+/// A value for a structural parameter (set in configuration mode).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Scalar {
+    /// A Float32/Float64 value.
+    Real(f64),
+    /// An integer value.
+    Integer(i64),
+    /// A Boolean value.
+    Boolean(bool),
+}
+
+/// The outcome of [`FmiInstance::do_step`] that is not an error.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepOutcome {
+    /// OK (or Warning, logged).
+    Completed,
+    /// The FMU could not complete the step (fmi2Discard / fmi3Discard), or asks to end the
+    /// simulation (FMI 2.0: fmi2Discard with fmi2Terminated; FMI 3.0: terminateSimulation).
+    /// `terminated` is the FMU's answer (FMI 2.0: fmi2GetBooleanStatus(fmi2Terminated), false
+    /// if the FMU gave none: see the warning log); `last_successful_time` the time it reached
+    /// (FMI 2.0: fmi2GetRealStatus(fmi2LastSuccessfulTime)).
+    Discarded {
+        /// The FMU cannot continue.
+        terminated: bool,
+        /// The last successful time in s, if the FMU gave one.
+        last_successful_time: Option<f64>,
+    },
+}
+
+impl StepOutcome {
+    /// True for [`StepOutcome::Completed`].
+    pub fn is_completed(&self) -> bool {
+        matches!(self, StepOutcome::Completed)
+    }
+}
+
+/// The calls the master makes on an instance of a Co-Simulation FMU, whatever its FMI version.
+/// Variables are addressed by flat value reference: the FMU's own for FMI 2.0, the scalar view
+/// of the instance (every scalar and array element, see [`Layout`]) for FMI 3.0. Every call
+/// takes `&mut self` (one call at a time, as FMI requires) and returns the FMU's failure as an
+/// [`FmiCallError`] naming the FMI function and status of that version.
+pub trait FmiInstance: Send + fmt::Debug {
+    /// The FMI major version of the instance (2 or 3).
+    fn fmi_version(&self) -> u8;
+
+    /// The instance name.
+    fn name(&self) -> &str;
+
+    /// The FMU this is an instance of.
+    fn fmu(&self) -> &Fmu;
+
+    /// The variables the master addresses: the FMU's for FMI 2.0, the instance's flat view
+    /// (arrays at their configured sizes) for FMI 3.0.
+    fn description(&self) -> &FmiModelDescription;
+
+    /// The scalar view of an FMI 3.0 instance (None for FMI 2.0).
+    fn layout(&self) -> Option<&Layout> {
+        None
+    }
+
+    /// The last messages the FMU logged for this instance (at most [`super::LOG_CAPACITY`]).
+    fn log_messages(&self) -> Vec<LogMessage>;
+
+    /// Set structural parameters (FMI 3.0 value reference, value) in configuration mode; an
+    /// FMI 2.0 FMU has none (a non-empty list is an error).
+    fn configure(&mut self, values: &[(u32, Scalar)]) -> Result<(), FmiCallError>;
+
+    /// fmi2SetupExperiment(start, stop); FMI 3.0 passes them to fmi3EnterInitializationMode.
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmiCallError>;
+
+    /// fmi2/fmi3EnterInitializationMode.
+    fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError>;
+
+    /// fmi2/fmi3ExitInitializationMode.
+    fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError>;
+
+    /// fmi2/fmi3Terminate.
+    fn terminate(&mut self) -> Result<(), FmiCallError>;
+
+    /// fmi2Reset; fmi3Reset and the same structural parameters again.
+    fn reset(&mut self) -> Result<(), FmiCallError>;
+
+    /// fmi2/fmi3DoStep(t, h): a discarded step is an outcome, not an error.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiCallError>;
+
+    /// Real (Float64/Float32) values.
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiCallError>;
+
+    /// Set Real (Float64/Float32) values.
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiCallError>;
+
+    /// Integer (and Enumeration; FMI 3.0: every integer type) values.
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiCallError>;
+
+    /// Set Integer (and Enumeration; FMI 3.0: every integer type) values.
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiCallError>;
+
+    /// Boolean values.
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError>;
+
+    /// Set Boolean values.
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError>;
+
+    /// Set String values (FMI 3.0: refused, cosim does not set FMI 3.0 String variables).
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiCallError>;
+}
+
+/// An instance of either FMI version: what the master holds. Derefs to [`FmiInstance`].
+#[derive(Debug)]
+pub struct Slave(Box<dyn FmiInstance>);
+
+impl Slave {
+    /// Instantiate `fmu` as a Co-Simulation instance of its FMI version.
+    pub fn instantiate(fmu: &Fmu, name: &str, logging_on: bool) -> Result<Slave, ImportError> {
+        Ok(Slave(match fmu.fmi_version() {
+            "3.0" => Box::new(fmi3::Instance::instantiate(fmu, name, logging_on)?),
+            _ => Box::new(fmi2::Instance::instantiate(fmu, name, logging_on)?),
+        }))
+    }
+}
+
+impl Deref for Slave {
+    type Target = dyn FmiInstance;
+
+    #[inline]
+    fn deref(&self) -> &Self::Target {
+        &*self.0
+    }
+}
+
+impl DerefMut for Slave {
+    #[inline]
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut *self.0
+    }
+}
+
+// ---- shared by the adapters -----------------------------------------------------------------
+
+/// The instance name as a C string: it must be non-empty and contain no NUL byte.
+fn c_name(instance_name: &str) -> Result<CString, ImportError> {
+    if instance_name.is_empty() || instance_name.contains('\0') {
+        return Err(ImportError::InvalidInstanceName {
+            name: instance_name.to_string(),
+        });
+    }
+    Ok(CString::new(instance_name).expect("checked: no NUL"))
+}
+
+/// The detail of a call refused because two slices differ in length.
+fn len_mismatch(what: &str, vrs: usize, values: usize) -> String {
+    format!(
+        "not called: {vrs} value references but {values} {what}; the slices must have the same length"
+    )
+}
+
+/// What every adapter keeps for its calls: the instance name, the FMU and the log sink the
+/// FMU's logger callback writes to (boxed: the FMU holds a pointer to it).
+struct Base {
+    name: String,
+    fmu: Fmu,
+    sink: Box<LogSink>,
+}
+
+impl Base {
+    fn new(name: &str, fmu: &Fmu) -> Base {
+        Base {
+            name: name.to_string(),
+            fmu: fmu.clone(),
+            sink: LogSink::new(name, fmu.model_identifier()),
+        }
+    }
+
+    /// The log position before a call, to attach the messages of that call to its error.
+    #[inline]
+    fn mark(&self) -> u64 {
+        self.sink.mark()
+    }
+
+    /// The error of a call the master refused to make (bad arguments, unsupported feature).
+    #[cold]
+    #[inline(never)]
+    fn refused(&self, function: &'static str, detail: String) -> FmiCallError {
+        FmiCallError {
+            function,
+            status: Status::Error,
+            instance: self.name.clone(),
+            model: self.fmu.model_identifier().to_string(),
+            detail: Some(detail),
+            messages: Vec::new(),
+        }
+    }
+
+    /// The error of a call that returned `status`, with what the FMU logged since `mark`.
+    #[cold]
+    #[inline(never)]
+    fn failed(
+        &self,
+        function: &'static str,
+        status: Status,
+        detail: Option<String>,
+        mark: u64,
+    ) -> FmiCallError {
+        FmiCallError {
+            function,
+            status,
+            instance: self.name.clone(),
+            model: self.fmu.model_identifier().to_string(),
+            detail,
+            messages: self.sink.since_or_recent(mark),
+        }
+    }
+
+    /// A call returned Warning: logged, and the call succeeds.
+    #[cold]
+    fn warned(&self, function: &str, version: u8) {
+        tracing::warn!(target: "cosim::import", instance = self.name.as_str(), "{function} returned {}", Status::Warning.fmi_name(version));
+    }
+}
