@@ -28,7 +28,7 @@ use std::time::Instant;
 use test_support::passthrough as common_passthrough;
 use test_support::rss as common_rss;
 
-use cosim::import::{Fmu, Instance, Slave};
+use cosim::import::{FmiInstance, Fmu, Instance, Slave};
 use cosim::results::CsvWriter;
 use cosim::system::{Options, load};
 

@@ -9,7 +9,7 @@ mod import_support;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use cosim::import::{Fmu, Instance};
+use cosim::import::{FmiInstance, Fmu, Instance};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);

@@ -3,7 +3,7 @@
 
 mod import_support;
 
-use cosim::import::{Fmu, Instance, StepOutcome};
+use cosim::import::{FmiInstance, Fmu, Instance, StepOutcome};
 use import_support::{passthrough_fmu, rezip_with_xml_edit};
 
 const U: [u32; 3] = [0, 1, 2];

@@ -3,7 +3,7 @@ use test_support::{artifacts, require};
 
 mod import_support;
 
-use cosim::import::{Fmu, ImportError, Instance, StepOutcome};
+use cosim::import::{FmiInstance, Fmu, ImportError, Instance, StepOutcome};
 use import_support::{rezip_with_xml_edit, sync_controller_fmu};
 
 const H: f64 = 0.001;

@@ -76,7 +76,7 @@ macro_rules! accessor {
     ($(#[$doc:meta])* $name:ident, $field:ident, $fname:literal, $vals:ty, $ptr:ident) => {
         $(#[$doc])*
         #[inline]
-        pub fn $name(&mut self, vrs: &[u32], values: $vals) -> Result<(), FmiCallError> {
+        fn $name(&mut self, vrs: &[u32], values: $vals) -> Result<(), FmiCallError> {
             if vrs.len() != values.len() {
                 return Err(self.refused($fname, len_mismatch("values", vrs.len(), values.len())));
             }
@@ -183,24 +183,9 @@ impl Instance {
         })
     }
 
-    /// The instance name.
-    pub fn name(&self) -> &str {
-        &self.base.name
-    }
-
-    /// The FMU this is an instance of.
-    pub fn fmu(&self) -> &Fmu {
-        &self.base.fmu
-    }
-
     /// The shared object this instance runs in (a private copy for once-per-process FMUs).
     pub fn library_path(&self) -> &Path {
         &self.binary.path
-    }
-
-    /// The last messages the FMU logged for this instance (at most [`super::LOG_CAPACITY`]).
-    pub fn log_messages(&self) -> Vec<LogMessage> {
-        self.base.sink.all()
     }
 
     #[inline]
@@ -307,11 +292,6 @@ impl Instance {
         self.check(F, s, mark)
     }
 
-    /// fmi2SetupExperiment without a tolerance.
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmiCallError> {
-        self.setup_experiment_with_tolerance(None, start, stop)
-    }
-
     /// fmi2SetupExperiment.
     pub fn setup_experiment_with_tolerance(
         &mut self,
@@ -335,129 +315,7 @@ impl Instance {
         self.check("fmi2SetupExperiment", s, mark)
     }
 
-    /// fmi2EnterInitializationMode.
-    pub fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.base.mark();
-        // SAFETY: a live component.
-        let s = unsafe { (self.binary.fns.enter_initialization_mode)(self.c()) };
-        self.check("fmi2EnterInitializationMode", s, mark)?;
-        self.phase = Phase::InitializationMode;
-        Ok(())
-    }
-
-    /// fmi2ExitInitializationMode.
-    pub fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.base.mark();
-        // SAFETY: a live component.
-        let s = unsafe { (self.binary.fns.exit_initialization_mode)(self.c()) };
-        self.check("fmi2ExitInitializationMode", s, mark)?;
-        self.phase = Phase::StepComplete;
-        Ok(())
-    }
-
-    /// fmi2Terminate.
-    pub fn terminate(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.base.mark();
-        // SAFETY: a live component.
-        let s = unsafe { (self.binary.fns.terminate)(self.c()) };
-        self.check("fmi2Terminate", s, mark)?;
-        self.phase = Phase::Terminated;
-        Ok(())
-    }
-
-    /// fmi2Reset: back to *instantiated* with start values.
-    pub fn reset(&mut self) -> Result<(), FmiCallError> {
-        let mark = self.base.mark();
-        // SAFETY: a live component.
-        let s = unsafe { (self.binary.fns.reset)(self.c()) };
-        self.check("fmi2Reset", s, mark)?;
-        self.phase = Phase::Instantiated;
-        Ok(())
-    }
-
     // ---- variables (hot path: no allocation unless an error is returned) --------------------
-
-    accessor!(
-        /// fmi2SetReal.
-        set_real, set_real, "fmi2SetReal", &[f64], as_ptr
-    );
-    accessor!(
-        /// fmi2GetReal into `values`.
-        get_real, get_real, "fmi2GetReal", &mut [f64], as_mut_ptr
-    );
-    accessor!(
-        /// fmi2SetInteger (also for Enumeration variables; fmi2Integer is c_int = i32).
-        set_integer, set_integer, "fmi2SetInteger", &[i32], as_ptr
-    );
-    accessor!(
-        /// fmi2GetInteger into `values` (also for Enumeration variables).
-        get_integer, get_integer, "fmi2GetInteger", &mut [i32], as_mut_ptr
-    );
-
-    /// fmi2SetBoolean (converted to fmi2Boolean on the stack, in chunks).
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError> {
-        if vrs.len() != values.len() {
-            return Err(self.refused(
-                "fmi2SetBoolean",
-                len_mismatch("values", vrs.len(), values.len()),
-            ));
-        }
-        let mut buf = [fmi2False; BOOL_CHUNK];
-        for (vr, val) in vrs.chunks(BOOL_CHUNK).zip(values.chunks(BOOL_CHUNK)) {
-            for (b, &v) in buf.iter_mut().zip(val) {
-                *b = if v { fmi2True } else { fmi2False };
-            }
-            let mark = self.base.mark();
-            // SAFETY: a live component; `vr` and the first `vr.len()` entries of `buf` are valid.
-            let s = unsafe {
-                (self.binary.fns.set_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_ptr())
-            };
-            self.check("fmi2SetBoolean", s, mark)?;
-        }
-        Ok(())
-    }
-
-    /// fmi2GetBoolean into `values`.
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError> {
-        if vrs.len() != values.len() {
-            return Err(self.refused(
-                "fmi2GetBoolean",
-                len_mismatch("values", vrs.len(), values.len()),
-            ));
-        }
-        let mut buf: [fmi2Boolean; BOOL_CHUNK] = [fmi2False; BOOL_CHUNK];
-        for (vr, out) in vrs.chunks(BOOL_CHUNK).zip(values.chunks_mut(BOOL_CHUNK)) {
-            let mark = self.base.mark();
-            // SAFETY: a live component; `buf` is writable for `vr.len()` <= BOOL_CHUNK entries.
-            let s = unsafe {
-                (self.binary.fns.get_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_mut_ptr())
-            };
-            self.check("fmi2GetBoolean", s, mark)?;
-            for (o, &b) in out.iter_mut().zip(&buf) {
-                *o = b != fmi2False;
-            }
-        }
-        Ok(())
-    }
-
-    /// fmi2SetString (allocates: not for the hot path).
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiCallError> {
-        const F: &str = "fmi2SetString";
-        if vrs.len() != values.len() {
-            return Err(self.refused(F, len_mismatch("values", vrs.len(), values.len())));
-        }
-        let owned: Vec<CString> = match values.iter().map(|v| CString::new(*v)).collect() {
-            Ok(v) => v,
-            Err(_) => return Err(self.refused(F, "not called: a value contains a NUL byte".into())),
-        };
-        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
-        let mark = self.base.mark();
-        // SAFETY: a live component; `ptrs` holds `vrs.len()` C strings alive for the call.
-        let s = unsafe {
-            (self.binary.fns.set_string)(self.c(), vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
-        };
-        self.check(F, s, mark)
-    }
 
     /// fmi2GetString (copies the strings; a NULL string reads as empty).
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmiCallError> {
@@ -482,12 +340,6 @@ impl Instance {
     }
 
     // ---- stepping ---------------------------------------------------------------------------
-
-    /// fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = false).
-    #[inline]
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiCallError> {
-        self.do_step_with(t, h, false)
-    }
 
     /// fmi2DoStep. fmi2Discard is an outcome (with the FMU's terminated flag and last
     /// successful time), not an error.
@@ -921,20 +773,23 @@ impl FmiInstance for Instance {
         2
     }
 
+    /// The instance name.
     fn name(&self) -> &str {
         &self.base.name
     }
 
+    /// The FMU this is an instance of.
     fn fmu(&self) -> &Fmu {
         &self.base.fmu
     }
 
-    fn description(&self) -> &FmiModelDescription {
-        self.base.fmu.model_description()
-    }
-
+    /// The last messages the FMU logged for this instance (at most [`super::LOG_CAPACITY`]).
     fn log_messages(&self) -> Vec<LogMessage> {
         self.base.sink.all()
+    }
+
+    fn description(&self) -> &FmiModelDescription {
+        self.base.fmu.model_description()
     }
 
     fn configure(&mut self, values: &[(u32, Scalar)]) -> Result<(), FmiCallError> {
@@ -947,62 +802,139 @@ impl FmiInstance for Instance {
         ))
     }
 
+    /// fmi2SetupExperiment without a tolerance.
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmiCallError> {
-        Instance::setup_experiment(self, start, stop)
+        self.setup_experiment_with_tolerance(None, start, stop)
     }
 
+    /// fmi2EnterInitializationMode.
     fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        Instance::enter_initialization_mode(self)
+        let mark = self.base.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.enter_initialization_mode)(self.c()) };
+        self.check("fmi2EnterInitializationMode", s, mark)?;
+        self.phase = Phase::InitializationMode;
+        Ok(())
     }
 
+    /// fmi2ExitInitializationMode.
     fn exit_initialization_mode(&mut self) -> Result<(), FmiCallError> {
-        Instance::exit_initialization_mode(self)
+        let mark = self.base.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.exit_initialization_mode)(self.c()) };
+        self.check("fmi2ExitInitializationMode", s, mark)?;
+        self.phase = Phase::StepComplete;
+        Ok(())
     }
 
+    /// fmi2Terminate.
     fn terminate(&mut self) -> Result<(), FmiCallError> {
-        Instance::terminate(self)
+        let mark = self.base.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.terminate)(self.c()) };
+        self.check("fmi2Terminate", s, mark)?;
+        self.phase = Phase::Terminated;
+        Ok(())
     }
 
+    /// fmi2Reset: back to *instantiated* with start values.
     fn reset(&mut self) -> Result<(), FmiCallError> {
-        Instance::reset(self)
+        let mark = self.base.mark();
+        // SAFETY: a live component.
+        let s = unsafe { (self.binary.fns.reset)(self.c()) };
+        self.check("fmi2Reset", s, mark)?;
+        self.phase = Phase::Instantiated;
+        Ok(())
     }
 
+    /// fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = false).
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmiCallError> {
-        Instance::do_step(self, t, h)
+        self.do_step_with(t, h, false)
     }
 
-    #[inline]
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiCallError> {
-        Instance::get_real(self, vrs, values)
-    }
+    accessor!(
+        /// fmi2SetReal.
+        set_real, set_real, "fmi2SetReal", &[f64], as_ptr
+    );
 
-    #[inline]
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiCallError> {
-        Instance::set_real(self, vrs, values)
-    }
+    accessor!(
+        /// fmi2GetReal into `values`.
+        get_real, get_real, "fmi2GetReal", &mut [f64], as_mut_ptr
+    );
 
-    #[inline]
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmiCallError> {
-        Instance::get_integer(self, vrs, values)
-    }
+    accessor!(
+        /// fmi2SetInteger (also for Enumeration variables; fmi2Integer is c_int = i32).
+        set_integer, set_integer, "fmi2SetInteger", &[i32], as_ptr
+    );
 
-    #[inline]
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiCallError> {
-        Instance::set_integer(self, vrs, values)
-    }
+    accessor!(
+        /// fmi2GetInteger into `values` (also for Enumeration variables).
+        get_integer, get_integer, "fmi2GetInteger", &mut [i32], as_mut_ptr
+    );
 
-    #[inline]
-    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError> {
-        Instance::get_boolean(self, vrs, values)
-    }
-
-    #[inline]
+    /// fmi2SetBoolean (converted to fmi2Boolean on the stack, in chunks).
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiCallError> {
-        Instance::set_boolean(self, vrs, values)
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2SetBoolean",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mut buf = [fmi2False; BOOL_CHUNK];
+        for (vr, val) in vrs.chunks(BOOL_CHUNK).zip(values.chunks(BOOL_CHUNK)) {
+            for (b, &v) in buf.iter_mut().zip(val) {
+                *b = if v { fmi2True } else { fmi2False };
+            }
+            let mark = self.base.mark();
+            // SAFETY: a live component; `vr` and the first `vr.len()` entries of `buf` are valid.
+            let s = unsafe {
+                (self.binary.fns.set_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_ptr())
+            };
+            self.check("fmi2SetBoolean", s, mark)?;
+        }
+        Ok(())
     }
 
+    /// fmi2GetBoolean into `values`.
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmiCallError> {
+        if vrs.len() != values.len() {
+            return Err(self.refused(
+                "fmi2GetBoolean",
+                len_mismatch("values", vrs.len(), values.len()),
+            ));
+        }
+        let mut buf: [fmi2Boolean; BOOL_CHUNK] = [fmi2False; BOOL_CHUNK];
+        for (vr, out) in vrs.chunks(BOOL_CHUNK).zip(values.chunks_mut(BOOL_CHUNK)) {
+            let mark = self.base.mark();
+            // SAFETY: a live component; `buf` is writable for `vr.len()` <= BOOL_CHUNK entries.
+            let s = unsafe {
+                (self.binary.fns.get_boolean)(self.c(), vr.as_ptr(), vr.len(), buf.as_mut_ptr())
+            };
+            self.check("fmi2GetBoolean", s, mark)?;
+            for (o, &b) in out.iter_mut().zip(&buf) {
+                *o = b != fmi2False;
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2SetString (allocates: not for the hot path).
     fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiCallError> {
-        Instance::set_string(self, vrs, values)
+        const F: &str = "fmi2SetString";
+        if vrs.len() != values.len() {
+            return Err(self.refused(F, len_mismatch("values", vrs.len(), values.len())));
+        }
+        let owned: Vec<CString> = match values.iter().map(|v| CString::new(*v)).collect() {
+            Ok(v) => v,
+            Err(_) => return Err(self.refused(F, "not called: a value contains a NUL byte".into())),
+        };
+        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        let mark = self.base.mark();
+        // SAFETY: a live component; `ptrs` holds `vrs.len()` C strings alive for the call.
+        let s = unsafe {
+            (self.binary.fns.set_string)(self.c(), vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
+        };
+        self.check(F, s, mark)
     }
 }
