@@ -3,7 +3,7 @@ use test_support::{artifacts, require};
 
 mod import_support;
 
-use cosim::import::{Fmu, ImportError, Instance, StepOutcome};
+use cosim::import::{FmiInstance, Fmu, ImportError, Instance, StepOutcome};
 use import_support::{rezip_with_xml_edit, sync_controller_fmu};
 
 const H: f64 = 0.001;
@@ -174,7 +174,7 @@ fn call_in_the_wrong_state_carries_illegal_call_sequence() {
     let err = inst.do_step(0.0, H).unwrap_err();
     assert_eq!(err.function, "fmi2DoStep");
     assert_eq!(err.instance, "early");
-    assert!(err.status >= cosim::import::Status::fmi2Error);
+    assert!(err.status >= cosim::import::Status::Error);
     assert!(err.fmu_said("illegal call sequence"), "{err}");
     let text = err.to_string();
     assert!(
