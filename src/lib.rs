@@ -33,7 +33,7 @@ pub use model::{SyncController, SyncControllerN};
 /// FMI 3.0 controller runs exactly the arithmetic of the FMI 2.0 one for the same n.
 pub mod fmu3 {
     use crate::model::{MAX_JOINTS, ROWS, SyncControllerN};
-    use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
+    use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
     use fmu_core::{Model, ModelInfo, Row};
 
     // The dispatch below lists every n of the controller.
@@ -84,7 +84,7 @@ pub mod fmu3 {
             info: ModelInfo,
             token: String,
             res: Option<std::path::PathBuf>,
-        ) -> Box<dyn Engine> {
+        ) -> DynEngine {
             dispatch!(n, |M| engine_of::<M>(logger, ID, info, token, res))
         }
     }

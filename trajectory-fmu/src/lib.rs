@@ -163,7 +163,7 @@ impl Model for PrrTrajectory {
 /// family over the joints one array variable (`<Dimension start="3"/>`) and no structural
 /// parameter.
 pub mod fmu3 {
-    use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
+    use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
     use fmu_core::{Model, ModelInfo, Row};
 
     /// The FMI 3.0 PrrTrajectory FMU.
@@ -184,7 +184,7 @@ pub mod fmu3 {
             info: ModelInfo,
             token: String,
             res: Option<std::path::PathBuf>,
-        ) -> Box<dyn Engine> {
+        ) -> DynEngine {
             engine_of::<crate::PrrTrajectory>(logger, "PrrTrajectory", info, token, res)
         }
     }

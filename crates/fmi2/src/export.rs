@@ -12,6 +12,7 @@ use crate::model::Model;
 use crate::types::fmi2Status::{self, *};
 use crate::types::*;
 use fmu_core::Status;
+use fmu_core::engine::Engine as _;
 use fmu_core::variables::Accessor;
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {

@@ -10,9 +10,10 @@ use crate::model::Model;
 
 /// States of the Co-Simulation state machine (the core's lifecycle; each a bit of a mask).
 pub use fmu_core::State;
-pub use fmu_core::engine::{Names, Snapshot, TIME_RTOL, time_tolerance};
+pub use fmu_core::engine::{Engine, Names, Snapshot, TIME_RTOL, time_tolerance};
 
-/// One instance of model `M`: the engine with the FMI 2.0 logger.
+/// One instance of model `M`: the engine with the FMI 2.0 logger (its operations are the
+/// core's [`Engine`] trait, called here on the concrete type: static dispatch).
 pub type Instance<M> = fmu_core::engine::Instance<M, Callback>;
 
 /// The fmi2 function names in the engine's messages.

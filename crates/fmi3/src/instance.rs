@@ -1,17 +1,17 @@
-//! One FMI 3.0 Co-Simulation instance: the engine for the current `n` behind [`Engine`], the
-//! [`Layout`] of array variables onto flat value references, configuration and
-//! reconfiguration mode on top of the engine's state machine, the typed getters and setters
-//! (array serialization, nValues checked), `fmi3DoStep`'s out-arguments and FMU states that
-//! record `n`. Safe Rust; the C boundary is in `export`.
+//! One FMI 3.0 Co-Simulation instance: the engine for the current `n` behind the core's
+//! object-safe [`Engine`] ([`DynEngine`], built by [`engine_of`]), the [`Layout`] of array
+//! variables onto flat value references, configuration and reconfiguration mode on top of the
+//! engine's state machine, the typed getters and setters (array serialization, nValues
+//! checked), `fmi3DoStep`'s out-arguments and FMU states that record `n`. Safe Rust; the C
+//! boundary is in `export`.
 
-use fmu_core::engine::Names;
+use fmu_core::engine::{Engine, Instance, Names, Saved};
 use fmu_core::variables::Accessor;
-use fmu_core::{State, Status};
+use fmu_core::{Model, ModelInfo, State, Status};
 
 use crate::Fmu3;
-use crate::engine::{Engine, Saved};
 use crate::layout::{Kind, Layout, Plan, Run, Var};
-use crate::log::Logger;
+use crate::log::{Callback, Logger};
 
 /// The fmi3 function names in the engine's messages.
 pub static NAMES: Names = Names {
@@ -24,6 +24,29 @@ pub static NAMES: Names = Names {
     exit_initialization_mode: "fmi3ExitInitializationMode",
     do_step: "fmi3DoStep",
 };
+
+/// The engine of an instance: the core's [`Instance`] of the model for the current `n`, behind
+/// the core's object-safe [`Engine`] (one monomorphized model type per `n`, chosen at run time).
+pub type DynEngine = Box<dyn Engine<Callback>>;
+
+/// The engine of model `M` with the table `info` (for the FMU's dispatch on `n`,
+/// [`Fmu3::engine`]): the core's instance under the fmi3 function names.
+pub fn engine_of<M: Model>(
+    logger: Logger,
+    id: &'static str,
+    info: ModelInfo,
+    token: String,
+    resource_dir: Option<std::path::PathBuf>,
+) -> DynEngine {
+    Box::new(Instance::<M, Callback>::new(
+        logger,
+        &NAMES,
+        id,
+        info,
+        token,
+        resource_dir,
+    ))
+}
 
 /// Allowed-state masks of the fmi3 functions over the engine's states (after the Reference
 /// FMUs' fmi3Functions.c, Co-Simulation without event mode). Configuration and
@@ -100,7 +123,7 @@ const MAGIC: &[u8; 8] = b"RSFMI3ST";
 
 /// One FMI 3.0 instance of FMU `F`.
 pub struct Instance3<F: Fmu3> {
-    engine: Option<Box<dyn Engine>>,
+    engine: Option<DynEngine>,
     layout: Layout,
     /// The runs of the last fmi3GetFloat64 / fmi3SetFloat64 list (for `layout`).
     get_plan: Plan,
@@ -156,12 +179,12 @@ impl<F: Fmu3> Instance3<F> {
 
     /// The engine (always present between calls).
     #[inline]
-    pub fn engine(&mut self) -> &mut dyn Engine {
+    pub fn engine(&mut self) -> &mut dyn Engine<Callback> {
         self.engine
             .as_deref_mut()
             .expect("the engine is only taken out while it is rebuilt")
     }
-    fn engine_ref(&self) -> &dyn Engine {
+    fn engine_ref(&self) -> &dyn Engine<Callback> {
         self.engine
             .as_deref()
             .expect("the engine is only taken out while it is rebuilt")
@@ -181,7 +204,7 @@ impl<F: Fmu3> Instance3<F> {
     }
 
     fn error(&self, message: &str) -> Status {
-        self.engine_ref().log(Status::Error, message);
+        self.engine_ref().log_error(message);
         Status::Error
     }
 
@@ -206,14 +229,14 @@ impl<F: Fmu3> Instance3<F> {
 
     /// Log an error message.
     pub fn log_error(&self, message: &str) {
-        self.engine_ref().log(Status::Error, message);
+        self.engine_ref().log_error(message);
     }
 
     /// Log a fatal message and mark the instance unusable (a contained panic).
     pub fn set_fatal(&mut self, message: &str) {
         if let Some(e) = self.engine.as_deref_mut() {
             e.set_fatal();
-            e.log(Status::Fatal, message);
+            e.logger().status(Status::Fatal, message);
         }
     }
 
@@ -587,7 +610,9 @@ impl<F: Fmu3> Instance3<F> {
     /// `fmi3DoStep`; the out-arguments: no event handling, `terminateSimulation` after a
     /// discarded step, no early return, the last successful time.
     pub fn do_step(&mut self, t: f64, h: f64) -> (Status, bool, f64) {
-        self.engine().do_step(t, h)
+        let e = self.engine();
+        let st = e.do_step(t, h);
+        (st, e.terminated(), e.last_successful_time())
     }
 
     /// `fmi3GetFMUState`: a new state, or into `old` (reused when it has the same `n`).
@@ -636,7 +661,7 @@ impl<F: Fmu3> Instance3<F> {
 
     /// `fmi3SerializeFMUState`: magic, `n`, then the engine's bytes.
     pub fn serialize(&self, s: &Fmu3State) -> Option<Vec<u8>> {
-        let inner = self.engine_ref().serialize(&s.saved)?;
+        let inner = self.engine_ref().serialize_saved(&s.saved)?;
         let mut out = Vec::with_capacity(16 + inner.len());
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&(s.n as u64).to_le_bytes());
@@ -662,7 +687,7 @@ impl<F: Fmu3> Instance3<F> {
         }
         let saved = self
             .engine_ref()
-            .deserialize(&bytes[16..])
+            .deserialize_saved(&bytes[16..])
             .map_err(|e| e.to_string())?;
         Ok(Fmu3State {
             n: n as usize,
@@ -673,7 +698,7 @@ impl<F: Fmu3> Instance3<F> {
 
 /// fmi3GetFloat64 of checked `runs` into `out`.
 fn get_runs(
-    engine: &mut dyn Engine,
+    engine: &mut dyn Engine<Callback>,
     layout: &Layout,
     func: &str,
     runs: impl Iterator<Item = Run>,
@@ -702,7 +727,7 @@ fn get_runs(
 /// fmi3SetFloat64 of checked `runs` (without `time`) from `vals`: all checked, then all
 /// applied.
 fn set_runs(
-    engine: &mut dyn Engine,
+    engine: &mut dyn Engine<Callback>,
     layout: &Layout,
     func: &str,
     runs: impl Iterator<Item = Run> + Clone,

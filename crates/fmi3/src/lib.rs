@@ -7,6 +7,11 @@
 //!   structural parameter `n` at value reference 0), its flat table for `n` axes and the
 //!   engine for `n` (for the controller a dispatch over N = 2..=16 onto the monomorphized
 //!   `SyncControllerN<N>`, so the FMI 3.0 controller runs the FMI 2.0 one's arithmetic).
+//! - The engine is the core's `fmu_core::engine::Instance` of that model, built by
+//!   [`engine_of`] and held behind the core's object-safe trait `fmu_core::engine::Engine`
+//!   ([`DynEngine`]): one pointer whatever `n`, and no interface of the engine of its own
+//!   here ([`Instance3`] calls the core's methods; FMU states are the core's type-erased
+//!   `Saved`, with the `n` they were saved with).
 //! - [`export_fmu3!`] emits every `fmi3*` function (the unsupported ones, Model Exchange,
 //!   Scheduled Execution, clocks, derivatives, return fmi3Error with a message).
 //! - Value references are row-based ([`layout`]): a family over the axes is one array
@@ -23,7 +28,6 @@
 #![warn(missing_docs)]
 
 pub mod description;
-pub mod engine;
 pub mod export;
 #[cfg(feature = "fuzz")]
 pub mod fuzz;
@@ -33,8 +37,7 @@ pub mod log;
 pub mod testing;
 pub mod types;
 
-pub use engine::{Engine, engine_of};
-pub use instance::{Axes, Instance3, Mode};
+pub use instance::{Axes, DynEngine, Instance3, Mode, engine_of};
 
 use fmu_core::{ModelInfo, Row};
 
@@ -55,5 +58,5 @@ pub trait Fmu3: 'static {
         info: ModelInfo,
         token: String,
         resource_dir: Option<std::path::PathBuf>,
-    ) -> Box<dyn Engine>;
+    ) -> DynEngine;
 }

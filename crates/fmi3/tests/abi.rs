@@ -8,7 +8,7 @@ use std::ptr::null_mut;
 use fmi3::testing::{LogSink, capture};
 use fmi3::types::fmi3Status::{self, *};
 use fmi3::types::*;
-use fmi3::{Axes, Engine, Fmu3, engine_of, log::Logger};
+use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
 use fmu_core::table::{self, family, scalar};
 use fmu_core::{
     Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Restored, Row, Store, VarType,
@@ -131,7 +131,7 @@ impl Fmu3 for SumFmu {
         info: ModelInfo,
         token: String,
         res: Option<std::path::PathBuf>,
-    ) -> Box<dyn Engine> {
+    ) -> DynEngine {
         match n {
             2 => engine_of::<Sum<2>>(logger, "Sum", info, token, res),
             3 => engine_of::<Sum<3>>(logger, "Sum", info, token, res),

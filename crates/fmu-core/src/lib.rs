@@ -4,7 +4,10 @@
 //! table [`Variable`], its facts [`ModelInfo`] with capability flags and license, the
 //! [`Status`] its equations report, the typed value storage [`Store`] and the instance
 //! lifecycle [`State`]), and the [`engine`] that drives one instance of a model (state
-//! machine, guards, time keeping, FMU state, log categories). It knows no FMI type. An
+//! machine, guards, time keeping, FMU state, log categories), whose operations are one
+//! object-safe trait, [`engine::Engine`], implemented by [`engine::Instance`]: both adapters
+//! call it (FMI 2.0 statically on the concrete instance, FMI 3.0 through a pointer to the
+//! instance for the run-time `n`). It knows no FMI type. An
 //! adapter per FMI version sits on top and is written once for all FMUs: `fmi2` (FMI 2.0
 //! Co-Simulation) and `fmi3` (FMI 3.0 Co-Simulation), each a thin C shell (the symbols, the
 //! C types, the log callback, the modelDescription.xml). The adapters re-export this crate's

@@ -1,7 +1,9 @@
 //! One FMU instance, generic over the model and the adapter's log sink: the Co-Simulation
 //! state machine with an allowed-state mask per function, the guarded getters and setters,
 //! time keeping, FMU state. Safe Rust, in the core's [`Status`]; each adapter maps it onto its
-//! FMI status and names its functions in the messages ([`Names`]).
+//! FMI status and names its functions in the messages ([`Names`]). Its operations are the
+//! object-safe trait [`Engine`], implemented here once; what names the model type (construction,
+//! the typed FMU state [`Snapshot`]) is inherent.
 //!
 //! What the engine guarantees for every model, whatever the importer sends:
 //! - a value outside its declared [min, max] (or not an item of its enumeration), a NaN or
@@ -19,6 +21,8 @@
 //! The engine never names `M::MODEL_IDENTIFIER` nor calls `M::info()`: the adapter gives the
 //! identifier and the table at construction, so that one model type can serve tables built at
 //! run time (the FMI 3.0 controller's structural parameter `n`).
+
+use std::any::Any;
 
 use super::log::{Category, Logger, Sink};
 use super::snapshot::{self, SnapshotError};
@@ -78,7 +82,7 @@ pub fn time_tolerance(time: f64) -> f64 {
     TIME_RTOL * time.abs().max(1.0)
 }
 
-/// One instance of model `M`, logging through sink `S`.
+/// One instance of model `M`, logging through sink `S`; its operations are [`Engine`]'s.
 pub struct Instance<M: Model, S: Sink> {
     logger: Logger<S>,
     names: &'static Names,
@@ -101,8 +105,8 @@ pub struct Instance<M: Model, S: Sink> {
     guards: Vec<Guard>,
 }
 
-/// A variable's checks for a run of Reals ([`Instance::get_real_run`],
-/// [`Instance::check_reals_run`]): the flags of [`Guard::of`], and [min, max] with the
+/// A variable's checks for a run of Reals ([`Engine::get_real_run`],
+/// [`Engine::check_reals_run`]): the flags of [`Guard::of`], and [min, max] with the
 /// infinities for no bound.
 #[derive(Clone, Copy, Debug)]
 struct Guard {
@@ -147,6 +151,156 @@ impl Guard {
                 _ => Self::NEVER,
             }
     }
+}
+
+/// A saved FMU state behind [`Engine`]: the model's [`Snapshot`], type-erased.
+pub type Saved = Box<dyn Any + Send>;
+
+/// What an instance does, independent of its model: the one interface of the engine, object
+/// safe, implemented once, by [`Instance`] (the method bodies are in that impl).
+///
+/// The FMI 2.0 adapter calls it on its concrete `Instance<M, _>` (static dispatch, with this
+/// trait imported); the FMI 3.0 adapter holds a `Box<dyn Engine<_>>`, because the model type
+/// there depends on the structural parameter chosen at run time. What names the model type
+/// stays inherent on [`Instance`]: construction, [`Instance::model`] and the typed FMU states
+/// ([`Snapshot`]); the trait's type-erased FMU states ([`Saved`]) call those.
+pub trait Engine<S: Sink>: Send {
+    /// The state of the state machine.
+    fn state(&self) -> State;
+
+    /// The current communication time in s.
+    fn time(&self) -> f64;
+
+    /// The GUID (or instantiation token) of this model's modelDescription.xml.
+    fn guid(&self) -> &str;
+
+    /// The modelIdentifier the adapter gave.
+    fn id(&self) -> &'static str;
+
+    /// The variable table, indexed by value reference.
+    fn variables(&self) -> &[Variable];
+
+    /// The current values of all variables.
+    fn values(&self) -> &Store;
+
+    /// Check the state mask of function `func`; log "illegal call sequence" if not allowed.
+    fn allowed(&self, func: &str, mask: u32) -> Result<(), Status>;
+
+    /// SetDebugLogging: switches the named categories, or all when `categories` is empty.
+    /// Returns Error for an undeclared category name.
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status;
+
+    /// Sets the start and stop time (s) (fmi2SetupExperiment; FMI 3.0: the arguments of
+    /// fmi3EnterInitializationMode). Error if the start is not finite or the stop is NaN or
+    /// before the start.
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status;
+
+    /// EnterInitializationMode.
+    fn enter_initialization_mode(&mut self) -> Status;
+
+    /// ExitInitializationMode: runs `Model::initialize` and computes the outputs; on success
+    /// the instance is in `StepComplete`.
+    fn exit_initialization_mode(&mut self) -> Status;
+
+    /// Terminate.
+    fn terminate(&mut self) -> Status;
+
+    /// Reset: start values, fresh internal states, start time of the model, state
+    /// `Instantiated`.
+    fn reset(&mut self) -> Status;
+
+    /// The outputs, recomputed if inputs or parameters changed; call before a read (`func`
+    /// names the getter in messages). The getters call it themselves.
+    fn refresh(&mut self, func: &str) -> Status;
+
+    /// GetReal (`func` names it in messages): recomputes the outputs if inputs changed, then
+    /// copies the values of `vrs` to `out`.
+    fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status;
+
+    /// [`Self::get_real`] of a run of consecutive value references (an FMI 3.0 array, or
+    /// several arrays in a row): the same values, checks and messages, but when every
+    /// variable of the run is a readable Real, one slice copy instead of a lookup per
+    /// element; otherwise [`Self::get_real`] itself finds and reports the first bad one.
+    fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status;
+
+    /// GetInteger / GetBoolean (`acc`; Enumerations are Integer): like [`Self::get_real`].
+    fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status;
+
+    /// The checks of SetReal without applying anything (type, settable in this state,
+    /// finite, within min/max); `Err` has been logged.
+    fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status>;
+
+    /// [`Self::check_reals`] of a run of consecutive value references (see
+    /// [`Self::get_real_run`]): when every variable of the run is a Real settable in this
+    /// state and every value is finite and within its [min, max], no lookup per element;
+    /// otherwise [`Self::check_reals`] itself finds and reports the first bad one.
+    fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status>;
+
+    /// [`Self::apply_reals`] of a run checked by [`Self::check_reals_run`]: one slice copy.
+    fn apply_reals_run(&mut self, vrs: &[u32], vals: &[f64]);
+
+    /// Apply Real values checked by [`Self::check_reals`].
+    fn apply_reals(&mut self, vrs: &[u32], vals: &[f64]);
+
+    /// SetReal: checks every value first, then applies all or none.
+    fn set_real(&mut self, func: &str, vrs: &[u32], vals: &[f64]) -> Status;
+
+    /// The checks of SetInteger / SetBoolean without applying anything (type, settable,
+    /// within min/max, an item of its enumeration); `Err` has been logged.
+    fn check_ints(
+        &self,
+        func: &str,
+        acc: Accessor,
+        vrs: &[u32],
+        vals: &[i32],
+    ) -> Result<(), Status>;
+
+    /// Apply values checked by [`Self::check_ints`] (a Boolean's non-zero is stored as 1).
+    fn apply_ints(&mut self, acc: Accessor, vrs: &[u32], vals: &[i32]);
+
+    /// SetInteger / SetBoolean: checks every value first, then applies all or none.
+    fn set_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], vals: &[i32]) -> Status;
+
+    /// DoStep from `t` by `h` (s). Error if `h` is not positive and finite, `t` is not the
+    /// instance's time (within [`TIME_RTOL`]) or the step passes the stop time; Discard from
+    /// the model moves to `StepFailed`.
+    fn do_step(&mut self, t: f64, h: f64) -> Status;
+
+    /// The time (s) reached by the last successful step.
+    fn last_successful_time(&self) -> f64;
+
+    /// True after a step was discarded (the FMU cannot continue).
+    fn terminated(&self) -> bool;
+
+    /// Log an error message (the adapter's own checks).
+    fn log_error(&self, message: &str);
+
+    /// Mark the instance unusable after a contained panic.
+    fn set_fatal(&mut self);
+
+    /// Mark the instance in error after a failed adapter call that left it unusable.
+    fn set_error(&mut self);
+
+    /// The instance's logger.
+    fn logger(&self) -> &Logger<S>;
+
+    /// The logger, with its flags, for the instance that replaces this one (FMI 3.0: a new
+    /// structural parameter at the end of configuration mode).
+    fn into_logger(self: Box<Self>) -> Logger<S>;
+
+    /// GetFMUstate, type-erased: a copy of the whole state ([`Instance::get_fmu_state`]).
+    fn save(&self) -> Saved;
+    /// GetFMUstate into an existing state `s` ([`Instance::get_fmu_state_into`]); false: `s`
+    /// is not a state of this instance's model.
+    fn save_into(&self, s: &mut Saved) -> bool;
+    /// SetFMUstate of `s` ([`Instance::set_fmu_state`]); false: `s` is not a state of this
+    /// instance's model.
+    fn restore(&mut self, s: &Saved) -> bool;
+    /// SerializeFMUstate of `s` ([`Instance::serialize`]); `None`: `s` is not a state of this
+    /// instance's model.
+    fn serialize_saved(&self, s: &Saved) -> Option<Vec<u8>>;
+    /// DeSerializeFMUstate ([`Instance::deserialize`]), type-erased.
+    fn deserialize_saved(&self, bytes: &[u8]) -> Result<Saved, SnapshotError>;
 }
 
 impl<M: Model, S: Sink> Instance<M, S> {
@@ -213,58 +367,9 @@ impl<M: Model, S: Sink> Instance<M, S> {
         }
     }
 
-    /// The state of the state machine.
-    pub fn state(&self) -> State {
-        self.cur.state
-    }
-    /// The current communication time in s.
-    pub fn time(&self) -> f64 {
-        self.cur.time
-    }
-    /// The GUID (or instantiation token) of this model's modelDescription.xml.
-    pub fn guid(&self) -> &str {
-        &self.guid
-    }
-    /// The modelIdentifier the adapter gave.
-    pub fn id(&self) -> &'static str {
-        self.id
-    }
-    /// The variable table, indexed by value reference.
-    pub fn variables(&self) -> &[Variable] {
-        &self.vars
-    }
-    /// The current values of all variables.
-    pub fn values(&self) -> &Store {
-        &self.cur.values
-    }
     /// The model's internal states.
     pub fn model(&self) -> &M {
         &self.cur.model
-    }
-
-    /// Check the state mask of function `func`; log "illegal call sequence" if not allowed.
-    pub fn allowed(&self, func: &str, mask: u32) -> Result<(), Status> {
-        if self.cur.state == State::Fatal {
-            self.logger.status(
-                Status::Fatal,
-                &format!(
-                    "{func}: the instance had a fatal error; only {} is allowed",
-                    self.names.free_instance
-                ),
-            );
-            return Err(Status::Fatal);
-        }
-        if self.cur.state as u32 & mask == 0 {
-            self.logger.status(
-                Status::Error,
-                &format!(
-                    "{func}: illegal call sequence: not allowed in state {:?}",
-                    self.cur.state
-                ),
-            );
-            return Err(Status::Error);
-        }
-        Ok(())
     }
 
     fn fail(&mut self, func: &str, e: ModelError) -> Status {
@@ -322,82 +427,6 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return self.fail(func, e);
         }
         self.cur.dirty = false;
-        Status::Ok
-    }
-
-    /// SetDebugLogging: switches the named categories, or all when `categories` is empty.
-    /// Returns Error for an undeclared category name.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        if categories.is_empty() {
-            self.logger.set_all(on);
-            return Status::Ok;
-        }
-        for c in categories {
-            match Category::from_name(c) {
-                Some(cat) => self.logger.set(cat, on),
-                None => {
-                    self.logger.status(Status::Error, &format!("{}: unknown log category '{c}'; declared categories are logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll", self.names.set_debug_logging));
-                    return Status::Error;
-                }
-            }
-        }
-        Status::Ok
-    }
-
-    /// Sets the start and stop time (s) (fmi2SetupExperiment; FMI 3.0: the arguments of
-    /// fmi3EnterInitializationMode). Error if the start is not finite or the stop is NaN or
-    /// before the start.
-    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
-        if !start.is_finite() || stop.is_some_and(|s| !s.is_finite() || s < start) {
-            self.logger.status(Status::Error, &format!("{}: invalid start time {start} / stop time {stop:?}: need a finite start and a finite stop >= start", self.names.setup_experiment));
-            return Status::Error;
-        }
-        self.cur.time = start;
-        self.cur.start_time = start;
-        self.cur.last_successful_time = start;
-        self.cur.stop_time = stop;
-        Status::Ok
-    }
-
-    /// EnterInitializationMode.
-    pub fn enter_initialization_mode(&mut self) -> Status {
-        self.cur.state = State::InitializationMode;
-        self.cur.dirty = true;
-        Status::Ok
-    }
-
-    /// ExitInitializationMode: runs `Model::initialize` and computes the outputs; on success
-    /// the instance is in `StepComplete`.
-    pub fn exit_initialization_mode(&mut self) -> Status {
-        let func = self.names.exit_initialization_mode;
-        match self.ctx_run(|m, c| m.initialize(c)) {
-            Ok(()) => {}
-            Err(e) => return self.fail(func, e),
-        }
-        self.cur.dirty = true;
-        let st = self.update(func);
-        if st == Status::Ok {
-            self.cur.state = State::StepComplete;
-            let t = self.cur.time;
-            self.logger.log(
-                Status::Ok,
-                Category::Events,
-                &format!("initialized at t = {t}"),
-            );
-        }
-        st
-    }
-
-    /// Terminate.
-    pub fn terminate(&mut self) -> Status {
-        self.cur.state = State::Terminated;
-        Status::Ok
-    }
-
-    /// Reset: start values, fresh internal states, start time of the model, state
-    /// `Instantiated`.
-    pub fn reset(&mut self) -> Status {
-        self.cur = Self::fresh(&self.start_values, self.model_start_time);
         Status::Ok
     }
 
@@ -475,53 +504,6 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Err(Status::Error)
     }
 
-    /// The outputs, recomputed if inputs or parameters changed; call before a read (`func`
-    /// names the getter in messages). The getters call it themselves.
-    pub fn refresh(&mut self, func: &str) -> Status {
-        self.update(func)
-    }
-
-    /// GetReal (`func` names it in messages): recomputes the outputs if inputs changed, then
-    /// copies the values of `vrs` to `out`.
-    pub fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
-        let st = self.before_get(func);
-        if st > Status::Warning {
-            return st;
-        }
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.lookup_value(func, *vr, Accessor::Real) {
-                return s;
-            }
-            *o = self.cur.values.reals[*vr as usize];
-        }
-        Status::Ok
-    }
-
-    /// [`Self::get_real`] of a run of consecutive value references (an FMI 3.0 array, or
-    /// several arrays in a row): the same values, checks and messages, but when every
-    /// variable of the run is a readable Real, one slice copy instead of a lookup per
-    /// element; otherwise [`Self::get_real`] itself finds and reports the first bad one.
-    pub fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
-        let st = self.before_get(func);
-        if st > Status::Warning {
-            return st;
-        }
-        if let Some(r) = self.run(vrs, out.len()) {
-            let need = match self.cur.state {
-                State::Instantiated => Guard::REAL | Guard::READ_BEFORE_INIT,
-                _ => Guard::REAL,
-            };
-            if self.guards[r.clone()]
-                .iter()
-                .all(|g| g.flags & need == need)
-            {
-                out.copy_from_slice(&self.cur.values.reals[r]);
-                return Status::Ok;
-            }
-        }
-        self.get_real(func, vrs, out)
-    }
-
     /// `vrs` as the index range of a run of `len` consecutive value references of this table
     /// (`None`: not such a run, or empty, or a table not indexed by value reference).
     #[inline]
@@ -532,222 +514,6 @@ impl<M: Model, S: Sink> Instance<M, S> {
             vrs.len() == len && vrs.iter().zip(r.clone()).all(|(&a, b)| a as usize == b);
         (consecutive && r.end <= self.guards.len() && r.end <= self.cur.values.reals.len())
             .then_some(r)
-    }
-
-    /// GetInteger / GetBoolean (`acc`; Enumerations are Integer): like [`Self::get_real`].
-    pub fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status {
-        let st = self.before_get(func);
-        if st > Status::Warning {
-            return st;
-        }
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.lookup_value(func, *vr, acc) {
-                return s;
-            }
-            *o = self.cur.values.ints[*vr as usize];
-        }
-        Status::Ok
-    }
-
-    /// The checks of SetReal without applying anything (type, settable in this state,
-    /// finite, within min/max); `Err` has been logged.
-    pub fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
-        for (vr, x) in vrs.iter().zip(vals) {
-            let v = self.lookup(func, *vr, Accessor::Real)?;
-            self.check_settable(func, v)?;
-            if !x.is_finite() {
-                self.logger.status(Status::Error, &format!("{func}: value {x} for '{}' is not a finite number; the value was not applied", v.name));
-                return Err(Status::Error);
-            }
-            if v.min.is_some_and(|m| *x < m) || v.max.is_some_and(|m| *x > m) {
-                self.logger.status(
-                    Status::Error,
-                    &format!(
-                        "{func}: value {x} for '{}' is outside [{}, {}]; the value was not applied",
-                        v.name,
-                        v.min.unwrap_or(f64::NEG_INFINITY),
-                        v.max.unwrap_or(f64::INFINITY)
-                    ),
-                );
-                return Err(Status::Error);
-            }
-        }
-        Ok(())
-    }
-
-    /// [`Self::check_reals`] of a run of consecutive value references (see
-    /// [`Self::get_real_run`]): when every variable of the run is a Real settable in this
-    /// state and every value is finite and within its [min, max], no lookup per element;
-    /// otherwise [`Self::check_reals`] itself finds and reports the first bad one.
-    pub fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
-        if let Some(r) = self.run(vrs, vals.len()) {
-            let need = Guard::settable_in(self.cur.state);
-            let ok = self.guards[r].iter().zip(vals).all(|(g, x)| {
-                g.flags & need == need && x.is_finite() && *x >= g.min && *x <= g.max
-            });
-            if ok {
-                return Ok(());
-            }
-        }
-        self.check_reals(func, vrs, vals)
-    }
-
-    /// [`Self::apply_reals`] of a run checked by [`Self::check_reals_run`]: one slice copy.
-    pub fn apply_reals_run(&mut self, vrs: &[u32], vals: &[f64]) {
-        match self.run(vrs, vals.len()) {
-            Some(r) => {
-                self.cur.values.reals[r].copy_from_slice(vals);
-                self.cur.dirty = true;
-            }
-            None => self.apply_reals(vrs, vals),
-        }
-    }
-
-    /// Apply Real values checked by [`Self::check_reals`].
-    pub fn apply_reals(&mut self, vrs: &[u32], vals: &[f64]) {
-        for (vr, x) in vrs.iter().zip(vals) {
-            self.cur.values.reals[*vr as usize] = *x;
-        }
-        if !vrs.is_empty() {
-            self.cur.dirty = true;
-        }
-    }
-
-    /// SetReal: checks every value first, then applies all or none.
-    pub fn set_real(&mut self, func: &str, vrs: &[u32], vals: &[f64]) -> Status {
-        // Validate all first, so that a rejected call changes nothing.
-        if let Err(s) = self.check_reals(func, vrs, vals) {
-            return s;
-        }
-        self.apply_reals(vrs, vals);
-        Status::Ok
-    }
-
-    /// The checks of SetInteger / SetBoolean without applying anything (type, settable,
-    /// within min/max, an item of its enumeration); `Err` has been logged.
-    pub fn check_ints(
-        &self,
-        func: &str,
-        acc: Accessor,
-        vrs: &[u32],
-        vals: &[i32],
-    ) -> Result<(), Status> {
-        for (vr, x) in vrs.iter().zip(vals) {
-            let v = self.lookup(func, *vr, acc)?;
-            self.check_settable(func, v)?;
-            let mut bad =
-                v.min.is_some_and(|m| (*x as f64) < m) || v.max.is_some_and(|m| (*x as f64) > m);
-            if let VarType::Enumeration(t) = v.ty {
-                bad |= !self
-                    .enums
-                    .iter()
-                    .find(|e| e.name == t)
-                    .is_some_and(|e| e.contains(*x));
-            }
-            if bad {
-                self.logger.status(
-                    Status::Error,
-                    &format!(
-                        "{func}: value {x} is not allowed for '{}'; the value was not applied",
-                        v.name
-                    ),
-                );
-                return Err(Status::Error);
-            }
-        }
-        Ok(())
-    }
-
-    /// Apply values checked by [`Self::check_ints`] (a Boolean's non-zero is stored as 1).
-    pub fn apply_ints(&mut self, acc: Accessor, vrs: &[u32], vals: &[i32]) {
-        for (vr, x) in vrs.iter().zip(vals) {
-            self.cur.values.ints[*vr as usize] = if acc == Accessor::Boolean {
-                (*x != 0) as i32
-            } else {
-                *x
-            };
-        }
-        if !vrs.is_empty() {
-            self.cur.dirty = true;
-        }
-    }
-
-    /// SetInteger / SetBoolean: checks every value first, then applies all or none.
-    pub fn set_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], vals: &[i32]) -> Status {
-        if let Err(s) = self.check_ints(func, acc, vrs, vals) {
-            return s;
-        }
-        self.apply_ints(acc, vrs, vals);
-        Status::Ok
-    }
-
-    /// DoStep from `t` by `h` (s). Error if `h` is not positive and finite, `t` is not the
-    /// instance's time (within [`TIME_RTOL`]) or the step passes the stop time; Discard from
-    /// the model moves to `StepFailed`.
-    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
-        let func = self.names.do_step;
-        let now = self.cur.time;
-        if !(h.is_finite() && h > 0.0) {
-            self.logger.status(Status::Error, &format!("{func}: communication step size {h} at t = {now} must be a positive finite number"));
-            return Status::Error;
-        }
-        if !(t + h).is_finite() {
-            self.logger.status(
-                Status::Error,
-                &format!(
-                    "{func}: the step from {t} by {h} ends at a time that is not a finite number"
-                ),
-            );
-            return Status::Error;
-        }
-        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
-            self.logger.status(Status::Error, &format!("{func}: currentCommunicationPoint {t} does not match the FMU's time {now}; steps must be contiguous (use {} to go back)", self.names.set_fmu_state));
-            return Status::Error;
-        }
-        if let Some(stop) = self.cur.stop_time {
-            if t + h > stop + time_tolerance(stop) {
-                self.logger.status(
-                    Status::Error,
-                    &format!(
-                        "{func}: step from {t} by {h} goes past the stop time {stop} given in {}",
-                        self.names.setup_experiment
-                    ),
-                );
-                return Status::Error;
-            }
-        }
-        match self.ctx_run(|m, c| m.do_step(c, h)) {
-            Ok(()) => {
-                // Take the master's time: no drift against the master's own clock.
-                self.cur.time = t + h;
-                self.cur.last_successful_time = self.cur.time;
-                self.cur.dirty = true;
-                if self.outputs_after_step {
-                    // The outputs at t + h follow from the states alone: the step's last
-                    // check is on them.
-                    return self.update(func);
-                }
-                // Outputs at t + h depend on inputs the master sets next: computed (and
-                // checked) when they are read.
-                Status::Ok
-            }
-            Err(e) if e.status == Status::Discard => {
-                self.cur.state = State::StepFailed;
-                self.cur.terminated = true;
-                self.cur.dirty = true;
-                self.fail(func, e)
-            }
-            Err(e) => self.fail(func, e),
-        }
-    }
-
-    /// The time (s) reached by the last successful step.
-    pub fn last_successful_time(&self) -> f64 {
-        self.cur.last_successful_time
-    }
-    /// True after a step was discarded (the FMU cannot continue).
-    pub fn terminated(&self) -> bool {
-        self.cur.terminated
     }
 
     /// GetFMUstate: a copy of the whole instance state.
@@ -826,32 +592,373 @@ impl<M: Model, S: Sink> Instance<M, S> {
         }
         Ok(())
     }
+}
 
-    /// Log an error message (the adapter's own checks).
-    pub fn log_error(&self, message: &str) {
+impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
+    fn state(&self) -> State {
+        self.cur.state
+    }
+    fn time(&self) -> f64 {
+        self.cur.time
+    }
+    fn guid(&self) -> &str {
+        &self.guid
+    }
+    fn id(&self) -> &'static str {
+        self.id
+    }
+    fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+    fn values(&self) -> &Store {
+        &self.cur.values
+    }
+    fn allowed(&self, func: &str, mask: u32) -> Result<(), Status> {
+        if self.cur.state == State::Fatal {
+            self.logger.status(
+                Status::Fatal,
+                &format!(
+                    "{func}: the instance had a fatal error; only {} is allowed",
+                    self.names.free_instance
+                ),
+            );
+            return Err(Status::Fatal);
+        }
+        if self.cur.state as u32 & mask == 0 {
+            self.logger.status(
+                Status::Error,
+                &format!(
+                    "{func}: illegal call sequence: not allowed in state {:?}",
+                    self.cur.state
+                ),
+            );
+            return Err(Status::Error);
+        }
+        Ok(())
+    }
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.logger.set_all(on);
+            return Status::Ok;
+        }
+        for c in categories {
+            match Category::from_name(c) {
+                Some(cat) => self.logger.set(cat, on),
+                None => {
+                    self.logger.status(Status::Error, &format!("{}: unknown log category '{c}'; declared categories are logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll", self.names.set_debug_logging));
+                    return Status::Error;
+                }
+            }
+        }
+        Status::Ok
+    }
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        if !start.is_finite() || stop.is_some_and(|s| !s.is_finite() || s < start) {
+            self.logger.status(Status::Error, &format!("{}: invalid start time {start} / stop time {stop:?}: need a finite start and a finite stop >= start", self.names.setup_experiment));
+            return Status::Error;
+        }
+        self.cur.time = start;
+        self.cur.start_time = start;
+        self.cur.last_successful_time = start;
+        self.cur.stop_time = stop;
+        Status::Ok
+    }
+    fn enter_initialization_mode(&mut self) -> Status {
+        self.cur.state = State::InitializationMode;
+        self.cur.dirty = true;
+        Status::Ok
+    }
+    fn exit_initialization_mode(&mut self) -> Status {
+        let func = self.names.exit_initialization_mode;
+        match self.ctx_run(|m, c| m.initialize(c)) {
+            Ok(()) => {}
+            Err(e) => return self.fail(func, e),
+        }
+        self.cur.dirty = true;
+        let st = self.update(func);
+        if st == Status::Ok {
+            self.cur.state = State::StepComplete;
+            let t = self.cur.time;
+            self.logger.log(
+                Status::Ok,
+                Category::Events,
+                &format!("initialized at t = {t}"),
+            );
+        }
+        st
+    }
+    fn terminate(&mut self) -> Status {
+        self.cur.state = State::Terminated;
+        Status::Ok
+    }
+    fn reset(&mut self) -> Status {
+        self.cur = Self::fresh(&self.start_values, self.model_start_time);
+        Status::Ok
+    }
+    fn refresh(&mut self, func: &str) -> Status {
+        self.update(func)
+    }
+    fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        let st = self.before_get(func);
+        if st > Status::Warning {
+            return st;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup_value(func, *vr, Accessor::Real) {
+                return s;
+            }
+            *o = self.cur.values.reals[*vr as usize];
+        }
+        Status::Ok
+    }
+    fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status {
+        let st = self.before_get(func);
+        if st > Status::Warning {
+            return st;
+        }
+        if let Some(r) = self.run(vrs, out.len()) {
+            let need = match self.cur.state {
+                State::Instantiated => Guard::REAL | Guard::READ_BEFORE_INIT,
+                _ => Guard::REAL,
+            };
+            if self.guards[r.clone()]
+                .iter()
+                .all(|g| g.flags & need == need)
+            {
+                out.copy_from_slice(&self.cur.values.reals[r]);
+                return Status::Ok;
+            }
+        }
+        self.get_real(func, vrs, out)
+    }
+    fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status {
+        let st = self.before_get(func);
+        if st > Status::Warning {
+            return st;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup_value(func, *vr, acc) {
+                return s;
+            }
+            *o = self.cur.values.ints[*vr as usize];
+        }
+        Status::Ok
+    }
+    fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
+        for (vr, x) in vrs.iter().zip(vals) {
+            let v = self.lookup(func, *vr, Accessor::Real)?;
+            self.check_settable(func, v)?;
+            if !x.is_finite() {
+                self.logger.status(Status::Error, &format!("{func}: value {x} for '{}' is not a finite number; the value was not applied", v.name));
+                return Err(Status::Error);
+            }
+            if v.min.is_some_and(|m| *x < m) || v.max.is_some_and(|m| *x > m) {
+                self.logger.status(
+                    Status::Error,
+                    &format!(
+                        "{func}: value {x} for '{}' is outside [{}, {}]; the value was not applied",
+                        v.name,
+                        v.min.unwrap_or(f64::NEG_INFINITY),
+                        v.max.unwrap_or(f64::INFINITY)
+                    ),
+                );
+                return Err(Status::Error);
+            }
+        }
+        Ok(())
+    }
+    fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
+        if let Some(r) = self.run(vrs, vals.len()) {
+            let need = Guard::settable_in(self.cur.state);
+            let ok = self.guards[r].iter().zip(vals).all(|(g, x)| {
+                g.flags & need == need && x.is_finite() && *x >= g.min && *x <= g.max
+            });
+            if ok {
+                return Ok(());
+            }
+        }
+        self.check_reals(func, vrs, vals)
+    }
+    fn apply_reals_run(&mut self, vrs: &[u32], vals: &[f64]) {
+        match self.run(vrs, vals.len()) {
+            Some(r) => {
+                self.cur.values.reals[r].copy_from_slice(vals);
+                self.cur.dirty = true;
+            }
+            None => self.apply_reals(vrs, vals),
+        }
+    }
+    fn apply_reals(&mut self, vrs: &[u32], vals: &[f64]) {
+        for (vr, x) in vrs.iter().zip(vals) {
+            self.cur.values.reals[*vr as usize] = *x;
+        }
+        if !vrs.is_empty() {
+            self.cur.dirty = true;
+        }
+    }
+    fn set_real(&mut self, func: &str, vrs: &[u32], vals: &[f64]) -> Status {
+        // Validate all first, so that a rejected call changes nothing.
+        if let Err(s) = self.check_reals(func, vrs, vals) {
+            return s;
+        }
+        self.apply_reals(vrs, vals);
+        Status::Ok
+    }
+    fn check_ints(
+        &self,
+        func: &str,
+        acc: Accessor,
+        vrs: &[u32],
+        vals: &[i32],
+    ) -> Result<(), Status> {
+        for (vr, x) in vrs.iter().zip(vals) {
+            let v = self.lookup(func, *vr, acc)?;
+            self.check_settable(func, v)?;
+            let mut bad =
+                v.min.is_some_and(|m| (*x as f64) < m) || v.max.is_some_and(|m| (*x as f64) > m);
+            if let VarType::Enumeration(t) = v.ty {
+                bad |= !self
+                    .enums
+                    .iter()
+                    .find(|e| e.name == t)
+                    .is_some_and(|e| e.contains(*x));
+            }
+            if bad {
+                self.logger.status(
+                    Status::Error,
+                    &format!(
+                        "{func}: value {x} is not allowed for '{}'; the value was not applied",
+                        v.name
+                    ),
+                );
+                return Err(Status::Error);
+            }
+        }
+        Ok(())
+    }
+    fn apply_ints(&mut self, acc: Accessor, vrs: &[u32], vals: &[i32]) {
+        for (vr, x) in vrs.iter().zip(vals) {
+            self.cur.values.ints[*vr as usize] = if acc == Accessor::Boolean {
+                (*x != 0) as i32
+            } else {
+                *x
+            };
+        }
+        if !vrs.is_empty() {
+            self.cur.dirty = true;
+        }
+    }
+    fn set_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], vals: &[i32]) -> Status {
+        if let Err(s) = self.check_ints(func, acc, vrs, vals) {
+            return s;
+        }
+        self.apply_ints(acc, vrs, vals);
+        Status::Ok
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Status {
+        let func = self.names.do_step;
+        let now = self.cur.time;
+        if !(h.is_finite() && h > 0.0) {
+            self.logger.status(Status::Error, &format!("{func}: communication step size {h} at t = {now} must be a positive finite number"));
+            return Status::Error;
+        }
+        if !(t + h).is_finite() {
+            self.logger.status(
+                Status::Error,
+                &format!(
+                    "{func}: the step from {t} by {h} ends at a time that is not a finite number"
+                ),
+            );
+            return Status::Error;
+        }
+        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
+            self.logger.status(Status::Error, &format!("{func}: currentCommunicationPoint {t} does not match the FMU's time {now}; steps must be contiguous (use {} to go back)", self.names.set_fmu_state));
+            return Status::Error;
+        }
+        if let Some(stop) = self.cur.stop_time {
+            if t + h > stop + time_tolerance(stop) {
+                self.logger.status(
+                    Status::Error,
+                    &format!(
+                        "{func}: step from {t} by {h} goes past the stop time {stop} given in {}",
+                        self.names.setup_experiment
+                    ),
+                );
+                return Status::Error;
+            }
+        }
+        match self.ctx_run(|m, c| m.do_step(c, h)) {
+            Ok(()) => {
+                // Take the master's time: no drift against the master's own clock.
+                self.cur.time = t + h;
+                self.cur.last_successful_time = self.cur.time;
+                self.cur.dirty = true;
+                if self.outputs_after_step {
+                    // The outputs at t + h follow from the states alone: the step's last
+                    // check is on them.
+                    return self.update(func);
+                }
+                // Outputs at t + h depend on inputs the master sets next: computed (and
+                // checked) when they are read.
+                Status::Ok
+            }
+            Err(e) if e.status == Status::Discard => {
+                self.cur.state = State::StepFailed;
+                self.cur.terminated = true;
+                self.cur.dirty = true;
+                self.fail(func, e)
+            }
+            Err(e) => self.fail(func, e),
+        }
+    }
+    fn last_successful_time(&self) -> f64 {
+        self.cur.last_successful_time
+    }
+    fn terminated(&self) -> bool {
+        self.cur.terminated
+    }
+    fn log_error(&self, message: &str) {
         self.logger.status(Status::Error, message);
     }
-
-    /// Mark the instance unusable after a contained panic.
-    pub fn set_fatal(&mut self) {
+    fn set_fatal(&mut self) {
         self.cur.state = State::Fatal;
     }
-
-    /// Mark the instance in error after a failed adapter call that left it unusable.
-    pub fn set_error(&mut self) {
+    fn set_error(&mut self) {
         if self.cur.state != State::Fatal {
             self.cur.state = State::Error;
         }
     }
-
-    /// The instance's logger.
-    pub fn logger(&self) -> &Logger<S> {
+    fn logger(&self) -> &Logger<S> {
         &self.logger
     }
-
-    /// The logger, with its flags, for the instance that replaces this one (FMI 3.0: a new
-    /// structural parameter at the end of configuration mode).
-    pub fn into_logger(self) -> Logger<S> {
+    fn into_logger(self: Box<Self>) -> Logger<S> {
         self.logger
+    }
+    fn save(&self) -> Saved {
+        Box::new(self.get_fmu_state())
+    }
+    fn save_into(&self, s: &mut Saved) -> bool {
+        match s.downcast_mut::<Snapshot<M>>() {
+            Some(s) => {
+                self.get_fmu_state_into(s);
+                true
+            }
+            None => false,
+        }
+    }
+    fn restore(&mut self, s: &Saved) -> bool {
+        match s.downcast_ref::<Snapshot<M>>() {
+            Some(s) => {
+                self.set_fmu_state(s);
+                true
+            }
+            None => false,
+        }
+    }
+    fn serialize_saved(&self, s: &Saved) -> Option<Vec<u8>> {
+        s.downcast_ref::<Snapshot<M>>().map(|s| self.serialize(s))
+    }
+    fn deserialize_saved(&self, bytes: &[u8]) -> Result<Saved, SnapshotError> {
+        self.deserialize(bytes).map(|s| Box::new(s) as Saved)
     }
 }

@@ -3,6 +3,13 @@
 //! ([`snapshot`]) and the version-neutral half of logging ([`log`]: categories and enable
 //! flags in front of the adapter's [`Sink`]).
 //!
+//! The instance's operations are one object-safe trait, [`Engine`], implemented once, by
+//! [`Instance`] itself (the bodies are in that impl; no adapter has a copy of the list). The
+//! FMI 2.0 adapter calls them on its concrete `Instance<M, _>` (static dispatch); the FMI 3.0
+//! adapter through a `Box<dyn Engine<_>>`, since its model type follows the structural
+//! parameter chosen at run time. Typed FMU states ([`Snapshot`]) are inherent on
+//! [`Instance`]; the trait also has them type-erased ([`Saved`]).
+//!
 //! It works on flat stores (one value reference per scalar, FMI 2.0 numbering) and reports the
 //! core [`crate::Status`]. An adapter (`fmi2`, `fmi3`) is a thin C shell on top: it checks the
 //! GUID or instantiation token, names its functions in the messages ([`Names`]), maps the
@@ -13,6 +20,6 @@ pub mod instance;
 pub mod log;
 pub mod snapshot;
 
-pub use instance::{Instance, Names, Snapshot, TIME_RTOL, time_tolerance};
+pub use instance::{Engine, Instance, Names, Saved, Snapshot, TIME_RTOL, time_tolerance};
 pub use log::{Category, Logger, Silent, Sink};
 pub use snapshot::SnapshotError;
