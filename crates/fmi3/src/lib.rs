@@ -7,6 +7,11 @@
 //!   structural parameter `n` at value reference 0), its flat table for `n` axes and the
 //!   engine for `n` (for the controller a dispatch over N = 2..=16 onto the monomorphized
 //!   `SyncControllerN<N>`, so the FMI 3.0 controller runs the FMI 2.0 one's arithmetic).
+//! - The engine is the core's `fmu_core::engine::Instance` of that model, built by
+//!   [`engine_of`] and held behind the core's object-safe trait `fmu_core::engine::Engine`
+//!   ([`DynEngine`]): one pointer whatever `n`, and no interface of the engine of its own
+//!   here ([`Instance3`] calls the core's methods; FMU states are the core's type-erased
+//!   `Saved`, with the `n` they were saved with).
 //! - [`export_fmu3!`] emits every `fmi3*` function (the unsupported ones, Model Exchange,
 //!   Scheduled Execution, clocks, derivatives, return fmi3Error with a message).
 //! - Value references are row-based ([`layout`]): a family over the axes is one array
@@ -34,6 +39,6 @@ mod model;
 pub mod testing;
 pub mod types;
 
-pub use engine::{Engine, engine_of};
+pub use engine::{DynEngine, NAMES, engine_of};
 pub use instance::{Instance3, Mode};
 pub use model::{Axes, Fmu3};

@@ -2,7 +2,7 @@
 
 use fmu_core::{ModelInfo, Row};
 
-use crate::engine::Engine;
+use crate::engine::DynEngine;
 use crate::log;
 
 /// An FMI 3.0 Co-Simulation FMU: a table and an engine per number of axes.
@@ -22,7 +22,7 @@ pub trait Fmu3: 'static {
         info: ModelInfo,
         token: String,
         resource_dir: Option<std::path::PathBuf>,
-    ) -> Box<dyn Engine>;
+    ) -> DynEngine;
 }
 
 /// The number of axes of an FMU: fixed, or the structural parameter `n`.
