@@ -4,22 +4,16 @@
 //! `catch_unwind`; a panic becomes fmi2Fatal plus a log line.
 #![allow(unsafe_code)] // the FMI boundary: every unsafe block has a `// SAFETY:` comment
 
-use std::ffi::{CStr, c_char, c_int};
+use std::ffi::{c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::instance::{Instance, Snapshot, mask};
 use crate::model::Model;
 use crate::types::fmi2Status::{self, *};
 use crate::types::*;
+use fmi_sys::ffi::{panic_text, slice, slice_mut, str_arg};
 use fmu_core::Status;
 use fmu_core::variables::Accessor;
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
-    p.downcast_ref::<&str>()
-        .copied()
-        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
-        .unwrap_or("(no message)")
-}
 
 /// Run `f` on the instance behind `c` if `func` is allowed in its state; contain panics.
 #[inline]
@@ -53,44 +47,6 @@ fn with_instance<M: Model, R: Into<fmi2Status>>(
             fmi2Fatal
         }
     }
-}
-
-/// Borrow a C array as a slice (empty when n == 0); `None` if the pointer is NULL.
-///
-/// # Safety
-/// `p` must point to `n` valid elements when non-null.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-null and, by the caller's contract, valid for n elements.
-    Some(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// # Safety
-/// `p` must point to `n` writable elements when non-null.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-null and, by the caller's contract, valid and exclusive for n elements.
-    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// # Safety
-/// `s` must be NULL or a NUL-terminated string.
-unsafe fn str_arg<'a>(s: fmi2String) -> Option<&'a str> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: non-null, NUL-terminated by the caller's contract.
-    unsafe { CStr::from_ptr(s) }.to_str().ok()
 }
 
 fn null_arg<M: Model>(inst: &Instance<M>, func: &str, arg: &str) -> fmi2Status {
@@ -917,6 +873,45 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 x::not_supported::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS)
             }
+
+            // Each function has the standard's signature (fmi2FunctionTypes.h, with the
+            // exporter's status enum): checked at compile time.
+            const _: () = {
+                let _: fmi2GetTypesPlatformTYPE = fmi2GetTypesPlatform;
+                let _: fmi2GetVersionTYPE = fmi2GetVersion;
+                let _: fmi2SetDebugLoggingTYPE<fmi2Status> = fmi2SetDebugLogging;
+                let _: fmi2InstantiateTYPE = fmi2Instantiate;
+                let _: fmi2FreeInstanceTYPE = fmi2FreeInstance;
+                let _: fmi2SetupExperimentTYPE<fmi2Status> = fmi2SetupExperiment;
+                let _: fmi2EnterInitializationModeTYPE<fmi2Status> = fmi2EnterInitializationMode;
+                let _: fmi2ExitInitializationModeTYPE<fmi2Status> = fmi2ExitInitializationMode;
+                let _: fmi2TerminateTYPE<fmi2Status> = fmi2Terminate;
+                let _: fmi2ResetTYPE<fmi2Status> = fmi2Reset;
+                let _: fmi2GetRealTYPE<fmi2Status> = fmi2GetReal;
+                let _: fmi2GetIntegerTYPE<fmi2Status> = fmi2GetInteger;
+                let _: fmi2GetBooleanTYPE<fmi2Status> = fmi2GetBoolean;
+                let _: fmi2GetStringTYPE<fmi2Status> = fmi2GetString;
+                let _: fmi2SetRealTYPE<fmi2Status> = fmi2SetReal;
+                let _: fmi2SetIntegerTYPE<fmi2Status> = fmi2SetInteger;
+                let _: fmi2SetBooleanTYPE<fmi2Status> = fmi2SetBoolean;
+                let _: fmi2SetStringTYPE<fmi2Status> = fmi2SetString;
+                let _: fmi2GetFMUstateTYPE<fmi2Status> = fmi2GetFMUstate;
+                let _: fmi2SetFMUstateTYPE<fmi2Status> = fmi2SetFMUstate;
+                let _: fmi2FreeFMUstateTYPE<fmi2Status> = fmi2FreeFMUstate;
+                let _: fmi2SerializedFMUstateSizeTYPE<fmi2Status> = fmi2SerializedFMUstateSize;
+                let _: fmi2SerializeFMUstateTYPE<fmi2Status> = fmi2SerializeFMUstate;
+                let _: fmi2DeSerializeFMUstateTYPE<fmi2Status> = fmi2DeSerializeFMUstate;
+                let _: fmi2GetDirectionalDerivativeTYPE<fmi2Status> = fmi2GetDirectionalDerivative;
+                let _: fmi2SetRealInputDerivativesTYPE<fmi2Status> = fmi2SetRealInputDerivatives;
+                let _: fmi2GetRealOutputDerivativesTYPE<fmi2Status> = fmi2GetRealOutputDerivatives;
+                let _: fmi2DoStepTYPE<fmi2Status> = fmi2DoStep;
+                let _: fmi2CancelStepTYPE<fmi2Status> = fmi2CancelStep;
+                let _: fmi2GetStatusTYPE<fmi2Status> = fmi2GetStatus;
+                let _: fmi2GetRealStatusTYPE<fmi2Status> = fmi2GetRealStatus;
+                let _: fmi2GetIntegerStatusTYPE<fmi2Status> = fmi2GetIntegerStatus;
+                let _: fmi2GetBooleanStatusTYPE<fmi2Status> = fmi2GetBooleanStatus;
+                let _: fmi2GetStringStatusTYPE<fmi2Status> = fmi2GetStringStatus;
+            };
         }
     };
 }

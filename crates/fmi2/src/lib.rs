@@ -6,8 +6,10 @@
 //! emits every `fmi2*` symbol for it. The state machine, the guards on
 //! causality/variability/state and on NaN input, time keeping and FMU state are the core's
 //! engine ([`fmu_core::engine`], shared with the FMI 3.0 adapter `fmi3`); this crate is the
-//! thin C shell around it: the C types ([`types`]), the symbols and panic containment
-//! ([`export`]), the allowed-state mask of each fmi2 function and the GUID check
+//! thin C shell around it: the C types ([`types`]: `fmi_sys::fmi2`, re-exported, the same types
+//! and function types the importer uses), the symbols, each checked at compile time against
+//! its standard function type, and panic containment ([`export`], on the `fmi_sys::ffi`
+//! helpers), the allowed-state mask of each fmi2 function and the GUID check
 //! ([`instance`]), the log callback ([`log`]), and the modelDescription.xml ([`description`],
 //! written with the [`schema`] types: `fmi_schema::fmi2`, re-exported here, which the importer
 //! also reads foreign FMUs with).
@@ -21,7 +23,10 @@ pub mod instance;
 pub mod log;
 pub mod snapshot;
 pub mod testing;
-pub mod types;
+
+/// The FMI 2.0 C types and the standard's function types: `fmi_sys::fmi2`, re-exported so
+/// that `fmi2::types::..` keeps naming them (the importer uses the same crate).
+pub use fmi_sys::fmi2 as types;
 pub mod uri;
 
 /// The FMI 2.0 modelDescription.xml types (read and write): `fmi_schema::fmi2`, re-exported so

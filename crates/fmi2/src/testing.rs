@@ -2,7 +2,7 @@
 //! records messages, and the fmi2CallbackFunctions that go with it.
 #![allow(unsafe_code)] // the FMI boundary: every unsafe block has a `// SAFETY:` comment
 
-use std::ffi::{CStr, c_char};
+use std::ffi::c_char;
 use std::sync::Mutex;
 
 use crate::types::*;
@@ -38,12 +38,8 @@ extern "C" fn capture_logger(
     message: fmi2String,
 ) {
     let s = |p: *const c_char| {
-        if p.is_null() {
-            "<NULL>".to_string()
-        } else {
-            // SAFETY: the FMU passes NUL-terminated strings valid for the call.
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
+        // SAFETY: the FMU passes NULL or NUL-terminated strings valid for the call.
+        unsafe { fmi_sys::ffi::string_lossy(p) }.unwrap_or_else(|| "<NULL>".to_string())
     };
     if env.is_null() {
         return;

@@ -4,22 +4,16 @@
 //! panic becomes fmi3Fatal plus a log line.
 #![allow(unsafe_code)] // the FMI boundary: every unsafe block has a `// SAFETY:` comment
 
-use std::ffi::{CStr, c_char};
+use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use fmi_sys::ffi::{panic_text, slice, slice_mut, str_arg};
 use fmu_core::Status;
 
 use crate::Fmu3;
 use crate::instance::{Fmu3State, Instance3, mask};
 use crate::types::fmi3Status::{self, *};
 use crate::types::*;
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
-    p.downcast_ref::<&str>()
-        .copied()
-        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
-        .unwrap_or("(no message)")
-}
 
 /// Run `f` on the instance behind `c` if `func` is allowed (`in_config`: also in
 /// configuration mode); contain panics.
@@ -52,44 +46,6 @@ pub fn with_instance<F: Fmu3, R: Into<fmi3Status>>(
             fmi3Fatal
         }
     }
-}
-
-/// Borrow a C array as a slice (empty when n == 0); `None` if the pointer is NULL.
-///
-/// # Safety
-/// `p` must point to `n` valid elements when non-null.
-pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-null and, by the caller's contract, valid for n elements.
-    Some(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// # Safety
-/// `p` must point to `n` writable elements when non-null.
-pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-null and, by the caller's contract, valid and exclusive for n elements.
-    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// # Safety
-/// `s` must be NULL or a NUL-terminated string.
-unsafe fn str_arg<'a>(s: fmi3String) -> Option<&'a str> {
-    if s.is_null() {
-        return None;
-    }
-    // SAFETY: non-null, NUL-terminated by the caller's contract.
-    unsafe { CStr::from_ptr(s) }.to_str().ok()
 }
 
 fn null_arg<F: Fmu3>(inst: &Instance3<F>, func: &str, arg: &str) -> fmi3Status {
@@ -860,6 +816,44 @@ macro_rules! export_fmu3 {
             $crate::__fmi3_unsupported!($cond, F, fmi3EnterStepMode());
             $crate::__fmi3_unsupported!($cond, F, fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize));
             $crate::__fmi3_unsupported!($cond, F, fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64));
+            // Each function the importer calls has the standard's signature
+            // (fmi3FunctionTypes.h, with the exporter's status enum and `bool`): checked at
+            // compile time.
+            const _: () = {
+                let _: fmi3GetVersionTYPE = fmi3GetVersion;
+                let _: fmi3SetDebugLoggingTYPE<fmi3Status> = fmi3SetDebugLogging;
+                let _: fmi3InstantiateCoSimulationTYPE<fmi3Status> = fmi3InstantiateCoSimulation;
+                let _: fmi3FreeInstanceTYPE = fmi3FreeInstance;
+                let _: fmi3EnterInitializationModeTYPE<fmi3Status> = fmi3EnterInitializationMode;
+                let _: fmi3ExitInitializationModeTYPE<fmi3Status> = fmi3ExitInitializationMode;
+                let _: fmi3EnterConfigurationModeTYPE<fmi3Status> = fmi3EnterConfigurationMode;
+                let _: fmi3ExitConfigurationModeTYPE<fmi3Status> = fmi3ExitConfigurationMode;
+                let _: fmi3TerminateTYPE<fmi3Status> = fmi3Terminate;
+                let _: fmi3ResetTYPE<fmi3Status> = fmi3Reset;
+                let _: fmi3DoStepTYPE<fmi3Status, fmi3Boolean> = fmi3DoStep;
+                let _: fmi3GetFloat32TYPE<fmi3Status> = fmi3GetFloat32;
+                let _: fmi3GetFloat64TYPE<fmi3Status> = fmi3GetFloat64;
+                let _: fmi3GetInt8TYPE<fmi3Status> = fmi3GetInt8;
+                let _: fmi3GetUInt8TYPE<fmi3Status> = fmi3GetUInt8;
+                let _: fmi3GetInt16TYPE<fmi3Status> = fmi3GetInt16;
+                let _: fmi3GetUInt16TYPE<fmi3Status> = fmi3GetUInt16;
+                let _: fmi3GetInt32TYPE<fmi3Status> = fmi3GetInt32;
+                let _: fmi3GetUInt32TYPE<fmi3Status> = fmi3GetUInt32;
+                let _: fmi3GetInt64TYPE<fmi3Status> = fmi3GetInt64;
+                let _: fmi3GetUInt64TYPE<fmi3Status> = fmi3GetUInt64;
+                let _: fmi3GetBooleanTYPE<fmi3Status, fmi3Boolean> = fmi3GetBoolean;
+                let _: fmi3SetFloat32TYPE<fmi3Status> = fmi3SetFloat32;
+                let _: fmi3SetFloat64TYPE<fmi3Status> = fmi3SetFloat64;
+                let _: fmi3SetInt8TYPE<fmi3Status> = fmi3SetInt8;
+                let _: fmi3SetUInt8TYPE<fmi3Status> = fmi3SetUInt8;
+                let _: fmi3SetInt16TYPE<fmi3Status> = fmi3SetInt16;
+                let _: fmi3SetUInt16TYPE<fmi3Status> = fmi3SetUInt16;
+                let _: fmi3SetInt32TYPE<fmi3Status> = fmi3SetInt32;
+                let _: fmi3SetUInt32TYPE<fmi3Status> = fmi3SetUInt32;
+                let _: fmi3SetInt64TYPE<fmi3Status> = fmi3SetInt64;
+                let _: fmi3SetUInt64TYPE<fmi3Status> = fmi3SetUInt64;
+                let _: fmi3SetBooleanTYPE<fmi3Status, fmi3Boolean> = fmi3SetBoolean;
+            };
         }
         pub use __fmi3_exports::*;
     };

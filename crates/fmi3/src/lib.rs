@@ -19,7 +19,12 @@
 //! - [`description`] writes the FMI 3.0 modelDescription.xml (instantiationToken = a hash of
 //!   the XML written without it, like the FMI 2.0 GUID).
 //!
-//! `unsafe` lives in [`export`] and [`log`] only, each block with a `// SAFETY:` line.
+//! The C types are [`types`] (`fmi_sys::fmi3`, re-exported: the same types and function types
+//! the importer uses); every exported function the importer calls is checked at compile time
+//! against its standard function type (`fmi3DoStepTYPE`, ...).
+//!
+//! `unsafe` lives in [`export`] and [`log`] only (and the shared `fmi_sys::ffi` helpers), each
+//! block with a `// SAFETY:` line.
 #![warn(missing_docs)]
 
 pub mod description;
@@ -31,7 +36,10 @@ pub mod instance;
 pub mod layout;
 pub mod log;
 pub mod testing;
-pub mod types;
+
+/// The FMI 3.0 C types and the standard's function types: `fmi_sys::fmi3`, re-exported so
+/// that `fmi3::types::..` keeps naming them (the importer uses the same crate).
+pub use fmi_sys::fmi3 as types;
 
 pub use engine::{Engine, engine_of};
 pub use instance::{Axes, Instance3, Mode};

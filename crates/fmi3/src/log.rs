@@ -108,14 +108,8 @@ pub unsafe extern "C" fn capture(
     message: crate::types::fmi3String,
 ) {
     let s = |p: crate::types::fmi3String| {
-        if p.is_null() {
-            "<NULL>".to_string()
-        } else {
-            // SAFETY: the FMU passes NUL-terminated strings valid for the call.
-            unsafe { std::ffi::CStr::from_ptr(p) }
-                .to_string_lossy()
-                .into_owned()
-        }
+        // SAFETY: the FMU passes NULL or NUL-terminated strings valid for the call.
+        unsafe { fmi_sys::ffi::string_lossy(p) }.unwrap_or_else(|| "<NULL>".to_string())
     };
     if env.is_null() {
         return;

@@ -3,7 +3,7 @@
 use std::fmt;
 use std::path::PathBuf;
 
-use fmi2::types::fmi2Status;
+use fmi_sys::fmi2::fmi2Status;
 
 use super::logger::LogMessage;
 

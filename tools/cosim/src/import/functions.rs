@@ -1,22 +1,16 @@
 //! The 34 fmi2 Co-Simulation functions of one loaded binary, resolved once into fn pointers.
 //!
-//! Statuses and enums cross the boundary as `c_int` (not as Rust enums), so that an FMU
-//! returning an out-of-range value cannot cause undefined behaviour; [`super::logger::status_from_c`]
-//! converts them.
+//! The fn-pointer types are the standard's function types of `fmi_sys::fmi2` with their
+//! default, raw status type: statuses and enums cross the boundary as `c_int` (not as Rust
+//! enums), so that an FMU returning an out-of-range value cannot cause undefined behaviour;
+//! [`super::logger::status_from_c`] converts them.
 
-use std::ffi::{c_char, c_int};
 use std::path::{Path, PathBuf};
 
-use fmi2::types::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
-    fmi2Real, fmi2String, fmi2ValueReference,
-};
+use fmi_sys::fmi2::*;
 use libloading::os::unix::{Library, RTLD_LOCAL, RTLD_NOW};
 
 use super::ImportError;
-
-type Status = c_int;
-type Vr = *const fmi2ValueReference;
 
 /// Defines a struct of fn pointers and the list of their symbols, resolved from a library.
 macro_rules! functions {
@@ -59,40 +53,40 @@ functions! {
     Functions,
     /// The names of the 34 fmi2 Co-Simulation functions the importer resolves.
     SYMBOLS;
-    get_types_platform: "fmi2GetTypesPlatform" => unsafe extern "C" fn() -> *const c_char;
-    get_version: "fmi2GetVersion" => unsafe extern "C" fn() -> *const c_char;
-    set_debug_logging: "fmi2SetDebugLogging" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> Status;
-    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(fmi2String, c_int, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
-    free_instance: "fmi2FreeInstance" => unsafe extern "C" fn(fmi2Component);
-    setup_experiment: "fmi2SetupExperiment" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> Status;
-    enter_initialization_mode: "fmi2EnterInitializationMode" => unsafe extern "C" fn(fmi2Component) -> Status;
-    exit_initialization_mode: "fmi2ExitInitializationMode" => unsafe extern "C" fn(fmi2Component) -> Status;
-    terminate: "fmi2Terminate" => unsafe extern "C" fn(fmi2Component) -> Status;
-    reset: "fmi2Reset" => unsafe extern "C" fn(fmi2Component) -> Status;
-    get_real: "fmi2GetReal" => unsafe extern "C" fn(fmi2Component, Vr, usize, *mut fmi2Real) -> Status;
-    get_integer: "fmi2GetInteger" => unsafe extern "C" fn(fmi2Component, Vr, usize, *mut fmi2Integer) -> Status;
-    get_boolean: "fmi2GetBoolean" => unsafe extern "C" fn(fmi2Component, Vr, usize, *mut fmi2Boolean) -> Status;
-    get_string: "fmi2GetString" => unsafe extern "C" fn(fmi2Component, Vr, usize, *mut fmi2String) -> Status;
-    set_real: "fmi2SetReal" => unsafe extern "C" fn(fmi2Component, Vr, usize, *const fmi2Real) -> Status;
-    set_integer: "fmi2SetInteger" => unsafe extern "C" fn(fmi2Component, Vr, usize, *const fmi2Integer) -> Status;
-    set_boolean: "fmi2SetBoolean" => unsafe extern "C" fn(fmi2Component, Vr, usize, *const fmi2Boolean) -> Status;
-    set_string: "fmi2SetString" => unsafe extern "C" fn(fmi2Component, Vr, usize, *const fmi2String) -> Status;
-    get_fmu_state: "fmi2GetFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> Status;
-    set_fmu_state: "fmi2SetFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> Status;
-    free_fmu_state: "fmi2FreeFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> Status;
-    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> Status;
-    serialize_fmu_state: "fmi2SerializeFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> Status;
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> Status;
-    get_directional_derivative: "fmi2GetDirectionalDerivative" => unsafe extern "C" fn(fmi2Component, Vr, usize, Vr, usize, *const fmi2Real, *mut fmi2Real) -> Status;
-    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => unsafe extern "C" fn(fmi2Component, Vr, usize, *const fmi2Integer, *const fmi2Real) -> Status;
-    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => unsafe extern "C" fn(fmi2Component, Vr, usize, *const fmi2Integer, *mut fmi2Real) -> Status;
-    do_step: "fmi2DoStep" => unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> Status;
-    cancel_step: "fmi2CancelStep" => unsafe extern "C" fn(fmi2Component) -> Status;
-    get_status: "fmi2GetStatus" => unsafe extern "C" fn(fmi2Component, c_int, *mut c_int) -> Status;
-    get_real_status: "fmi2GetRealStatus" => unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2Real) -> Status;
-    get_integer_status: "fmi2GetIntegerStatus" => unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2Integer) -> Status;
-    get_boolean_status: "fmi2GetBooleanStatus" => unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2Boolean) -> Status;
-    get_string_status: "fmi2GetStringStatus" => unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2String) -> Status;
+    get_types_platform: "fmi2GetTypesPlatform" => fmi2GetTypesPlatformTYPE;
+    get_version: "fmi2GetVersion" => fmi2GetVersionTYPE;
+    set_debug_logging: "fmi2SetDebugLogging" => fmi2SetDebugLoggingTYPE;
+    instantiate: "fmi2Instantiate" => fmi2InstantiateTYPE;
+    free_instance: "fmi2FreeInstance" => fmi2FreeInstanceTYPE;
+    setup_experiment: "fmi2SetupExperiment" => fmi2SetupExperimentTYPE;
+    enter_initialization_mode: "fmi2EnterInitializationMode" => fmi2EnterInitializationModeTYPE;
+    exit_initialization_mode: "fmi2ExitInitializationMode" => fmi2ExitInitializationModeTYPE;
+    terminate: "fmi2Terminate" => fmi2TerminateTYPE;
+    reset: "fmi2Reset" => fmi2ResetTYPE;
+    get_real: "fmi2GetReal" => fmi2GetRealTYPE;
+    get_integer: "fmi2GetInteger" => fmi2GetIntegerTYPE;
+    get_boolean: "fmi2GetBoolean" => fmi2GetBooleanTYPE;
+    get_string: "fmi2GetString" => fmi2GetStringTYPE;
+    set_real: "fmi2SetReal" => fmi2SetRealTYPE;
+    set_integer: "fmi2SetInteger" => fmi2SetIntegerTYPE;
+    set_boolean: "fmi2SetBoolean" => fmi2SetBooleanTYPE;
+    set_string: "fmi2SetString" => fmi2SetStringTYPE;
+    get_fmu_state: "fmi2GetFMUstate" => fmi2GetFMUstateTYPE;
+    set_fmu_state: "fmi2SetFMUstate" => fmi2SetFMUstateTYPE;
+    free_fmu_state: "fmi2FreeFMUstate" => fmi2FreeFMUstateTYPE;
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fmi2SerializedFMUstateSizeTYPE;
+    serialize_fmu_state: "fmi2SerializeFMUstate" => fmi2SerializeFMUstateTYPE;
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fmi2DeSerializeFMUstateTYPE;
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => fmi2GetDirectionalDerivativeTYPE;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivativesTYPE;
+    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fmi2GetRealOutputDerivativesTYPE;
+    do_step: "fmi2DoStep" => fmi2DoStepTYPE;
+    cancel_step: "fmi2CancelStep" => fmi2CancelStepTYPE;
+    get_status: "fmi2GetStatus" => fmi2GetStatusTYPE;
+    get_real_status: "fmi2GetRealStatus" => fmi2GetRealStatusTYPE;
+    get_integer_status: "fmi2GetIntegerStatus" => fmi2GetIntegerStatusTYPE;
+    get_boolean_status: "fmi2GetBooleanStatus" => fmi2GetBooleanStatusTYPE;
+    get_string_status: "fmi2GetStringStatus" => fmi2GetStringStatusTYPE;
 }
 
 /// A table of FMI functions: resolved from a library, then checked (platform, version).
@@ -108,7 +102,8 @@ pub(crate) trait FunctionTable: Copy + Sized {
 
 impl FunctionTable for Functions {
     unsafe fn resolve_all(lib: &Library, so: &Path, fmu: &Path) -> Result<Self, ImportError> {
-        // SAFETY: the signatures in `functions!` above are transcribed from fmi2FunctionTypes.h.
+        // SAFETY: the types in `functions!` above are fmi-sys's fmi2FunctionTypes.h types of
+        // those symbols (the exporters are checked against the same types).
         unsafe { Functions::resolve(lib, so, fmu) }
     }
 
@@ -164,11 +159,7 @@ impl<F: FunctionTable> Binary<F> {
 }
 
 /// Functions that take no argument and return a static string, with the string expected.
-type StringCheck = (
-    &'static str,
-    unsafe extern "C" fn() -> *const c_char,
-    &'static str,
-);
+type StringCheck = (&'static str, fmi2GetVersionTYPE, &'static str);
 
 /// Each function of `checks` must return its expected string.
 pub(crate) fn check_strings(
@@ -180,14 +171,8 @@ pub(crate) fn check_strings(
         // SAFETY: the function takes no arguments and returns a static C string (or NULL,
         // which is checked before reading).
         let p = unsafe { f() };
-        let found = if p.is_null() {
-            "(NULL)".to_string()
-        } else {
-            // SAFETY: non-NULL, NUL-terminated per the standard, static in the library.
-            unsafe { std::ffi::CStr::from_ptr(p) }
-                .to_string_lossy()
-                .into_owned()
-        };
+        // SAFETY: NULL or NUL-terminated per the standard, static in the library.
+        let found = unsafe { fmi_sys::ffi::string_lossy(p) }.unwrap_or_else(|| "(NULL)".into());
         if found != expected {
             return Err(ImportError::Platform {
                 fmu: fmu.to_path_buf(),

@@ -7,7 +7,7 @@ use std::ptr::NonNull;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use fmi2::types::{
+use fmi_sys::fmi2::{
     fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2False, fmi2Status,
     fmi2StatusKind, fmi2String, fmi2True, fmi2Type,
 };

@@ -15,7 +15,7 @@ use std::ptr::NonNull;
 use std::sync::Arc;
 
 use fmi2::schema::{FmiModelDescription, xs_double};
-use fmi2::types::fmi2Status;
+use fmi_sys::fmi2::fmi2Status;
 
 use super::error::{FmiCallError, ImportError};
 use super::fmu::Fmu;

@@ -7,12 +7,12 @@
 //! so that a failing call can report what the FMU said.
 
 use std::collections::VecDeque;
-use std::ffi::{CStr, c_char, c_int, c_void};
+use std::ffi::{c_char, c_int, c_void};
 use std::fmt;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use fmi2::types::{fmi2ComponentEnvironment, fmi2Status, fmi2String};
+use fmi_sys::fmi2::{fmi2ComponentEnvironment, fmi2Status, fmi2String};
 
 /// How many messages of an instance are kept.
 pub const LOG_CAPACITY: usize = 64;
@@ -170,7 +170,7 @@ impl LogSink {
         let text = |p: *const c_char| -> Option<String> {
             // SAFETY: `p` is NULL or a NUL-terminated string that the FMU (instance name,
             // category) or logger.c (the formatted message buffer) keeps alive for this call.
-            (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+            unsafe { fmi_sys::ffi::string_lossy(p) }
         };
         // A panic must not unwind into C: catch it and drop the message.
         let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {

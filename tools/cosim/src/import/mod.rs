@@ -33,7 +33,7 @@ pub mod md3;
 mod slave;
 
 pub use error::{FmiCallError, ImportError};
-pub use fmi2::types::{fmi2Status as Status, fmi2StatusKind as StatusKind};
+pub use fmi_sys::fmi2::{fmi2Status as Status, fmi2StatusKind as StatusKind};
 pub use fmu::{Fmu, PLATFORM, PLATFORM3};
 pub use functions::SYMBOLS;
 pub use functions3::SYMBOLS3;

@@ -55,7 +55,7 @@ impl Slave {
             Slave::V2(_) if values.is_empty() => Ok(()),
             Slave::V2(i) => Err(FmiCallError {
                 function: "configure",
-                status: fmi2::types::fmi2Status::fmi2Error,
+                status: fmi_sys::fmi2::fmi2Status::fmi2Error,
                 instance: i.name().to_string(),
                 model: i.fmu().model_identifier().to_string(),
                 detail: Some("FMI 2.0 FMUs have no structural parameters".into()),
