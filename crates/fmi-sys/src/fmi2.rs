@@ -147,7 +147,9 @@ type Vr = *const fmi2ValueReference;
 
 /// The raw default of a generic parameter of the function types.
 macro_rules! raw {
-    (S) => { fmi2StatusRaw };
+    (S) => {
+        fmi2StatusRaw
+    };
 }
 
 macro_rules! function_types {

@@ -115,8 +115,12 @@ type Vr = *const fmi3ValueReference;
 
 /// The raw default of a generic parameter of the function types.
 macro_rules! raw {
-    (S) => { fmi3StatusRaw };
-    (B) => { fmi3BooleanRaw };
+    (S) => {
+        fmi3StatusRaw
+    };
+    (B) => {
+        fmi3BooleanRaw
+    };
 }
 
 macro_rules! function_types {
