@@ -11,8 +11,8 @@ use fmi2::schema::{CoSimulation, FmiModelDescription, ScalarVariable};
 
 use super::ImportError;
 use super::description::fmi3::ModelDescription3;
+use super::functions::fmi3::Binary3;
 use super::functions::{Binary, FunctionTable};
-use super::functions3::Binary3;
 use super::instance::layout::Layout;
 
 /// The binaries folder of this platform, as the FMI 2.0 standard names it.

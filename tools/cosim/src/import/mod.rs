@@ -29,7 +29,7 @@
 //! Loading ([`Fmu::load`]) unzips the archive into a temporary directory (removed when the last
 //! [`Fmu`] or instance using it is dropped), reads `modelDescription.xml`, loads
 //! `binaries/<platform>/<modelIdentifier>.so` with `RTLD_LOCAL | RTLD_NOW` and resolves the
-//! functions of its version once (`functions.rs`, `functions3.rs`). The FMI 2.0 logger callback
+//! functions of its version once (`functions/mod.rs`, `functions/fmi3.rs`). The FMI 2.0 logger callback
 //! is C (`logger.c`: a variadic function, which stable Rust cannot define); it formats the
 //! message and hands it to `logger`, which forwards it to `tracing` and keeps the last
 //! [`LOG_CAPACITY`] messages of each instance; the FMI 3.0 callback is plain Rust.
@@ -41,7 +41,6 @@ pub mod description;
 mod error;
 mod fmu;
 mod functions;
-mod functions3;
 pub mod instance;
 mod logger;
 mod status;
@@ -49,7 +48,7 @@ mod status;
 pub use error::{FmiCallError, ImportError};
 pub use fmu::{Fmu, PLATFORM, PLATFORM3};
 pub use functions::SYMBOLS;
-pub use functions3::SYMBOLS3;
+pub use functions::fmi3::SYMBOLS3;
 pub use instance::fmi2::{FmuState, Instance};
 pub use instance::fmi3::Instance as Fmi3Instance;
 pub use instance::layout::Layout;

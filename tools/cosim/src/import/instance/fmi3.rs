@@ -21,7 +21,7 @@ use super::layout::{Array, Layout, STORES, Slot};
 use crate::import::description::fmi3::Type3;
 use crate::import::error::{FmiCallError, ImportError};
 use crate::import::fmu::Fmu;
-use crate::import::functions3::{Binary3, Get3, Set3};
+use crate::import::functions::fmi3::{Binary3, Get3, Set3};
 use crate::import::logger::{LogMessage, cosim_import_logger3};
 use crate::import::status::Status;
 

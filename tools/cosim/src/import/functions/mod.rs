@@ -48,6 +48,9 @@ macro_rules! functions {
 }
 pub(crate) use functions;
 
+/// The fmi3 functions.
+pub(crate) mod fmi3;
+
 functions! {
     /// Fn pointers of all fmi2 Co-Simulation functions of one binary.
     Functions,

@@ -12,8 +12,8 @@ use std::path::Path;
 use fmi_sys::fmi3::*;
 use libloading::os::unix::Library;
 
-use super::ImportError;
-use super::functions::{Binary, FunctionTable, check_strings, functions};
+use super::{Binary, FunctionTable, check_strings};
+use crate::import::ImportError;
 
 /// fmi3LogMessageCallback, as the importer implements it (raw status).
 pub(crate) type LogMessage3 =
