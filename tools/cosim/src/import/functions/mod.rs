@@ -46,7 +46,6 @@ macro_rules! functions {
         }
     };
 }
-pub(crate) use functions;
 
 /// The fmi3 functions.
 pub(crate) mod fmi3;
