@@ -202,4 +202,103 @@ function_types! {
     fmi3SetUInt64TYPE<S> = fn(fmi3Instance, Vr, usize, *const fmi3UInt64, usize) -> S;
     /// `fmi3SetBooleanTYPE`: the values are `B`.
     fmi3SetBooleanTYPE<S, B> = fn(fmi3Instance, Vr, usize, *const B, usize) -> S;
+
+    // The functions the importer does not call; the exporter implements all of them (most
+    // answer that they are not supported), and its signatures are checked against these.
+    /// `fmi3InstantiateModelExchangeTYPE`: (instanceName, instantiationToken, resourcePath,
+    /// visible, loggingOn, instanceEnvironment, logMessage).
+    fmi3InstantiateModelExchangeTYPE<S> = fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3InstanceEnvironment, fmi3LogMessageCallback<S>) -> fmi3Instance;
+    /// `fmi3InstantiateScheduledExecutionTYPE`: as Model Exchange, plus the clockUpdate,
+    /// lockPreemption and unlockPreemption callbacks.
+    fmi3InstantiateScheduledExecutionTYPE<S> = fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3InstanceEnvironment, fmi3LogMessageCallback<S>, fmi3OtherCallback, fmi3OtherCallback, fmi3OtherCallback) -> fmi3Instance;
+    /// `fmi3EnterEventModeTYPE`.
+    fmi3EnterEventModeTYPE<S> = fn(fmi3Instance) -> S;
+    /// `fmi3GetStringTYPE`: (instance, valueReferences[], nValueReferences, values[], nValues).
+    fmi3GetStringTYPE<S> = fn(fmi3Instance, Vr, usize, *mut fmi3String, usize) -> S;
+    /// `fmi3SetStringTYPE`.
+    fmi3SetStringTYPE<S> = fn(fmi3Instance, Vr, usize, *const fmi3String, usize) -> S;
+    /// `fmi3GetBinaryTYPE`: (instance, valueReferences[], nValueReferences, valueSizes[],
+    /// values[], nValues).
+    fmi3GetBinaryTYPE<S> = fn(fmi3Instance, Vr, usize, *mut usize, *mut fmi3Binary, usize) -> S;
+    /// `fmi3SetBinaryTYPE`.
+    fmi3SetBinaryTYPE<S> = fn(fmi3Instance, Vr, usize, *const usize, *const fmi3Binary, usize) -> S;
+    /// `fmi3GetClockTYPE`: (instance, valueReferences[], nValueReferences, values[]); the
+    /// values are `B`.
+    fmi3GetClockTYPE<S, B> = fn(fmi3Instance, Vr, usize, *mut B) -> S;
+    /// `fmi3SetClockTYPE`.
+    fmi3SetClockTYPE<S, B> = fn(fmi3Instance, Vr, usize, *const B) -> S;
+    /// `fmi3GetNumberOfVariableDependenciesTYPE`: (instance, valueReference, nDependencies*).
+    fmi3GetNumberOfVariableDependenciesTYPE<S> = fn(fmi3Instance, fmi3ValueReference, *mut usize) -> S;
+    /// `fmi3GetVariableDependenciesTYPE`: (instance, dependent, elementIndicesOfDependent[],
+    /// independents[], elementIndicesOfIndependents[], dependencyKinds[], nDependencies).
+    fmi3GetVariableDependenciesTYPE<S> = fn(fmi3Instance, fmi3ValueReference, *mut usize, *mut fmi3ValueReference, *mut usize, *mut fmi3DependencyKind, usize) -> S;
+    /// `fmi3GetFMUStateTYPE`.
+    fmi3GetFMUStateTYPE<S> = fn(fmi3Instance, *mut fmi3FMUState) -> S;
+    /// `fmi3SetFMUStateTYPE`.
+    fmi3SetFMUStateTYPE<S> = fn(fmi3Instance, fmi3FMUState) -> S;
+    /// `fmi3FreeFMUStateTYPE`.
+    fmi3FreeFMUStateTYPE<S> = fn(fmi3Instance, *mut fmi3FMUState) -> S;
+    /// `fmi3SerializedFMUStateSizeTYPE`: (instance, FMUState, size*).
+    fmi3SerializedFMUStateSizeTYPE<S> = fn(fmi3Instance, fmi3FMUState, *mut usize) -> S;
+    /// `fmi3SerializeFMUStateTYPE`: (instance, FMUState, serializedState[], size).
+    fmi3SerializeFMUStateTYPE<S> = fn(fmi3Instance, fmi3FMUState, *mut fmi3Byte, usize) -> S;
+    /// `fmi3DeserializeFMUStateTYPE`: (instance, serializedState[], size, FMUState*).
+    fmi3DeserializeFMUStateTYPE<S> = fn(fmi3Instance, *const fmi3Byte, usize, *mut fmi3FMUState) -> S;
+    /// `fmi3GetDirectionalDerivativeTYPE`: (instance, unknowns[], nUnknowns, knowns[],
+    /// nKnowns, seed[], nSeed, sensitivity[], nSensitivity).
+    fmi3GetDirectionalDerivativeTYPE<S> = fn(fmi3Instance, Vr, usize, Vr, usize, *const fmi3Float64, usize, *mut fmi3Float64, usize) -> S;
+    /// `fmi3GetAdjointDerivativeTYPE`: as the directional derivative.
+    fmi3GetAdjointDerivativeTYPE<S> = fn(fmi3Instance, Vr, usize, Vr, usize, *const fmi3Float64, usize, *mut fmi3Float64, usize) -> S;
+    /// `fmi3GetIntervalDecimalTYPE`: (instance, valueReferences[], nValueReferences,
+    /// intervals[], qualifiers[]).
+    fmi3GetIntervalDecimalTYPE<S> = fn(fmi3Instance, Vr, usize, *mut fmi3Float64, *mut fmi3IntervalQualifier) -> S;
+    /// `fmi3GetIntervalFractionTYPE`: (.., counters[], resolutions[], qualifiers[]).
+    fmi3GetIntervalFractionTYPE<S> = fn(fmi3Instance, Vr, usize, *mut fmi3UInt64, *mut fmi3UInt64, *mut fmi3IntervalQualifier) -> S;
+    /// `fmi3GetShiftDecimalTYPE`: (.., shifts[]).
+    fmi3GetShiftDecimalTYPE<S> = fn(fmi3Instance, Vr, usize, *mut fmi3Float64) -> S;
+    /// `fmi3GetShiftFractionTYPE`: (.., counters[], resolutions[]).
+    fmi3GetShiftFractionTYPE<S> = fn(fmi3Instance, Vr, usize, *mut fmi3UInt64, *mut fmi3UInt64) -> S;
+    /// `fmi3SetIntervalDecimalTYPE`: (.., intervals[]).
+    fmi3SetIntervalDecimalTYPE<S> = fn(fmi3Instance, Vr, usize, *const fmi3Float64) -> S;
+    /// `fmi3SetIntervalFractionTYPE`: (.., counters[], resolutions[]).
+    fmi3SetIntervalFractionTYPE<S> = fn(fmi3Instance, Vr, usize, *const fmi3UInt64, *const fmi3UInt64) -> S;
+    /// `fmi3SetShiftDecimalTYPE`: (.., shifts[]).
+    fmi3SetShiftDecimalTYPE<S> = fn(fmi3Instance, Vr, usize, *const fmi3Float64) -> S;
+    /// `fmi3SetShiftFractionTYPE`: (.., counters[], resolutions[]).
+    fmi3SetShiftFractionTYPE<S> = fn(fmi3Instance, Vr, usize, *const fmi3UInt64, *const fmi3UInt64) -> S;
+    /// `fmi3EvaluateDiscreteStatesTYPE`.
+    fmi3EvaluateDiscreteStatesTYPE<S> = fn(fmi3Instance) -> S;
+    /// `fmi3UpdateDiscreteStatesTYPE`: (instance, discreteStatesNeedUpdate*,
+    /// terminateSimulation*, nominalsOfContinuousStatesChanged*,
+    /// valuesOfContinuousStatesChanged*, nextEventTimeDefined*, nextEventTime*); the
+    /// out-Booleans are `B`.
+    fmi3UpdateDiscreteStatesTYPE<S, B> = fn(fmi3Instance, *mut B, *mut B, *mut B, *mut B, *mut B, *mut fmi3Float64) -> S;
+    /// `fmi3EnterContinuousTimeModeTYPE`.
+    fmi3EnterContinuousTimeModeTYPE<S> = fn(fmi3Instance) -> S;
+    /// `fmi3CompletedIntegratorStepTYPE`: (instance, noSetFMUStatePriorToCurrentPoint,
+    /// enterEventMode*, terminateSimulation*); the out-Booleans are `B`.
+    fmi3CompletedIntegratorStepTYPE<S, B> = fn(fmi3Instance, fmi3Boolean, *mut B, *mut B) -> S;
+    /// `fmi3SetTimeTYPE`.
+    fmi3SetTimeTYPE<S> = fn(fmi3Instance, fmi3Float64) -> S;
+    /// `fmi3SetContinuousStatesTYPE`: (instance, continuousStates[], nContinuousStates).
+    fmi3SetContinuousStatesTYPE<S> = fn(fmi3Instance, *const fmi3Float64, usize) -> S;
+    /// `fmi3GetContinuousStateDerivativesTYPE`: (instance, derivatives[], nContinuousStates).
+    fmi3GetContinuousStateDerivativesTYPE<S> = fn(fmi3Instance, *mut fmi3Float64, usize) -> S;
+    /// `fmi3GetEventIndicatorsTYPE`: (instance, eventIndicators[], nEventIndicators).
+    fmi3GetEventIndicatorsTYPE<S> = fn(fmi3Instance, *mut fmi3Float64, usize) -> S;
+    /// `fmi3GetContinuousStatesTYPE`: (instance, continuousStates[], nContinuousStates).
+    fmi3GetContinuousStatesTYPE<S> = fn(fmi3Instance, *mut fmi3Float64, usize) -> S;
+    /// `fmi3GetNominalsOfContinuousStatesTYPE`: (instance, nominals[], nContinuousStates).
+    fmi3GetNominalsOfContinuousStatesTYPE<S> = fn(fmi3Instance, *mut fmi3Float64, usize) -> S;
+    /// `fmi3GetNumberOfEventIndicatorsTYPE`: (instance, nEventIndicators*).
+    fmi3GetNumberOfEventIndicatorsTYPE<S> = fn(fmi3Instance, *mut usize) -> S;
+    /// `fmi3GetNumberOfContinuousStatesTYPE`: (instance, nContinuousStates*).
+    fmi3GetNumberOfContinuousStatesTYPE<S> = fn(fmi3Instance, *mut usize) -> S;
+    /// `fmi3EnterStepModeTYPE`.
+    fmi3EnterStepModeTYPE<S> = fn(fmi3Instance) -> S;
+    /// `fmi3GetOutputDerivativesTYPE`: (instance, valueReferences[], nValueReferences,
+    /// orders[], values[], nValues).
+    fmi3GetOutputDerivativesTYPE<S> = fn(fmi3Instance, Vr, usize, *const fmi3Int32, *mut fmi3Float64, usize) -> S;
+    /// `fmi3ActivateModelPartitionTYPE`: (instance, clockReference, activationTime).
+    fmi3ActivateModelPartitionTYPE<S> = fn(fmi3Instance, fmi3ValueReference, fmi3Float64) -> S;
 }

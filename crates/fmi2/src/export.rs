@@ -7,7 +7,7 @@
 use std::ffi::{c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use crate::instance::{Instance, Snapshot, mask};
+use crate::instance::{Fmi2Instance, Snapshot, mask};
 use crate::model::Model;
 use crate::types::fmi2Status::{self, *};
 use crate::types::*;
@@ -22,15 +22,15 @@ fn with_instance<M: Model, R: Into<fmi2Status>>(
     c: fmi2Component,
     func: &'static str,
     allowed: u32,
-    f: impl FnOnce(&mut Instance<M>) -> R,
+    f: impl FnOnce(&mut Fmi2Instance<M>) -> R,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Error;
     }
     // SAFETY: a non-null component is, by the FMI contract, a pointer returned by this model's
-    // fmi2Instantiate (a leaked Box<Instance<M>>) and not yet freed; the master calls one
+    // fmi2Instantiate (a leaked Box<Fmi2Instance<M>>) and not yet freed; the master calls one
     // function of an instance at a time, so the exclusive borrow is unique.
-    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    let inst = unsafe { &mut *(c as *mut Fmi2Instance<M>) };
     if let Err(s) = inst.allowed(func, allowed) {
         return s.into();
     }
@@ -50,7 +50,7 @@ fn with_instance<M: Model, R: Into<fmi2Status>>(
     }
 }
 
-fn null_arg<M: Model>(inst: &Instance<M>, func: &str, arg: &str) -> fmi2Status {
+fn null_arg<M: Model>(inst: &Fmi2Instance<M>, func: &str, arg: &str) -> fmi2Status {
     inst.log_error(&format!("{func}: argument '{arg}' is NULL"));
     fmi2Error
 }
@@ -140,7 +140,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: created by Box::into_raw in `instantiate`, freed exactly once here.
-        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+        drop(unsafe { Box::from_raw(c as *mut Fmi2Instance<M>) });
     }));
 }
 

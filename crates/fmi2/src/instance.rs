@@ -14,7 +14,7 @@ pub use fmu_core::engine::{Engine, Names, Snapshot, TIME_RTOL, time_tolerance};
 
 /// One instance of model `M`: the engine with the FMI 2.0 logger (its operations are the
 /// core's [`Engine`] trait, called here on the concrete type: static dispatch).
-pub type Instance<M> = fmu_core::engine::Instance<M, Callback>;
+pub type Fmi2Instance<M> = fmu_core::engine::Instance<M, Callback>;
 
 /// The fmi2 function names in the engine's messages.
 pub static NAMES: Names = Names {
@@ -105,7 +105,7 @@ pub fn instantiate<M: Model>(
     guid_given: &str,
     cosimulation: bool,
     resource_location: Option<&str>,
-) -> Result<Instance<M>, (Logger, String)> {
+) -> Result<Fmi2Instance<M>, (Logger, String)> {
     let info = M::info();
     let expected = guid(&model_description::<M>(&info, ""));
     if guid_given != expected {
@@ -127,7 +127,7 @@ pub fn instantiate<M: Model>(
         ));
     }
     let resource_dir = resource_location.and_then(crate::uri::file_uri_to_path);
-    Ok(Instance::new(
+    Ok(Fmi2Instance::new(
         logger,
         &NAMES,
         M::MODEL_IDENTIFIER,

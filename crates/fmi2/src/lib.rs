@@ -39,7 +39,7 @@ pub use fmu_core::{model, table, units, variables};
 
 pub use fmu_core::{Capabilities, Context, Model, ModelError, ModelInfo, Restored, Status, Store};
 pub use fmu_core::{Family, Row, Size};
-pub use instance::{Instance, State};
+pub use instance::{Fmi2Instance, State};
 pub use variables::{
     Causality, Dependencies, EnumItem, EnumType, Initial, VarType, Variability, Variable,
     real_parameter,

@@ -15,7 +15,7 @@ use fmu_core::engine::snapshot::fnv1a64;
 use fmu_core::units;
 use fmu_core::variables::{Causality, Dependencies, Initial, VarType, Variability, Variable};
 
-use crate::layout::{Kind, Layout, Var};
+use crate::layout::{AxisLayout, Kind, Var};
 use crate::{Axes, Fmu3};
 
 fn causality(c: Causality) -> &'static str {
@@ -54,7 +54,7 @@ fn array_description(d: &str) -> String {
 
 /// The dependencies of `v` (on flat value references) as FMI 3.0 value references; None: on
 /// every known.
-fn deps(layout: &Layout, flat: &[Variable], v: &Var, initial: bool) -> Option<Vec<u32>> {
+fn deps(layout: &AxisLayout, flat: &[Variable], v: &Var, initial: bool) -> Option<Vec<u32>> {
     let mut out: Vec<u32> = Vec::new();
     for k in v.flat..v.flat + v.len {
         let d = match flat.get(k as usize) {
@@ -196,7 +196,7 @@ pub fn model_description_struct<F: Fmu3>(token: &str) -> FmiModelDescription {
     let n = F::AXES.start();
     let info = F::info(n);
     let flat = &info.variables;
-    let layout = Layout::new(F::ROWS, n, flat);
+    let layout = AxisLayout::new(F::ROWS, n, flat);
     let caps = info.capabilities;
 
     let type_definitions = (!info.enum_types.is_empty()).then(|| TypeDefinitions {

@@ -11,7 +11,7 @@ use fmi_sys::ffi::{panic_text, slice, slice_mut, str_arg};
 use fmu_core::Status;
 
 use crate::Fmu3;
-use crate::instance::{Fmu3State, Instance3, mask};
+use crate::instance::{Fmi3Instance, Fmu3State, mask};
 use crate::types::fmi3Status::{self, *};
 use crate::types::*;
 
@@ -23,15 +23,15 @@ pub fn with_instance<F: Fmu3, R: Into<fmi3Status>>(
     func: &'static str,
     allowed: u32,
     in_config: bool,
-    f: impl FnOnce(&mut Instance3<F>) -> R,
+    f: impl FnOnce(&mut Fmi3Instance<F>) -> R,
 ) -> fmi3Status {
     if c.is_null() {
         return fmi3Error;
     }
     // SAFETY: a non-null instance is, by the FMI contract, a pointer returned by this FMU's
-    // fmi3InstantiateCoSimulation (a leaked Box<Instance3<F>>) and not yet freed; the importer
+    // fmi3InstantiateCoSimulation (a leaked Box<Fmi3Instance<F>>) and not yet freed; the importer
     // calls one function of an instance at a time, so the exclusive borrow is unique.
-    let inst = unsafe { &mut *(c as *mut Instance3<F>) };
+    let inst = unsafe { &mut *(c as *mut Fmi3Instance<F>) };
     if let Err(s) = inst.allowed(func, allowed, in_config) {
         return s.into();
     }
@@ -48,7 +48,7 @@ pub fn with_instance<F: Fmu3, R: Into<fmi3Status>>(
     }
 }
 
-fn null_arg<F: Fmu3>(inst: &Instance3<F>, func: &str, arg: &str) -> fmi3Status {
+fn null_arg<F: Fmu3>(inst: &Fmi3Instance<F>, func: &str, arg: &str) -> fmi3Status {
     inst.log_error(&format!("{func}: argument '{arg}' is NULL"));
     fmi3Error
 }
@@ -89,7 +89,7 @@ pub unsafe fn instantiate<F: Fmu3>(
         };
         // SAFETY: as above.
         let res = unsafe { str_arg(resource_path) };
-        match Instance3::<F>::new(logger, token, res) {
+        match Fmi3Instance::<F>::new(logger, token, res) {
             Ok(inst) => Box::into_raw(Box::new(inst)) as fmi3Instance,
             Err((logger, msg)) => {
                 logger.status(Status::Error, &msg);
@@ -129,7 +129,7 @@ pub unsafe fn free_instance<F: Fmu3>(c: fmi3Instance) {
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: created by Box::into_raw in `instantiate`, freed exactly once here.
-        drop(unsafe { Box::from_raw(c as *mut Instance3<F>) });
+        drop(unsafe { Box::from_raw(c as *mut Fmi3Instance<F>) });
     }));
 }
 
@@ -816,9 +816,8 @@ macro_rules! export_fmu3 {
             $crate::__fmi3_unsupported!($cond, F, fmi3EnterStepMode());
             $crate::__fmi3_unsupported!($cond, F, fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _o: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize));
             $crate::__fmi3_unsupported!($cond, F, fmi3ActivateModelPartition(_clock: fmi3ValueReference, _t: fmi3Float64));
-            // Each function the importer calls has the standard's signature
-            // (fmi3FunctionTypes.h, with the exporter's status enum and `bool`): checked at
-            // compile time.
+            // Each of the 75 functions has the standard's signature (fmi3FunctionTypes.h, with
+            // the exporter's status enum and `bool`): checked at compile time.
             const _: () = {
                 let _: fmi3GetVersionTYPE = fmi3GetVersion;
                 let _: fmi3SetDebugLoggingTYPE<fmi3Status> = fmi3SetDebugLogging;
@@ -853,6 +852,48 @@ macro_rules! export_fmu3 {
                 let _: fmi3SetInt64TYPE<fmi3Status> = fmi3SetInt64;
                 let _: fmi3SetUInt64TYPE<fmi3Status> = fmi3SetUInt64;
                 let _: fmi3SetBooleanTYPE<fmi3Status, fmi3Boolean> = fmi3SetBoolean;
+                let _: fmi3InstantiateModelExchangeTYPE<fmi3Status> = fmi3InstantiateModelExchange;
+                let _: fmi3InstantiateScheduledExecutionTYPE<fmi3Status> = fmi3InstantiateScheduledExecution;
+                let _: fmi3EnterEventModeTYPE<fmi3Status> = fmi3EnterEventMode;
+                let _: fmi3GetStringTYPE<fmi3Status> = fmi3GetString;
+                let _: fmi3SetStringTYPE<fmi3Status> = fmi3SetString;
+                let _: fmi3GetBinaryTYPE<fmi3Status> = fmi3GetBinary;
+                let _: fmi3SetBinaryTYPE<fmi3Status> = fmi3SetBinary;
+                let _: fmi3GetClockTYPE<fmi3Status, fmi3Clock> = fmi3GetClock;
+                let _: fmi3SetClockTYPE<fmi3Status, fmi3Clock> = fmi3SetClock;
+                let _: fmi3GetNumberOfVariableDependenciesTYPE<fmi3Status> = fmi3GetNumberOfVariableDependencies;
+                let _: fmi3GetVariableDependenciesTYPE<fmi3Status> = fmi3GetVariableDependencies;
+                let _: fmi3GetFMUStateTYPE<fmi3Status> = fmi3GetFMUState;
+                let _: fmi3SetFMUStateTYPE<fmi3Status> = fmi3SetFMUState;
+                let _: fmi3FreeFMUStateTYPE<fmi3Status> = fmi3FreeFMUState;
+                let _: fmi3SerializedFMUStateSizeTYPE<fmi3Status> = fmi3SerializedFMUStateSize;
+                let _: fmi3SerializeFMUStateTYPE<fmi3Status> = fmi3SerializeFMUState;
+                let _: fmi3DeserializeFMUStateTYPE<fmi3Status> = fmi3DeserializeFMUState;
+                let _: fmi3GetDirectionalDerivativeTYPE<fmi3Status> = fmi3GetDirectionalDerivative;
+                let _: fmi3GetAdjointDerivativeTYPE<fmi3Status> = fmi3GetAdjointDerivative;
+                let _: fmi3GetIntervalDecimalTYPE<fmi3Status> = fmi3GetIntervalDecimal;
+                let _: fmi3GetIntervalFractionTYPE<fmi3Status> = fmi3GetIntervalFraction;
+                let _: fmi3GetShiftDecimalTYPE<fmi3Status> = fmi3GetShiftDecimal;
+                let _: fmi3GetShiftFractionTYPE<fmi3Status> = fmi3GetShiftFraction;
+                let _: fmi3SetIntervalDecimalTYPE<fmi3Status> = fmi3SetIntervalDecimal;
+                let _: fmi3SetIntervalFractionTYPE<fmi3Status> = fmi3SetIntervalFraction;
+                let _: fmi3SetShiftDecimalTYPE<fmi3Status> = fmi3SetShiftDecimal;
+                let _: fmi3SetShiftFractionTYPE<fmi3Status> = fmi3SetShiftFraction;
+                let _: fmi3EvaluateDiscreteStatesTYPE<fmi3Status> = fmi3EvaluateDiscreteStates;
+                let _: fmi3UpdateDiscreteStatesTYPE<fmi3Status, fmi3Boolean> = fmi3UpdateDiscreteStates;
+                let _: fmi3EnterContinuousTimeModeTYPE<fmi3Status> = fmi3EnterContinuousTimeMode;
+                let _: fmi3CompletedIntegratorStepTYPE<fmi3Status, fmi3Boolean> = fmi3CompletedIntegratorStep;
+                let _: fmi3SetTimeTYPE<fmi3Status> = fmi3SetTime;
+                let _: fmi3SetContinuousStatesTYPE<fmi3Status> = fmi3SetContinuousStates;
+                let _: fmi3GetContinuousStateDerivativesTYPE<fmi3Status> = fmi3GetContinuousStateDerivatives;
+                let _: fmi3GetEventIndicatorsTYPE<fmi3Status> = fmi3GetEventIndicators;
+                let _: fmi3GetContinuousStatesTYPE<fmi3Status> = fmi3GetContinuousStates;
+                let _: fmi3GetNominalsOfContinuousStatesTYPE<fmi3Status> = fmi3GetNominalsOfContinuousStates;
+                let _: fmi3GetNumberOfEventIndicatorsTYPE<fmi3Status> = fmi3GetNumberOfEventIndicators;
+                let _: fmi3GetNumberOfContinuousStatesTYPE<fmi3Status> = fmi3GetNumberOfContinuousStates;
+                let _: fmi3EnterStepModeTYPE<fmi3Status> = fmi3EnterStepMode;
+                let _: fmi3GetOutputDerivativesTYPE<fmi3Status> = fmi3GetOutputDerivatives;
+                let _: fmi3ActivateModelPartitionTYPE<fmi3Status> = fmi3ActivateModelPartition;
             };
         }
         pub use __fmi3_exports::*;

@@ -36,7 +36,7 @@ use fmu_core::fuzz::{Outcome, Tally, Watchdog, same_state, special};
 use fmu_core::{Causality, Variable};
 
 use crate::Fmu3;
-use crate::layout::{Kind, Layout};
+use crate::layout::{AxisLayout, Kind};
 use crate::testing::{LogSink, capture};
 use crate::types::fmi3Status::{self, *};
 use crate::types::*;
@@ -202,7 +202,7 @@ struct Fuzzer<'a, F: Fmu3> {
     token: CString,
     c: fmi3Instance,
     /// The variables for the instance's `n` and the flat table behind them.
-    layout: Layout,
+    layout: AxisLayout,
     flat: Vec<Variable>,
     start_time: f64,
     /// The time the FMU should be at (tracked from the calls' results).
@@ -250,7 +250,7 @@ impl<F: Fmu3> Fuzzer<'_, F> {
     fn set_layout(&mut self, n: usize) {
         if n != self.n() {
             let info = F::info(n);
-            self.layout = Layout::new(F::ROWS, n, &info.variables);
+            self.layout = AxisLayout::new(F::ROWS, n, &info.variables);
             self.flat = info.variables;
         }
     }
@@ -1095,7 +1095,7 @@ pub fn run<F: Fmu3>(api: &Api, calls: usize, seed: u64) -> Report {
         sink: &sink,
         token: CString::new(crate::description::token::<F>()).expect("no NUL in a token"),
         c: null_mut(),
-        layout: Layout::new(F::ROWS, n, &info.variables),
+        layout: AxisLayout::new(F::ROWS, n, &info.variables),
         start_time: info.start_time,
         flat: info.variables,
         t: 0.0,

@@ -1,5 +1,5 @@
 //! One FMI 3.0 Co-Simulation instance: the engine for the current `n` behind the core's
-//! object-safe `Engine` ([`DynEngine`], built by [`engine_of`](crate::engine_of)), the [`Layout`] of array
+//! object-safe `Engine` ([`DynEngine`], built by [`engine_of`](crate::engine_of)), the [`AxisLayout`] of array
 //! variables onto flat value references, configuration and reconfiguration mode on top of the
 //! engine's state machine, the typed getters and setters (array serialization, nValues
 //! checked), `fmi3DoStep`'s out-arguments and FMU states that record `n`. Safe Rust; the C
@@ -11,7 +11,7 @@ use fmu_core::{State, Status};
 
 use crate::Fmu3;
 use crate::engine::DynEngine;
-use crate::layout::{Kind, Layout, Plan, Run, Var};
+use crate::layout::{AxisLayout, Kind, Plan, Run, Var};
 use crate::log::{Callback, Logger};
 
 /// Allowed-state masks of the fmi3 functions over the engine's states (after the Reference
@@ -88,9 +88,9 @@ pub struct Fmu3State {
 const MAGIC: &[u8; 8] = b"RSFMI3ST";
 
 /// One FMI 3.0 instance of FMU `F`.
-pub struct Instance3<F: Fmu3> {
+pub struct Fmi3Instance<F: Fmu3> {
     engine: Option<DynEngine>,
-    layout: Layout,
+    layout: AxisLayout,
     /// The runs of the last fmi3GetFloat64 / fmi3SetFloat64 list (for `layout`).
     get_plan: Plan,
     set_plan: Plan,
@@ -105,7 +105,7 @@ pub struct Instance3<F: Fmu3> {
 /// The structural parameter's value reference.
 pub const N_VR: u32 = 0;
 
-impl<F: Fmu3> Instance3<F> {
+impl<F: Fmu3> Fmi3Instance<F> {
     /// fmi3InstantiateCoSimulation's checks, the strings already converted: the token must
     /// be this binary's. `Err` carries the logger and the message (the caller returns NULL).
     pub fn new(
@@ -128,9 +128,9 @@ impl<F: Fmu3> Instance3<F> {
             .map(std::path::PathBuf::from);
         let n = F::AXES.start();
         let info = F::info(n);
-        let layout = Layout::new(F::ROWS, n, &info.variables);
+        let layout = AxisLayout::new(F::ROWS, n, &info.variables);
         let engine = F::engine(n, logger, info, token.clone(), resource_dir.clone());
-        Ok(Instance3 {
+        Ok(Fmi3Instance {
             engine: Some(engine),
             layout,
             get_plan: Plan::default(),
@@ -165,7 +165,7 @@ impl<F: Fmu3> Instance3<F> {
         self.mode
     }
     /// The layout of the variables for the current `n`.
-    pub fn layout(&self) -> &Layout {
+    pub fn layout(&self) -> &AxisLayout {
         &self.layout
     }
 
@@ -245,7 +245,7 @@ impl<F: Fmu3> Instance3<F> {
                     .expect("the engine is present")
                     .into_logger();
                 let info = F::info(n);
-                self.layout = Layout::new(F::ROWS, n, &info.variables);
+                self.layout = AxisLayout::new(F::ROWS, n, &info.variables);
                 self.get_plan = Plan::default();
                 self.set_plan = Plan::default();
                 self.engine = Some(F::engine(
@@ -327,7 +327,7 @@ impl<F: Fmu3> Instance3<F> {
             }
         }
         let planned = hit || self.get_plan.record(&self.layout, vrs, out.len());
-        let Instance3 {
+        let Fmi3Instance {
             engine,
             layout,
             get_plan,
@@ -354,7 +354,7 @@ impl<F: Fmu3> Instance3<F> {
             }
         }
         let planned = hit || self.set_plan.record(&self.layout, vrs, vals.len());
-        let Instance3 {
+        let Fmi3Instance {
             engine,
             layout,
             set_plan,
@@ -382,7 +382,7 @@ impl<F: Fmu3> Instance3<F> {
             return s;
         }
         let acc = accessor(kind);
-        let Instance3 { engine, layout, .. } = self;
+        let Fmi3Instance { engine, layout, .. } = self;
         let engine = engine.as_deref_mut().expect("the engine is present");
         let mut pos = 0;
         for vr in vrs {
@@ -665,7 +665,7 @@ impl<F: Fmu3> Instance3<F> {
 /// fmi3GetFloat64 of checked `runs` into `out`.
 fn get_runs(
     engine: &mut dyn Engine<Callback>,
-    layout: &Layout,
+    layout: &AxisLayout,
     func: &str,
     runs: impl Iterator<Item = Run>,
     out: &mut [f64],
@@ -694,7 +694,7 @@ fn get_runs(
 /// applied.
 fn set_runs(
     engine: &mut dyn Engine<Callback>,
-    layout: &Layout,
+    layout: &AxisLayout,
     func: &str,
     runs: impl Iterator<Item = Run> + Clone,
     vals: &[f64],

@@ -64,7 +64,7 @@ pub struct Var {
 
 /// The FMI 3.0 variables of a table for `n` axes.
 #[derive(Clone, Debug)]
-pub struct Layout {
+pub struct AxisLayout {
     /// The variables in VR order, from VR 1 (index `vr - 1`).
     pub vars: Vec<Var>,
     /// The number of axes.
@@ -75,10 +75,10 @@ pub struct Layout {
     of_flat: Vec<u32>,
 }
 
-impl Layout {
+impl AxisLayout {
     /// The layout of `rows` for `n` axes; `flat` is the model's flat table for `n` (it names
     /// and types the blocks' members).
-    pub fn new(rows: &[Row], n: usize, flat: &[Variable]) -> Layout {
+    pub fn new(rows: &[Row], n: usize, flat: &[Variable]) -> AxisLayout {
         let mut vars = Vec::new();
         for (r, row) in rows.iter().enumerate() {
             let f = family(rows, n, row.name);
@@ -115,7 +115,7 @@ impl Layout {
                 of_flat[k as usize] = v.vr;
             }
         }
-        Layout {
+        AxisLayout {
             vars,
             n,
             ident: (0..count).collect(),
@@ -164,7 +164,7 @@ impl Layout {
     }
 }
 
-/// A run of a get or set call (see [`Layout::runs`]).
+/// A run of a get or set call (see [`AxisLayout::runs`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Run {
     /// `len` elements at flat value references `first ..`.
@@ -178,10 +178,10 @@ pub enum Run {
     Time,
 }
 
-/// The iterator of [`Layout::runs`].
+/// The iterator of [`AxisLayout::runs`].
 #[derive(Clone)]
 pub struct Runs<'a> {
-    layout: &'a Layout,
+    layout: &'a AxisLayout,
     vrs: &'a [u32],
     k: usize,
 }
@@ -248,7 +248,7 @@ impl Plan {
 
     /// Record `vrs` with `n_values` values, already checked against `layout` (variables of
     /// the call's type, `n_values` elements); false (nothing kept) if it is too long.
-    pub fn record(&mut self, layout: &Layout, vrs: &[u32], n_values: usize) -> bool {
+    pub fn record(&mut self, layout: &AxisLayout, vrs: &[u32], n_values: usize) -> bool {
         self.valid = false;
         if vrs.len() > PLAN_VRS {
             return false;
@@ -286,7 +286,7 @@ mod tests {
     #[test]
     fn variables_are_rows_and_runs_merge_consecutive_flat_ranges() {
         let flat = fmu_core::table::variables(ROWS, 4);
-        let l = Layout::new(ROWS, 4, &flat);
+        let l = AxisLayout::new(ROWS, 4, &flat);
         let vrs: Vec<_> = l
             .vars
             .iter()
@@ -319,7 +319,7 @@ mod tests {
     #[test]
     fn a_plan_keeps_the_runs_of_one_list_and_nothing_else() {
         let flat = fmu_core::table::variables(ROWS, 4);
-        let l = Layout::new(ROWS, 4, &flat);
+        let l = AxisLayout::new(ROWS, 4, &flat);
         let mut p = Plan::default();
         assert!(!p.matches(&[], 0), "an empty plan matches nothing");
         assert!(p.record(&l, &[1, 2, 6], 6));

@@ -10,7 +10,7 @@
 //! - The engine is the core's `fmu_core::engine::Instance` of that model, built by
 //!   [`engine_of`] and held behind the core's object-safe trait `fmu_core::engine::Engine`
 //!   ([`DynEngine`]): one pointer whatever `n`, and no interface of the engine of its own
-//!   here ([`Instance3`] calls the core's methods; FMU states are the core's type-erased
+//!   here ([`Fmi3Instance`] calls the core's methods; FMU states are the core's type-erased
 //!   `Saved`, with the `n` they were saved with).
 //! - [`export_fmu3!`] emits every `fmi3*` function (the unsupported ones, Model Exchange,
 //!   Scheduled Execution, clocks, derivatives, return fmi3Error with a message).
@@ -48,5 +48,5 @@ pub mod testing;
 pub use fmi_sys::fmi3 as types;
 
 pub use engine::{DynEngine, NAMES, engine_of};
-pub use instance::{Instance3, Mode};
+pub use instance::{Fmi3Instance, Mode};
 pub use model::{Axes, Fmu3};

@@ -8,7 +8,7 @@
 //!   test`; skipped with a message without it).
 //!
 //! - the importer's hot calls on one Passthrough instance (set_real, get_real, do_step)
-//!   through `Instance` directly and through `Slave` (the master's FMI 2.0 / 3.0 dispatch);
+//!   through `Fmi2Slave` directly and through `Slave` (the master's FMI 2.0 / 3.0 dispatch);
 //! - the triangle through the FMI 2.0 FMUs (target/ssp/PrrTriangle.ssp) against the FMI 3.0
 //!   FMUs (target/ssp/PrrTriangle3.ssp), both streaming to a CSV, and the fmpy loop on each
 //!   (FMU2Slave / FMU3Slave; it does not record, see tests/python/fmpy_master.py, so the
@@ -28,7 +28,7 @@ use std::time::Instant;
 use test_support::passthrough as common_passthrough;
 use test_support::rss as common_rss;
 
-use cosim::import::{FmiInstance, Fmu, Instance, Slave};
+use cosim::import::{Fmi2Slave, FmiInstance, Fmu, Slave};
 use cosim::results::CsvWriter;
 use cosim::system::{Options, load};
 
@@ -60,9 +60,9 @@ fn streaming(ssp: &Path, set: Option<&str>, stop: f64, step: f64, out: &Path) ->
 /// then every row formatted and written at the end.
 fn previous(stop: f64, step: f64, out: &Path) -> f64 {
     let fmu = Fmu::load(Path::new(env!("PASSTHROUGH_FMU"))).unwrap();
-    let mut inst: Vec<Instance> = ["a", "b", "c"]
+    let mut inst: Vec<Fmi2Slave> = ["a", "b", "c"]
         .iter()
-        .map(|n| Instance::instantiate(&fmu, n, false).unwrap())
+        .map(|n| Fmi2Slave::instantiate(&fmu, n, false).unwrap())
         .collect();
     let (u, y) = ([0u32, 1, 2], [3u32, 4, 5]);
     let t0 = Instant::now();
@@ -71,7 +71,7 @@ fn previous(stop: f64, step: f64, out: &Path) -> f64 {
         i.enter_initialization_mode().unwrap();
     }
     let mut buf = [0.0; 3];
-    let mut exchange = |inst: &mut Vec<Instance>| {
+    let mut exchange = |inst: &mut Vec<Fmi2Slave>| {
         for (s, d) in [(0, 1), (1, 2)] {
             inst[s].get_real(&y, &mut buf).unwrap();
             inst[d].set_real(&u, &buf).unwrap();
@@ -190,11 +190,11 @@ fn hot_calls<I>(
     t0.elapsed().as_secs_f64()
 }
 
-/// `Instance` directly against a `Slave` of the same FMU: what the dispatch through the
+/// `Fmi2Slave` directly against a `Slave` of the same FMU: what the dispatch through the
 /// `FmiInstance` trait costs per call.
 fn dispatch(reps: usize) {
     let fmu = Fmu::load(Path::new(env!("PASSTHROUGH_FMU"))).unwrap();
-    let mut direct = Instance::instantiate(&fmu, "direct", false).unwrap();
+    let mut direct = Fmi2Slave::instantiate(&fmu, "direct", false).unwrap();
     direct.setup_experiment(0.0, None).unwrap();
     direct.enter_initialization_mode().unwrap();
     direct.exit_initialization_mode().unwrap();
@@ -220,7 +220,7 @@ fn dispatch(reps: usize) {
     let us = |t: f64| t / steps as f64 * 1e6;
     println!("one C Passthrough instance, {steps} x (set 3, get 3, doStep), best of {reps}:");
     println!(
-        "  through Instance (FMI 2.0 only): {:.4} us per step",
+        "  through Fmi2Slave (FMI 2.0 only): {:.4} us per step",
         us(t_direct)
     );
     println!(
@@ -228,7 +228,7 @@ fn dispatch(reps: usize) {
         us(t_slave)
     );
     println!(
-        "  ratio Slave / Instance = {:.3} ({:+.1} %)",
+        "  ratio Slave / Fmi2Slave = {:.3} ({:+.1} %)",
         t_slave / t_direct,
         (t_slave / t_direct - 1.0) * 100.0
     );

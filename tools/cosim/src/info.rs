@@ -4,7 +4,7 @@ use std::path::Path;
 
 use anyhow::Result;
 use cosim::import::description::fmi3::{Dimension, ModelDescription3, Type3, Variable3};
-use cosim::import::{Fmu, Layout};
+use cosim::import::{Causality, FlatView, Fmu, Type};
 use cosim::ssp::SspArchive;
 
 /// The description of `path` (an `.fmu`, or anything [`SspArchive::open`] reads).
@@ -43,7 +43,7 @@ fn fmu(f: &Fmu) -> Result<String> {
     writeln!(
         s,
         "can vary the communication step: {}",
-        if cs.can_handle_variable_communication_step_size == Some(true) {
+        if cs.can_handle_variable_communication_step_size {
             "yes"
         } else {
             "no"
@@ -59,17 +59,10 @@ fn fmu(f: &Fmu) -> Result<String> {
     }
     for causality in ["input", "output", "parameter", "calculatedParameter"] {
         let vars: Vec<String> = md
-            .model_variables
             .variables
             .iter()
-            .filter(|v| v.causality() == causality)
-            .map(|v| {
-                format!(
-                    "{} ({})",
-                    v.name,
-                    v.kind().map(|k| k.type_name()).unwrap_or("?")
-                )
-            })
+            .filter(|v| v.causality.as_str() == causality)
+            .map(|v| format!("{} ({})", v.name, v.ty.name()))
             .collect();
         if !vars.is_empty() {
             writeln!(s, "{causality}s ({}): {}", vars.len(), vars.join(", "))?;
@@ -80,7 +73,7 @@ fn fmu(f: &Fmu) -> Result<String> {
 
 /// The variables of an FMI 3.0 FMU as declared: arrays with their sizes (at the structural
 /// parameters' start values) and what sizes them, then the CSV columns of the outputs.
-fn fmi3_variables(s: &mut String, md: &ModelDescription3, layout: &Layout) -> Result<()> {
+fn fmi3_variables(s: &mut String, md: &ModelDescription3, layout: &FlatView) -> Result<()> {
     let size_of = |v: &Variable3| -> String {
         let dims: Vec<String> = v
             .dimensions
@@ -159,10 +152,9 @@ fn fmi3_variables(s: &mut String, md: &ModelDescription3, layout: &Layout) -> Re
     }
     let columns: Vec<&str> = layout
         .description
-        .model_variables
         .variables
         .iter()
-        .filter(|v| v.causality() == "output" && v.string.is_none())
+        .filter(|v| v.causality == Causality::Output && !matches!(v.ty, Type::String { .. }))
         .map(|v| v.name.as_str())
         .collect();
     writeln!(

@@ -9,7 +9,7 @@ mod import_support;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use cosim::import::{FmiInstance, Fmu, Instance};
+use cosim::import::{Fmi2Slave, FmiInstance, Fmu};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -36,7 +36,7 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 fn steps(
-    inst: &mut Instance,
+    inst: &mut Fmi2Slave,
     in_vrs: &[u32],
     out_vrs: &[u32],
     k0: usize,
@@ -72,7 +72,7 @@ fn hot_path_does_not_allocate() {
     let out_vrs = names(&[
         "tau_1", "tau_2", "tau_3", "eps_1", "eps_2", "eps_3", "e_1", "e_2", "e_3",
     ]);
-    let mut inst = Instance::instantiate(&fmu, "ctrl", false).unwrap();
+    let mut inst = Fmi2Slave::instantiate(&fmu, "ctrl", false).unwrap();
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
@@ -85,7 +85,7 @@ fn hot_path_does_not_allocate() {
 
     // Passthrough (C FMU), logging on but nothing logged per step.
     let fmu = Fmu::load(&import_support::passthrough_fmu()).unwrap();
-    let mut inst = Instance::instantiate(&fmu, "pt", true).unwrap();
+    let mut inst = Fmi2Slave::instantiate(&fmu, "pt", true).unwrap();
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();

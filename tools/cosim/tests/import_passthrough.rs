@@ -3,15 +3,15 @@
 
 mod import_support;
 
-use cosim::import::{FmiInstance, Fmu, Instance, StepOutcome};
+use cosim::import::{Fmi2Slave, FmiInstance, Fmu, StepOutcome};
 use import_support::{passthrough_fmu, rezip_with_xml_edit};
 
 const U: [u32; 3] = [0, 1, 2];
 const Y: [u32; 3] = [3, 4, 5];
 const GAIN: u32 = 6;
 
-fn initialized(fmu: &Fmu, name: &str, gain: f64) -> Instance {
-    let mut inst = Instance::instantiate(fmu, name, true).unwrap();
+fn initialized(fmu: &Fmu, name: &str, gain: f64) -> Fmi2Slave {
+    let mut inst = Fmi2Slave::instantiate(fmu, name, true).unwrap();
     inst.setup_experiment(0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.set_real(&[GAIN], &[gain]).unwrap();
@@ -24,7 +24,7 @@ fn passthrough_steps_with_y_equal_gain_times_u() {
     let fmu = Fmu::load(&passthrough_fmu()).unwrap();
     assert_eq!(fmu.model_identifier(), "Passthrough");
     assert_eq!(fmu.value_reference("gain"), Some(GAIN));
-    assert_eq!(fmu.co_simulation().can_get_and_set_fmu_state, Some(false));
+    assert!(!fmu.co_simulation().can_get_and_set_fmu_state);
 
     let mut inst = initialized(&fmu, "pt", 2.5);
     let h = 0.01;
@@ -145,8 +145,8 @@ fn once_per_process_fmus_get_a_private_library_per_instance() {
 
     // A shared FMU uses one library for all instances.
     let shared = Fmu::load(&passthrough_fmu()).unwrap();
-    let c = Instance::instantiate(&shared, "c", false).unwrap();
-    let d = Instance::instantiate(&shared, "d", false).unwrap();
+    let c = Fmi2Slave::instantiate(&shared, "c", false).unwrap();
+    let d = Fmi2Slave::instantiate(&shared, "d", false).unwrap();
     assert_eq!(c.library_path(), d.library_path());
 }
 
@@ -154,7 +154,7 @@ fn once_per_process_fmus_get_a_private_library_per_instance() {
 fn the_unpacked_directory_is_removed_after_the_last_user() {
     let fmu = Fmu::load(&passthrough_fmu()).unwrap();
     let dir = fmu.unpacked_dir().to_path_buf();
-    let inst = Instance::instantiate(&fmu, "x", false).unwrap();
+    let inst = Fmi2Slave::instantiate(&fmu, "x", false).unwrap();
     drop(fmu);
     assert!(dir.is_dir(), "the instance keeps the FMU alive");
     drop(inst);

@@ -3,7 +3,7 @@ use test_support::{artifacts, require};
 
 mod import_support;
 
-use cosim::import::{FmiInstance, Fmu, ImportError, Instance, StepOutcome};
+use cosim::import::{Fmi2Slave, FmiInstance, Fmu, ImportError, StepOutcome};
 use import_support::{rezip_with_xml_edit, sync_controller_fmu};
 
 const H: f64 = 0.001;
@@ -23,8 +23,8 @@ const OUTPUTS: [&str; 9] = [
 ];
 
 /// PID with Kp_1 = 1000, Ki_1 = Kd_1 = 0 (the other joints keep their default gains), initialized.
-fn pid_instance(fmu: &Fmu, name: &str) -> Instance {
-    let mut inst = Instance::instantiate(fmu, name, false).unwrap();
+fn pid_instance(fmu: &Fmu, name: &str) -> Fmi2Slave {
+    let mut inst = Fmi2Slave::instantiate(fmu, name, false).unwrap();
     inst.set_integer(&[vr(fmu, "controller")], &[2]).unwrap();
     inst.set_real(&vrs(fmu, &["Kp_1", "Ki_1", "Kd_1"]), &[1000.0, 0.0, 0.0])
         .unwrap();
@@ -40,7 +40,13 @@ fn inputs(k: usize) -> [f64; 6] {
 }
 
 /// Set inputs, read the outputs (direct feedthrough), step; `n` steps from step `k0`.
-fn run(inst: &mut Instance, in_vrs: &[u32], out_vrs: &[u32], k0: usize, n: usize) -> Vec<[f64; 9]> {
+fn run(
+    inst: &mut Fmi2Slave,
+    in_vrs: &[u32],
+    out_vrs: &[u32],
+    k0: usize,
+    n: usize,
+) -> Vec<[f64; 9]> {
     let mut rows = Vec::with_capacity(n);
     for k in k0..k0 + n {
         inst.set_real(in_vrs, &inputs(k)).unwrap();
@@ -147,7 +153,7 @@ fn wrong_guid_is_reported_with_the_fmus_message() {
     );
 
     let fmu = Fmu::load(&edited).unwrap();
-    let err = Instance::instantiate(&fmu, "ctrl", false).unwrap_err();
+    let err = Fmi2Slave::instantiate(&fmu, "ctrl", false).unwrap_err();
     let ImportError::Instantiate { messages, .. } = &err else {
         panic!("unexpected error {err}")
     };
@@ -170,7 +176,7 @@ fn wrong_guid_is_reported_with_the_fmus_message() {
 fn call_in_the_wrong_state_carries_illegal_call_sequence() {
     require!(artifacts::fmu("SyncController"));
     let fmu = Fmu::load(&sync_controller_fmu()).unwrap();
-    let mut inst = Instance::instantiate(&fmu, "early", false).unwrap();
+    let mut inst = Fmi2Slave::instantiate(&fmu, "early", false).unwrap();
     let err = inst.do_step(0.0, H).unwrap_err();
     assert_eq!(err.function, "fmi2DoStep");
     assert_eq!(err.instance, "early");
@@ -202,7 +208,7 @@ fn length_mismatch_is_refused_without_calling() {
 fn debug_logging_reaches_the_instance_log() {
     require!(artifacts::fmu("SyncController"));
     let fmu = Fmu::load(&sync_controller_fmu()).unwrap();
-    let mut inst = Instance::instantiate(&fmu, "verbose", true).unwrap();
+    let mut inst = Fmi2Slave::instantiate(&fmu, "verbose", true).unwrap();
     inst.set_debug_logging(true, &[]).unwrap();
     inst.setup_experiment(0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -224,7 +230,7 @@ fn two_instances_in_two_threads_give_identical_results() {
     require!(artifacts::fmu("SyncController"));
     fn assert_send<T: Send>() {}
     fn assert_send_sync<T: Send + Sync>() {}
-    assert_send::<Instance>();
+    assert_send::<Fmi2Slave>();
     assert_send::<cosim::import::FmuState>();
     assert_send_sync::<Fmu>();
 

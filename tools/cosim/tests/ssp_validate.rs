@@ -304,12 +304,14 @@ fn parameter_binding_targets() {
     let mut d = demo_descriptions();
     let plant = d.get_mut("Plant").unwrap();
     let tau = plant
-        .model_variables
         .variables
         .iter_mut()
         .find(|v| v.name == "tau_1")
         .unwrap();
-    tau.real.as_mut().unwrap().start = None;
+    let cosim::import::Type::Real { start, .. } = &mut tau.ty else {
+        panic!("tau_1 is Real: {tau:?}")
+    };
+    *start = None;
     let e = validate(&s, &d).unwrap_err().to_string();
     assert!(
         e.contains(
@@ -464,40 +466,24 @@ fn all_problems_in_one_error() {
 #[test]
 fn resolve_enumeration_values() {
     let md = controller_md();
-    let var = md
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == "controller")
-        .unwrap();
+    let var = md.variable("controller").unwrap();
     assert_eq!(
-        resolve_enumeration(&md, var, &ParameterValue::Enumeration("pid".into())),
+        resolve_enumeration(var, &ParameterValue::Enumeration("pid".into())),
         Some(2)
     );
     assert_eq!(
-        resolve_enumeration(&md, var, &ParameterValue::Enumeration("3".into())),
+        resolve_enumeration(var, &ParameterValue::Enumeration("3".into())),
         Some(3)
     );
     assert_eq!(
-        resolve_enumeration(&md, var, &ParameterValue::Integer(1)),
+        resolve_enumeration(var, &ParameterValue::Integer(1)),
         Some(1)
     );
+    assert_eq!(resolve_enumeration(var, &ParameterValue::Integer(9)), None);
     assert_eq!(
-        resolve_enumeration(&md, var, &ParameterValue::Integer(9)),
+        resolve_enumeration(var, &ParameterValue::Enumeration("fuzzy".into())),
         None
     );
-    assert_eq!(
-        resolve_enumeration(&md, var, &ParameterValue::Enumeration("fuzzy".into())),
-        None
-    );
-    let beta = md
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == "beta")
-        .unwrap();
-    assert_eq!(
-        resolve_enumeration(&md, beta, &ParameterValue::Integer(1)),
-        None
-    );
+    let beta = md.variable("beta").unwrap();
+    assert_eq!(resolve_enumeration(beta, &ParameterValue::Integer(1)), None);
 }

@@ -99,11 +99,11 @@ impl PlantBase {
             {
                 return Ok(*x);
             }
-            md.model_variables
-                .variables
-                .iter()
-                .find(|v| v.name == name)
-                .and_then(|v| v.real.as_ref()?.start)
+            md.variable(&name)
+                .and_then(|v| match v.ty {
+                    cosim::import::Type::Real { start, .. } => start,
+                    _ => None,
+                })
                 .ok_or_else(|| {
                     SimError::Setup(format!(
                         "plant '{plant}' has no Real parameter '{name}' to randomize"

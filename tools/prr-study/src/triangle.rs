@@ -84,18 +84,17 @@ impl Roles {
             }
         };
         let plant = of(PLANT_FMU)?;
-        let axes =
-            p.model_description(&plant)
-                .map(|md| {
-                    (1..)
-                        .take_while(|i| {
-                            md.model_variables.variables.iter().any(|v| {
-                                v.name == format!("q_true_{i}") && v.causality() == "output"
-                            })
-                        })
-                        .count()
-                })
-                .unwrap_or(0);
+        let axes = p
+            .model_description(&plant)
+            .map(|md| {
+                (1..)
+                    .take_while(|i| {
+                        md.variable(&format!("q_true_{i}"))
+                            .is_some_and(|v| v.causality == cosim::import::Causality::Output)
+                    })
+                    .count()
+            })
+            .unwrap_or(0);
         Ok(Roles {
             trajectory: of(TRAJECTORY_FMU)?,
             controller: of(CONTROLLER_FMU)?,

@@ -75,7 +75,7 @@ pub enum ImportError {
         /// The FMU file.
         path: PathBuf,
         /// Why it could not be parsed.
-        source: fmi2::schema::SchemaError,
+        source: fmi_schema::SchemaError,
     },
 
     /// The FMU is not FMI 2.0 (its `fmiVersion` is given).

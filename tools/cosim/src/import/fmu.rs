@@ -7,13 +7,14 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use std::collections::HashMap;
 
-use fmi2::schema::{CoSimulation, FmiModelDescription, ScalarVariable};
+use fmi_schema::fmi2::FmiModelDescription;
 
 use super::ImportError;
 use super::description::fmi3::ModelDescription3;
 use super::functions::fmi3::Binary3;
 use super::functions::{Binary, FunctionTable};
-use super::instance::layout::Layout;
+use super::instance::flat_view::FlatView;
+use super::model::{CoSimulation, ModelDescription, Variable};
 
 /// The binaries folder of this platform, as the FMI 2.0 standard names it.
 pub const PLATFORM: &str = "linux64";
@@ -36,7 +37,7 @@ pub(crate) enum Version {
     V3 {
         binary: Arc<Binary3>,
         md: Box<ModelDescription3>,
-        layout: Arc<Layout>,
+        layout: Arc<FlatView>,
     },
 }
 
@@ -44,7 +45,7 @@ pub(crate) struct FmuInner {
     // Field order is drop order: unload the library before removing the directory.
     pub(crate) version: Version,
     pub(crate) path: PathBuf,
-    pub(crate) description: FmiModelDescription,
+    pub(crate) description: ModelDescription,
     pub(crate) model_identifier: String,
     pub(crate) guid: CString,
     pub(crate) resources_dir: PathBuf,
@@ -123,19 +124,19 @@ impl Fmu {
         };
         let description = match &v3 {
             Some(md) => {
-                Layout::new(md, &HashMap::new())
+                FlatView::new(md, &HashMap::new())
                     .map_err(|message| ImportError::ModelDescription3 {
                         path: path.to_path_buf(),
                         message,
                     })?
                     .description
             }
-            None => FmiModelDescription::from_xml(&xml).map_err(|source| {
-                ImportError::ModelDescription {
+            None => FmiModelDescription::from_xml(&xml)
+                .and_then(|md| ModelDescription::from_fmi2(&md))
+                .map_err(|source| ImportError::ModelDescription {
                     path: path.to_path_buf(),
                     source,
-                }
-            })?,
+                })?,
         };
         if v3.is_none() && description.fmi_version.trim() != "2.0" {
             return Err(ImportError::FmiVersion {
@@ -150,7 +151,7 @@ impl Fmu {
             });
         };
         let model_identifier = cs.model_identifier.clone();
-        let once_per_process = cs.can_be_instantiated_only_once_per_process == Some(true);
+        let once_per_process = cs.can_be_instantiated_only_once_per_process;
 
         let platform = if v3.is_some() { PLATFORM3 } else { PLATFORM };
         let rel = format!("binaries/{platform}/{model_identifier}.so");
@@ -196,7 +197,7 @@ impl Fmu {
         let guid =
             CString::new(description.guid.as_str()).map_err(|_| ImportError::ModelDescription {
                 path: path.to_path_buf(),
-                source: fmi2::schema::SchemaError::Parse(
+                source: fmi_schema::SchemaError::Parse(
                     "the guid attribute contains a NUL byte".into(),
                 ),
             })?;
@@ -204,7 +205,7 @@ impl Fmu {
         let version = match v3 {
             None => Version::V2(Arc::new(Binary::load(&so, path, false)?)),
             Some(md) => {
-                let layout = Arc::new(Layout::new(&md, &HashMap::new()).expect("made above"));
+                let layout = Arc::new(FlatView::new(&md, &HashMap::new()).expect("made above"));
                 Version::V3 {
                     binary: Arc::new(Binary::load(&so, path, false)?),
                     md: Box::new(md),
@@ -248,7 +249,7 @@ impl Fmu {
 
     /// The scalar view of an FMI 3.0 FMU with its structural parameters at their start
     /// values (None for FMI 2.0).
-    pub fn layout(&self) -> Option<&Layout> {
+    pub fn layout(&self) -> Option<&FlatView> {
         match &self.inner.version {
             Version::V3 { layout, .. } => Some(layout),
             Version::V2(_) => None,
@@ -260,8 +261,9 @@ impl Fmu {
         &self.inner.path
     }
 
-    /// The parsed modelDescription.xml.
-    pub fn model_description(&self) -> &FmiModelDescription {
+    /// The modelDescription.xml in the master's terms (FMI 3.0: the flat view at the
+    /// structural parameters' start values).
+    pub fn model_description(&self) -> &ModelDescription {
         &self.inner.description
     }
 
@@ -304,13 +306,8 @@ impl Fmu {
     }
 
     /// The variable called `name`.
-    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
-        self.inner
-            .description
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.inner.description.variable(name)
     }
 
     /// The value reference of the variable called `name`.
@@ -327,19 +324,19 @@ impl Fmu {
             Version::V3 { .. } => Err(ImportError::WrongVersion {
                 path: self.inner.path.clone(),
                 version: "3.0",
-                what: "instantiate it as an Fmi3Instance (or a Slave), not as an FMI 2.0 Instance",
+                what: "instantiate it as an Fmi3Slave (or a Slave), not as an FMI 2.0 Instance",
             }),
         }
     }
 
     /// The binary and the default layout an FMI 3.0 instance starts from.
-    pub(crate) fn fmi3_for_instance(&self) -> Result<(Arc<Binary3>, Arc<Layout>), ImportError> {
+    pub(crate) fn fmi3_for_instance(&self) -> Result<(Arc<Binary3>, Arc<FlatView>), ImportError> {
         match &self.inner.version {
             Version::V3 { binary, layout, .. } => Ok((self.private_copy(binary)?, layout.clone())),
             Version::V2(_) => Err(ImportError::WrongVersion {
                 path: self.inner.path.clone(),
                 version: "2.0",
-                what: "instantiate it as an Instance (or a Slave), not as an FMI 3.0 Fmi3Instance",
+                what: "instantiate it as an Instance (or a Slave), not as an FMI 3.0 Fmi3Slave",
             }),
         }
     }

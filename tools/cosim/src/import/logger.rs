@@ -14,6 +14,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use fmi_sys::fmi2::{fmi2ComponentEnvironment, fmi2Status, fmi2String};
 
+use super::status::Status;
+
 /// How many messages of an instance are kept.
 pub const LOG_CAPACITY: usize = 64;
 
@@ -36,7 +38,7 @@ unsafe extern "C" {
 #[derive(Debug, Clone, PartialEq)]
 pub struct LogMessage {
     /// The status the FMU gave the message.
-    pub status: fmi2Status,
+    pub status: Status,
     /// The log category (e.g. `logStatusError`).
     pub category: String,
     /// The formatted message.
@@ -48,28 +50,15 @@ pub struct LogMessage {
 impl fmt::Display for LogMessage {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let s = match self.status {
-            fmi2Status::fmi2OK => "ok",
-            fmi2Status::fmi2Warning => "warning",
-            fmi2Status::fmi2Discard => "discard",
-            fmi2Status::fmi2Error => "error",
-            fmi2Status::fmi2Fatal => "fatal",
-            fmi2Status::fmi2Pending => "pending",
+            Status::Ok => "ok",
+            Status::Warning => "warning",
+            Status::Discard => "discard",
+            Status::Error => "error",
+            Status::Fatal => "fatal",
+            Status::Pending => "pending",
         };
         write!(f, "[{s}] {}: {}", self.category, self.message)
     }
-}
-
-/// `fmi2Status` from the C int an FMU passed (an out-of-range value is not UB here).
-pub(crate) fn status_from_c(s: c_int) -> Option<fmi2Status> {
-    Some(match s {
-        0 => fmi2Status::fmi2OK,
-        1 => fmi2Status::fmi2Warning,
-        2 => fmi2Status::fmi2Discard,
-        3 => fmi2Status::fmi2Error,
-        4 => fmi2Status::fmi2Fatal,
-        5 => fmi2Status::fmi2Pending,
-        _ => return None,
-    })
 }
 
 type SinkFn = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
@@ -127,17 +116,17 @@ impl LogSink {
         self.ring().iter().cloned().collect()
     }
 
-    fn push(&self, status: fmi2Status, instance: &str, category: String, message: String) {
+    fn push(&self, status: Status, instance: &str, category: String, message: String) {
         let seq = self.next_seq.fetch_add(1, Ordering::AcqRel);
         let model = self.model.as_str();
         match status {
-            fmi2Status::fmi2Error | fmi2Status::fmi2Fatal => {
+            Status::Error | Status::Fatal => {
                 tracing::error!(target: "cosim::fmu", model, instance, category = category.as_str(), "{message}")
             }
-            fmi2Status::fmi2Warning | fmi2Status::fmi2Discard => {
+            Status::Warning | Status::Discard => {
                 tracing::warn!(target: "cosim::fmu", model, instance, category = category.as_str(), "{message}")
             }
-            fmi2Status::fmi2OK | fmi2Status::fmi2Pending => {
+            Status::Ok | Status::Pending => {
                 tracing::info!(target: "cosim::fmu", model, instance, category = category.as_str(), "{message}")
             }
         }
@@ -174,10 +163,12 @@ impl LogSink {
         };
         // A panic must not unwind into C: catch it and drop the message.
         let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let (status, note) = match status_from_c(status) {
+            // The status as a C int (an out-of-range value is not UB here); FMI 2.0 and 3.0
+            // number them alike.
+            let (status, note) = match Status::from_fmi2(status) {
                 Some(s) => (s, String::new()),
                 None => (
-                    fmi2Status::fmi2Error,
+                    Status::Error,
                     format!(" (invalid fmi2Status {status} in the log call)"),
                 ),
             };

@@ -4,22 +4,24 @@
 //!
 //! The master's own types:
 //! - [`Status`] (Ok, Warning, Discard, Error, Fatal, Pending: the union of both versions'
-//!   statuses) and [`StatusKind`]; each adapter converts the raw C values of its version, and
+//!   statuses; also the status of each logged [`LogMessage`]) and [`StatusKind`]; each adapter converts the raw C values of its version, and
 //!   an [`FmiCallError`] names the function and the status as that version calls them
 //!   (`fmi2DoStep returned fmi2Discard`, `fmi3SetUInt64 returned fmi3Error`).
 //! - [`StepOutcome`] (a completed or discarded step), [`Scalar`] (a structural parameter's
 //!   value) and the errors [`ImportError`] and [`FmiCallError`], which carries the FMU's own log
 //!   messages of the failed call.
-//! - Variables are addressed by flat value reference and described, for both versions, by an
-//!   FMI 2.0-style [`fmi2::schema::FmiModelDescription`] ([`FmiInstance::description`]).
+//! - [`ModelDescription`] and its [`Variable`]s ([`model`]): what the master knows of an FMU,
+//!   built by each adapter from the `fmi-schema` types of its version
+//!   ([`FmiInstance::description`]). Variables are addressed by value reference (FMI 3.0: the
+//!   flat index of a scalar or array element).
 //!
 //! One trait, two adapters ([`instance`]):
-//! - [`instance::fmi2`] ([`Instance`]): FMI 2.0, one fmi2 call per master call, plus the fmi2
+//! - [`instance::fmi2`] ([`Fmi2Slave`]): FMI 2.0, one fmi2 call per master call, plus the fmi2
 //!   functions the master does not need itself (FMU state, derivatives, status queries).
-//! - [`instance::fmi3`] ([`Fmi3Instance`]): FMI 3.0. The modelDescription is read with
+//! - [`instance::fmi3`] ([`Fmi3Slave`]): FMI 3.0. The modelDescription is read with
 //!   [`fmi_schema::fmi3`], arrays and structural parameters included, into the view of
 //!   [`description::fmi3`]; every scalar and array element is one flat variable of the
-//!   instance's [`Layout`], and each master call becomes one typed fmi3 call per FMI type
+//!   instance's [`FlatView`], and each master call becomes one typed fmi3 call per FMI type
 //!   involved, on whole arrays. So SSP validation, connections, recording and `--set` work on
 //!   both versions alike.
 //! - What both share is written once in [`instance`]: the instance name check, the error of a
@@ -43,15 +45,20 @@ mod fmu;
 mod functions;
 pub mod instance;
 mod logger;
+pub mod model;
 mod status;
 
 pub use error::{FmiCallError, ImportError};
 pub use fmu::{Fmu, PLATFORM, PLATFORM3};
 pub use functions::SYMBOLS;
 pub use functions::fmi3::SYMBOLS3;
-pub use instance::fmi2::{FmuState, Instance};
-pub use instance::fmi3::Instance as Fmi3Instance;
-pub use instance::layout::Layout;
+pub use instance::flat_view::FlatView;
+pub use instance::fmi2::{Fmi2Slave, FmuState};
+pub use instance::fmi3::Fmi3Slave;
 pub use instance::{FmiInstance, Scalar, Slave, StepOutcome};
 pub use logger::{LOG_CAPACITY, LogMessage};
+pub use model::{
+    Causality, CoSimulation, Experiment, Initial, Item, ModelDescription, Output, Type,
+    Variability, Variable,
+};
 pub use status::{Status, StatusKind};

@@ -385,7 +385,7 @@ impl ParameterValue {
 impl fmt::Display for ParameterValue {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ParameterValue::Real(x) => f.write_str(&fmi2::schema::xs_double::format(*x)),
+            ParameterValue::Real(x) => f.write_str(&fmi_schema::xs_double::format(*x)),
             ParameterValue::Integer(i) => write!(f, "{i}"),
             ParameterValue::Boolean(b) => write!(f, "{b}"),
             ParameterValue::String(s) | ParameterValue::Enumeration(s) => f.write_str(s),

@@ -2,7 +2,9 @@
 
 use std::collections::{HashMap, HashSet};
 
-use fmi2::schema::{FmiModelDescription, ScalarVariable, VariableKind};
+use fmi_schema::xs_double;
+
+use crate::import::{Initial, Item, ModelDescription, Type, Variable};
 
 use super::SspError;
 use super::model::*;
@@ -10,12 +12,8 @@ use super::model::*;
 /// The FMI value of an enumeration parameter: `value` is an item name (`pid`, as SSP writes it),
 /// an item's number as text (`2`), or an `Integer` that is an item's value. `None` if `var` is
 /// not an enumeration or the value names no item of its declared type.
-pub fn resolve_enumeration(
-    md: &FmiModelDescription,
-    var: &ScalarVariable,
-    value: &ParameterValue,
-) -> Option<i32> {
-    let items = enumeration_items(md, var)?;
+pub fn resolve_enumeration(var: &Variable, value: &ParameterValue) -> Option<i32> {
+    let items = enumeration_items(var)?;
     match value {
         ParameterValue::Enumeration(s) => items
             .iter()
@@ -33,19 +31,11 @@ pub fn resolve_enumeration(
     }
 }
 
-fn enumeration_items<'a>(
-    md: &'a FmiModelDescription,
-    var: &ScalarVariable,
-) -> Option<&'a [fmi2::schema::ItemXml]> {
-    let declared = &var.enumeration.as_ref()?.declared_type;
-    md.type_definitions
-        .as_ref()?
-        .simple_types
-        .iter()
-        .find(|t| t.name == *declared)?
-        .enumeration
-        .as_ref()
-        .map(|e| e.items.as_slice())
+fn enumeration_items(var: &Variable) -> Option<&[Item]> {
+    match &var.ty {
+        Type::Enumeration { items, .. } if !items.is_empty() => Some(items),
+        _ => None,
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,14 +71,13 @@ struct End {
     ty: Option<TypeInfo>,
 }
 
-fn var_type(v: &ScalarVariable) -> Option<TypeInfo> {
-    let kind = v.kind()?;
-    let declared = match &kind {
-        VariableKind::Enumeration(e) => Some(e.declared_type.clone()),
+fn var_type(v: &Variable) -> Option<TypeInfo> {
+    let declared = match &v.ty {
+        Type::Enumeration { declared_type, .. } => Some(declared_type.clone()),
         _ => None,
     };
     Some(TypeInfo {
-        base: kind.type_name(),
+        base: v.ty.name(),
         declared,
     })
 }
@@ -111,20 +100,9 @@ fn expected_kind(causality: &str) -> Option<ConnectorKind> {
     })
 }
 
-fn has_start(v: &ScalarVariable) -> bool {
-    match v.kind() {
-        Some(VariableKind::Real(x)) => x.start.is_some(),
-        Some(VariableKind::Integer(x)) => x.start.is_some(),
-        Some(VariableKind::Boolean(x)) => x.start.is_some(),
-        Some(VariableKind::String(x)) => x.start.is_some(),
-        Some(VariableKind::Enumeration(x)) => x.start.is_some(),
-        None => false,
-    }
-}
-
 struct Fmu<'a> {
-    md: &'a FmiModelDescription,
-    vars: HashMap<&'a str, &'a ScalarVariable>,
+    md: &'a ModelDescription,
+    vars: HashMap<&'a str, &'a Variable>,
 }
 
 /// What [`validate`] accepts with a remark: one line per remark (e.g. an input connector that
@@ -144,7 +122,7 @@ pub type Warnings = Vec<String>;
 /// connection; the input keeps its start value): each is one line of the returned warnings.
 pub fn validate(
     system: &System,
-    descriptions: &HashMap<String, FmiModelDescription>,
+    descriptions: &HashMap<String, ModelDescription>,
 ) -> Result<Warnings, SspError> {
     let mut c = Checker {
         system,
@@ -174,13 +152,13 @@ pub fn validate(
 /// [min, max] and names an item of an enumeration. `who` is `component.variable` for
 /// messages, `origin` where the value comes from (an `.ssv`, `--set`). The problem, if any.
 pub fn check_binding(
-    md: &FmiModelDescription,
+    md: &ModelDescription,
     who: (&str, &str),
     value: &ParameterValue,
     origin: &str,
 ) -> Option<String> {
     let (c, var) = who;
-    let Some(v) = md.model_variables.variables.iter().find(|v| v.name == var) else {
+    let Some(v) = md.variable(var) else {
         return Some(unknown_var(
             c,
             var,
@@ -188,10 +166,10 @@ pub fn check_binding(
             &format!("parameter binding ({origin}) names an "),
         ));
     };
-    let (causality, variability) = (v.causality(), v.variability());
+    let (causality, variability) = (v.causality.as_str(), v.variability.as_str());
     let settable = match causality {
         "parameter" | "structuralParameter" => {
-            matches!(variability, "fixed" | "tunable") && v.initial.as_deref() != Some("calculated")
+            matches!(variability, "fixed" | "tunable") && v.initial != Some(Initial::Calculated)
         }
         "input" => true,
         _ => false,
@@ -202,57 +180,59 @@ pub fn check_binding(
              '{variability}'): only parameters and inputs with a start value can be bound"
         ));
     }
-    if !has_start(v) {
+    if !v.ty.has_start() {
         return Some(format!(
             "{c}.{var}: parameter binding ({origin}): the variable has no start value"
         ));
     }
-    let kind = v.kind()?;
-    check_value(md, v, &kind, who, value, origin)
+    check_value(v, who, value, origin)
 }
 
 /// The type, range and enumeration checks of [`check_binding`].
 fn check_value(
-    md: &FmiModelDescription,
-    v: &ScalarVariable,
-    kind: &VariableKind,
+    v: &Variable,
     (c, var): (&str, &str),
     value: &ParameterValue,
     origin: &str,
 ) -> Option<String> {
-    match (kind, value) {
-        (VariableKind::Real(r), ParameterValue::Real(x)) => (x.is_nan()
-            || r.min.is_some_and(|m| *x < m)
-            || r.max.is_some_and(|m| *x > m))
+    match (&v.ty, value) {
+        (Type::Real { min, max, .. }, ParameterValue::Real(x)) => (x.is_nan()
+            || min.is_some_and(|m| *x < m)
+            || max.is_some_and(|m| *x > m))
         .then(|| {
             format!(
                 "{c}.{var}: parameter binding ({origin}): {value} is outside [{}, {}]",
-                r.min.map_or("-INF".into(), fmi2::schema::xs_double::format),
-                r.max.map_or("INF".into(), fmi2::schema::xs_double::format)
+                min.map_or("-INF".into(), xs_double::format),
+                max.map_or("INF".into(), xs_double::format)
             )
         }),
-        (VariableKind::Integer(i), ParameterValue::Integer(n)) => {
-            let lo = i.min.map_or(i64::from(i32::MIN), i64::from);
-            let hi = i.max.map_or(i64::from(i32::MAX), i64::from);
+        (Type::Integer { min, max, .. }, ParameterValue::Integer(n)) => {
+            let lo = min.map_or(i64::from(i32::MIN), i64::from);
+            let hi = max.map_or(i64::from(i32::MAX), i64::from);
             (*n < lo || *n > hi).then(|| {
                 format!("{c}.{var}: parameter binding ({origin}): {n} is outside [{lo}, {hi}]")
             })
         }
-        (VariableKind::Boolean(_), ParameterValue::Boolean(_))
-        | (VariableKind::String(_), ParameterValue::String(_)) => None,
+        (Type::Boolean { .. }, ParameterValue::Boolean(_))
+        | (Type::String { .. }, ParameterValue::String(_)) => None,
         (
-            VariableKind::Enumeration(e),
+            Type::Enumeration {
+                declared_type,
+                min,
+                max,
+                ..
+            },
             ParameterValue::Enumeration(_) | ParameterValue::Integer(_),
-        ) => match resolve_enumeration(md, v, value) {
+        ) => match resolve_enumeration(v, value) {
             None => {
-                let items: Vec<String> = enumeration_items(md, v)
+                let items: Vec<String> = enumeration_items(v)
                     .unwrap_or_default()
                     .iter()
                     .map(|i| format!("{}={}", i.name, i.value))
                     .collect();
                 Some(format!(
                     "{c}.{var}: parameter binding ({origin}): '{value}' is not an item of enumeration '{}' ({})",
-                    e.declared_type,
+                    declared_type,
                     if items.is_empty() {
                         "type not defined in the modelDescription".into()
                     } else {
@@ -260,7 +240,7 @@ fn check_value(
                     }
                 ))
             }
-            Some(n) => (e.min.is_some_and(|m| n < m) || e.max.is_some_and(|m| n > m)).then(|| {
+            Some(n) => (min.is_some_and(|m| n < m) || max.is_some_and(|m| n > m)).then(|| {
                 format!(
                     "{c}.{var}: parameter binding ({origin}): '{value}' ({n}) is outside the variable's [min, max]"
                 )
@@ -269,12 +249,12 @@ fn check_value(
         _ => Some(format!(
             "{c}.{var}: type mismatch: parameter binding ({origin}) gives {} {value}, the variable is {}",
             value.type_name(),
-            kind.type_name()
+            v.ty.name()
         )),
     }
 }
 
-fn unknown_var(c: &str, v: &str, md: &FmiModelDescription, ctx: &str) -> String {
+fn unknown_var(c: &str, v: &str, md: &ModelDescription, ctx: &str) -> String {
     format!(
         "{c}.{v}: {ctx}unknown variable (no '{v}' in the modelDescription of '{}')",
         md.model_name
@@ -295,7 +275,7 @@ struct Checker<'s> {
 
 impl<'s> Checker<'s> {
     /// Components and their FMUs.
-    fn components(&mut self, descriptions: &'s HashMap<String, FmiModelDescription>) {
+    fn components(&mut self, descriptions: &'s HashMap<String, ModelDescription>) {
         let mut seen = HashSet::new();
         for c in &self.system.components {
             if !seen.insert(c.name.as_str()) {
@@ -327,12 +307,7 @@ impl<'s> Checker<'s> {
                     c.name, md.model_name
                 ));
             }
-            let vars = md
-                .model_variables
-                .variables
-                .iter()
-                .map(|v| (v.name.as_str(), v))
-                .collect();
+            let vars = md.variables.iter().map(|v| (v.name.as_str(), v)).collect();
             self.fmus.insert(c.name.as_str(), Fmu { md, vars });
         }
     }
@@ -367,13 +342,10 @@ impl<'s> Checker<'s> {
         let Some(v) = fmu.vars.get(k.name.as_str()) else {
             return Some(unknown_var(&c.name, &k.name, fmu.md, "connector names an "));
         };
-        if expected_kind(v.causality()) != Some(k.kind) {
+        if expected_kind(v.causality.as_str()) != Some(k.kind) {
             return Some(format!(
                 "{}.{}: connector kind '{}' does not match the variable's causality '{}'",
-                c.name,
-                k.name,
-                k.kind,
-                v.causality()
+                c.name, k.name, k.kind, v.causality
             ));
         }
         match (&k.connector_type, var_type(v)) {
@@ -441,7 +413,7 @@ impl<'s> Checker<'s> {
             self.problems.push(p);
             return None;
         };
-        let causality = v.causality();
+        let causality = v.causality.as_str();
         let role = match causality {
             "output" => Role::SignalSource,
             "input" => Role::SignalSink,

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::SspError;
 use super::model::*;
-use fmi2::schema::xs_double;
+use fmi_schema::xs_double;
 
 /// XML namespace of SSP 1.0 System Structure Description (`.ssd`) elements (`ssd:`).
 pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";

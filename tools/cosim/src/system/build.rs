@@ -4,21 +4,19 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use fmi2::schema::{FmiModelDescription, ScalarVariable};
-
 use super::plan::{Kind, Plan, Probe, Scratch, Transfer, kind_of};
 use super::schedule::{self, Link};
 use super::simulation::{Comp, Structure};
 use super::{Method, Options, SimError, Simulation};
-use crate::import::{Fmu, Slave};
+use crate::import::{Causality, Fmu, ModelDescription, Slave, Variable};
 use crate::ssp::{self, Connection, System};
 
 /// A connection resolved to components and variables.
 struct Edge {
     src: usize,
     dst: usize,
-    src_var: ScalarVariable,
-    dst_var: ScalarVariable,
+    src_var: Variable,
+    dst_var: Variable,
     kind: Kind,
 }
 
@@ -80,7 +78,7 @@ fn instantiate(
     system: &System,
     fmus: &HashMap<String, Fmu>,
     opts: &Options,
-) -> Result<(Vec<Comp>, HashMap<String, FmiModelDescription>), SimError> {
+) -> Result<(Vec<Comp>, HashMap<String, ModelDescription>), SimError> {
     let mut descriptions = HashMap::new();
     let mut comps = Vec::new();
     for c in &system.components {
@@ -119,10 +117,10 @@ fn check_step_sizes(comps: &[Comp], grid: &super::TimeGrid) -> Result<(), SimErr
     let fixed: Vec<&str> = comps
         .iter()
         .filter(|c| {
-            c.md.co_simulation
+            !c.md
+                .co_simulation
                 .as_ref()
-                .and_then(|cs| cs.can_handle_variable_communication_step_size)
-                != Some(true)
+                .is_some_and(|cs| cs.can_handle_variable_communication_step_size)
         })
         .map(|c| c.name.as_str())
         .collect();
@@ -138,11 +136,8 @@ fn check_step_sizes(comps: &[Comp], grid: &super::TimeGrid) -> Result<(), SimErr
     )))
 }
 
-fn variable(c: &Comp, name: &str) -> Result<ScalarVariable, SimError> {
-    c.md.model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
+fn variable(c: &Comp, name: &str) -> Result<Variable, SimError> {
+    c.md.variable(name)
         .cloned()
         .ok_or_else(|| SimError::Setup(format!("component '{}' has no variable '{name}'", c.name)))
 }
@@ -205,26 +200,8 @@ fn resolve(system: &System, comps: &[Comp]) -> Result<Vec<Edge>, SimError> {
 
 /// Whether output `out` of `md` depends directly on input `input` (value references), from
 /// the ModelStructure (no entry or no `dependencies` attribute: on every input).
-fn depends(md: &FmiModelDescription, out: u32, input: u32) -> bool {
-    let vars = &md.model_variables.variables;
-    let Some(pos) = vars
-        .iter()
-        .position(|v| v.value_reference == out && v.causality() == "output")
-    else {
-        return true;
-    };
-    let unknown = md
-        .model_structure
-        .outputs
-        .as_ref()
-        .and_then(|o| o.unknowns.iter().find(|u| u.index as usize == pos + 1));
-    match unknown.map(|u| u.dependency_indices()) {
-        Some(Ok(Some(deps))) => deps
-            .iter()
-            .filter_map(|i| md.variable_by_index(*i))
-            .any(|v| v.causality() == "input" && v.value_reference == input),
-        _ => true,
-    }
+fn depends(md: &ModelDescription, out: u32, input: u32) -> bool {
+    md.depends(out, input)
 }
 
 /// Group the edges `idx` into batches by (source, destination, kind).
@@ -315,8 +292,8 @@ fn probes(comps: &[Comp]) -> Vec<Probe> {
                 ..Probe::default()
             };
             let mut names: [Vec<String>; 3] = Default::default();
-            for v in &c.md.model_variables.variables {
-                if v.causality() != "output" {
+            for v in &c.md.variables {
+                if v.causality != Causality::Output {
                     continue;
                 }
                 let (list, k) = match kind_of(v) {

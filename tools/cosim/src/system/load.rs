@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use fmi2::schema::FmiModelDescription;
+use crate::import::ModelDescription;
 
 use super::{Options, SimError, Simulation};
 use crate::import::Fmu;
@@ -69,7 +69,7 @@ impl Prepared {
     }
 
     /// The model description of component `name`'s FMU.
-    pub fn model_description(&self, name: &str) -> Option<&FmiModelDescription> {
+    pub fn model_description(&self, name: &str) -> Option<&ModelDescription> {
         let c = self.archive.system().component(name)?;
         Some(self.fmus.get(&c.source)?.model_description())
     }

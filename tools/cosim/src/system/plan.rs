@@ -1,7 +1,7 @@
 //! What the loop does at each communication point ([`Plan`]): the transfers between the
 //! components, the recorded outputs and the bound input signals, and the buffers of the loop.
 
-use fmi2::schema::ScalarVariable;
+use crate::import::{Type, Variable};
 
 /// The FMI type a value travels as.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -12,15 +12,13 @@ pub(super) enum Kind {
     Boolean,
 }
 
-pub(super) fn kind_of(v: &ScalarVariable) -> Option<Kind> {
-    if v.real.is_some() {
-        Some(Kind::Real)
-    } else if v.integer.is_some() || v.enumeration.is_some() {
-        Some(Kind::Integer)
-    } else if v.boolean.is_some() {
-        Some(Kind::Boolean)
-    } else {
-        None
+/// The kind a variable's values travel as (None: a String).
+pub(super) fn kind_of(v: &Variable) -> Option<Kind> {
+    match v.ty {
+        Type::Real { .. } => Some(Kind::Real),
+        Type::Integer { .. } | Type::Enumeration { .. } => Some(Kind::Integer),
+        Type::Boolean { .. } => Some(Kind::Boolean),
+        Type::String { .. } => None,
     }
 }
 

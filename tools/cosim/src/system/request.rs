@@ -111,7 +111,6 @@ pub fn open(
         let d = fmu
             .model_description()
             .default_experiment
-            .clone()
             .unwrap_or_default();
         let opts = req.options(
             (d.start_time, d.stop_time, d.step_size),

@@ -3,11 +3,9 @@
 
 use std::sync::Arc;
 
-use fmi2::schema::FmiModelDescription;
-
 use super::plan::{Plan, Scratch};
 use super::{Options, TimeGrid};
-use crate::import::Slave;
+use crate::import::{ModelDescription, Slave};
 use crate::ssp::System;
 
 /// One instantiated component.
@@ -15,7 +13,7 @@ pub(super) struct Comp {
     pub(super) name: String,
     pub(super) inst: Slave,
     /// The variables the master addresses (FMI 3.0: the instance's flat view).
-    pub(super) md: Arc<FmiModelDescription>,
+    pub(super) md: Arc<ModelDescription>,
     /// The structural parameters it was configured with (FMI 3.0), by variable name.
     pub(super) structural: Vec<(String, crate::ssp::ParameterValue)>,
 }

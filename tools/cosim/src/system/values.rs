@@ -1,14 +1,10 @@
 //! Values given from outside: the SSP's parameter bindings, `--set` overrides (checked exactly
 //! as a binding is) and input signals from a table.
 
-use fmi2::schema::{FmiModelDescription, ScalarVariable};
-
 use super::plan::{BoundInput, Kind, kind_of};
 use super::{Options, SimError, Simulation};
-use crate::import::{Fmu, Scalar};
+use crate::import::{Causality, Fmu, ModelDescription, Scalar, Type, Variability, Variable};
 use crate::ssp::{self, ParameterValue, System};
-
-const STRUCTURAL: &str = "structuralParameter";
 
 /// The structural parameters of component `comp` (FMI 3.0) to set in configuration mode:
 /// its SSP bindings (when applied), then `--set` (the later wins), checked as a binding is
@@ -20,7 +16,8 @@ pub(super) fn structural_values(
     opts: &Options,
 ) -> Result<Vec<(String, ParameterValue)>, SimError> {
     let md = fmu.model_description();
-    let is_structural = |var: &str| find(md, var).is_some_and(|v| v.causality() == STRUCTURAL);
+    let is_structural =
+        |var: &str| find(md, var).is_some_and(|v| v.causality == Causality::StructuralParameter);
     let mut out: Vec<(String, ParameterValue, String)> = Vec::new();
     let mut put = |var: String, value: ParameterValue, origin: String| {
         out.retain(|(n, _, _)| *n != var);
@@ -41,7 +38,7 @@ pub(super) fn structural_values(
         let value = parse_override(&v, text).ok_or_else(|| {
             SimError::Setup(format!(
                 "--set {c}.{var}={text}: '{text}' is not a value of its type (the structural parameter is {})",
-                v.kind().map(|k| k.type_name()).unwrap_or("unknown")
+                v.ty.name()
             ))
         })?;
         put(var.clone(), value, format!("--set {c}.{var}={text}"));
@@ -92,21 +89,17 @@ pub fn parse_set(text: &str) -> Result<(String, String, String), String> {
 }
 
 /// Parse `--set` text by the variable's type (None: not a value of that type).
-fn parse_override(v: &ScalarVariable, text: &str) -> Option<ParameterValue> {
-    Some(if v.real.is_some() {
-        ParameterValue::Real(text.parse().ok()?)
-    } else if v.enumeration.is_some() {
-        ParameterValue::Enumeration(text.to_string())
-    } else if v.integer.is_some() {
-        ParameterValue::Integer(text.parse().ok()?)
-    } else if v.boolean.is_some() {
-        ParameterValue::Boolean(match text {
+fn parse_override(v: &Variable, text: &str) -> Option<ParameterValue> {
+    Some(match v.ty {
+        Type::Real { .. } => ParameterValue::Real(text.parse().ok()?),
+        Type::Enumeration { .. } => ParameterValue::Enumeration(text.to_string()),
+        Type::Integer { .. } => ParameterValue::Integer(text.parse().ok()?),
+        Type::Boolean { .. } => ParameterValue::Boolean(match text {
             "true" | "1" => true,
             "false" | "0" => false,
             _ => return None,
-        })
-    } else {
-        ParameterValue::String(text.to_string())
+        }),
+        Type::String { .. } => ParameterValue::String(text.to_string()),
     })
 }
 
@@ -118,13 +111,13 @@ impl Simulation {
     fn set_value(
         &mut self,
         ci: usize,
-        v: &ScalarVariable,
+        v: &Variable,
         value: &ParameterValue,
         origin: &str,
     ) -> Result<(), SimError> {
         let time = self.opts.start;
         let c = &mut self.comps[ci];
-        if v.causality() == STRUCTURAL {
+        if v.causality == Causality::StructuralParameter {
             // Set in configuration mode when the instance was made (see `structural_values`;
             // `reset_for` checks that a reuse keeps them).
             return Ok(());
@@ -138,33 +131,39 @@ impl Simulation {
                 value.type_name()
             ))
         };
-        let r = if v.real.is_some() {
-            let x = match value {
-                ParameterValue::Real(x) => *x,
-                ParameterValue::Integer(i) => *i as f64,
-                _ => return Err(bad("Real")),
-            };
-            c.inst.set_real(&vr, &[x])
-        } else if v.enumeration.is_some() {
-            let x = ssp::resolve_enumeration(&c.md, v, value)
-                .ok_or_else(|| bad("an Enumeration (item name or value)"))?;
-            c.inst.set_integer(&vr, &[x])
-        } else if v.integer.is_some() {
-            let ParameterValue::Integer(i) = value else {
-                return Err(bad("Integer"));
-            };
-            let x = i32::try_from(*i).map_err(|_| bad("a 32-bit Integer"))?;
-            c.inst.set_integer(&vr, &[x])
-        } else if v.boolean.is_some() {
-            let ParameterValue::Boolean(b) = value else {
-                return Err(bad("Boolean"));
-            };
-            c.inst.set_boolean(&vr, &[*b])
-        } else {
-            let ParameterValue::String(s) = value else {
-                return Err(bad("String"));
-            };
-            c.inst.set_string(&vr, &[s.as_str()])
+        let r = match v.ty {
+            Type::Real { .. } => {
+                let x = match value {
+                    ParameterValue::Real(x) => *x,
+                    ParameterValue::Integer(i) => *i as f64,
+                    _ => return Err(bad("Real")),
+                };
+                c.inst.set_real(&vr, &[x])
+            }
+            Type::Enumeration { .. } => {
+                let x = ssp::resolve_enumeration(v, value)
+                    .ok_or_else(|| bad("an Enumeration (item name or value)"))?;
+                c.inst.set_integer(&vr, &[x])
+            }
+            Type::Integer { .. } => {
+                let ParameterValue::Integer(i) = value else {
+                    return Err(bad("Integer"));
+                };
+                let x = i32::try_from(*i).map_err(|_| bad("a 32-bit Integer"))?;
+                c.inst.set_integer(&vr, &[x])
+            }
+            Type::Boolean { .. } => {
+                let ParameterValue::Boolean(b) = value else {
+                    return Err(bad("Boolean"));
+                };
+                c.inst.set_boolean(&vr, &[*b])
+            }
+            Type::String { .. } => {
+                let ParameterValue::String(s) = value else {
+                    return Err(bad("String"));
+                };
+                c.inst.set_string(&vr, &[s.as_str()])
+            }
         };
         r.map_err(SimError::fmi(time))
     }
@@ -195,7 +194,7 @@ impl Simulation {
         comp: &str,
         var: &str,
         text: &str,
-    ) -> Result<(usize, ScalarVariable, ParameterValue), SimError> {
+    ) -> Result<(usize, Variable, ParameterValue), SimError> {
         let what = format!("--set {comp}.{var}={text}");
         let ci = self.comp_index(comp).ok_or_else(|| {
             SimError::Setup(format!(
@@ -216,7 +215,7 @@ impl Simulation {
         let value = parse_override(&v, text).ok_or_else(|| {
             SimError::Setup(format!(
                 "{what}: '{text}' is not a value of its type ({})",
-                v.kind().map(|k| k.type_name()).unwrap_or("unknown")
+                v.ty.name()
             ))
         })?;
         if let Some(problem) = ssp::check_binding(md, (comp, var), &value, "--set") {
@@ -245,7 +244,7 @@ impl Simulation {
                         comp,
                         vr: v.value_reference,
                         kind,
-                        continuous: kind == Kind::Real && v.variability() == "continuous",
+                        continuous: kind == Kind::Real && v.variability == Variability::Continuous,
                         col,
                     });
                 }
@@ -261,8 +260,8 @@ impl Simulation {
         Ok(())
     }
 
-    fn input_variable(&self, name: &str) -> Option<(usize, ScalarVariable)> {
-        let is_input = |v: &ScalarVariable| v.causality() == "input";
+    fn input_variable(&self, name: &str) -> Option<(usize, Variable)> {
+        let is_input = |v: &Variable| v.causality == Causality::Input;
         if let [c] = self.comps.as_slice() {
             if let Some(v) = find(&c.md, name).filter(is_input) {
                 return Some((0, v));
@@ -285,10 +284,6 @@ impl Simulation {
     }
 }
 
-fn find(md: &FmiModelDescription, name: &str) -> Option<ScalarVariable> {
-    md.model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .cloned()
+fn find(md: &ModelDescription, name: &str) -> Option<Variable> {
+    md.variable(name).cloned()
 }

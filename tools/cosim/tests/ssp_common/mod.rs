@@ -5,35 +5,35 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
+use cosim::import::ModelDescription;
 use cosim::ssp::*;
-use fmi2::schema::FmiModelDescription;
 
 pub fn data_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/ssp")
 }
 
-fn read_md(path: &Path) -> FmiModelDescription {
+fn read_md(path: &Path) -> ModelDescription {
     let xml = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    FmiModelDescription::from_xml(&xml).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    ModelDescription::from_fmi2_xml(&xml).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// The real, checked-in modelDescription of the controller FMU.
-pub fn controller_md() -> FmiModelDescription {
+pub fn controller_md() -> ModelDescription {
     read_md(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/SyncController.xml"),
     )
 }
 
-pub fn plant_md() -> FmiModelDescription {
+pub fn plant_md() -> ModelDescription {
     read_md(&data_dir().join("PrrPlant.xml"))
 }
 
-pub fn trajectory_md() -> FmiModelDescription {
+pub fn trajectory_md() -> ModelDescription {
     read_md(&data_dir().join("PrrTrajectory.xml"))
 }
 
 /// Component name -> model description, for the demo system and the foreign fixture.
-pub fn descriptions() -> HashMap<String, FmiModelDescription> {
+pub fn descriptions() -> HashMap<String, ModelDescription> {
     HashMap::from([
         ("Trajectory".to_string(), trajectory_md()),
         ("Controller".to_string(), controller_md()),
@@ -176,15 +176,15 @@ pub fn demo_system() -> System {
 }
 
 /// The plant's model description with the pose output `x` the demo system uses.
-pub fn plant_md_with_pose() -> FmiModelDescription {
+pub fn plant_md_with_pose() -> ModelDescription {
     let xml = std::fs::read_to_string(data_dir().join("PrrPlant.xml")).unwrap().replace(
         "  </ModelVariables>",
         "    <ScalarVariable name=\"x\" valueReference=\"100\" causality=\"output\" variability=\"continuous\">\n      <Real unit=\"m\"/>\n    </ScalarVariable>\n  </ModelVariables>",
     );
-    FmiModelDescription::from_xml(&xml).unwrap()
+    ModelDescription::from_fmi2_xml(&xml).unwrap()
 }
 
-pub fn demo_descriptions() -> HashMap<String, FmiModelDescription> {
+pub fn demo_descriptions() -> HashMap<String, ModelDescription> {
     let mut d = descriptions();
     d.insert("Plant".into(), plant_md_with_pose());
     d

@@ -5,8 +5,8 @@
 //! unknown elements and attributes are skipped) and converted here; units, type definitions
 //! and annotations are not used.
 
+use crate::import::model::Experiment;
 use fmi_schema::fmi3;
-use fmi2::schema::DefaultExperiment;
 
 /// The type element of an FMI 3.0 variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -181,7 +181,7 @@ pub struct ModelDescription3 {
     /// `<CoSimulation>`, if present.
     pub co_simulation: Option<CoSimulation3>,
     /// `<DefaultExperiment>`, if present.
-    pub default_experiment: Option<DefaultExperiment>,
+    pub default_experiment: Option<Experiment>,
     /// The variables in declaration order.
     pub variables: Vec<Variable3>,
     /// The ModelStructure's `<Output>`s.
@@ -240,7 +240,7 @@ impl From<&fmi3::FmiModelDescription> for ModelDescription3 {
                 can_get_and_set_fmu_state: flag(cs.can_get_and_set_fmu_state),
                 has_event_mode: flag(cs.has_event_mode),
             }),
-            default_experiment: md.default_experiment.as_ref().map(|d| DefaultExperiment {
+            default_experiment: md.default_experiment.as_ref().map(|d| Experiment {
                 start_time: d.start_time,
                 stop_time: d.stop_time,
                 tolerance: d.tolerance,

@@ -5,12 +5,11 @@
 use std::ffi::CString;
 use std::fmt;
 
-use ::fmi2::schema::FmiModelDescription;
-
-use super::layout::Layout;
+use super::flat_view::FlatView;
 use crate::import::error::{FmiCallError, ImportError};
 use crate::import::fmu::Fmu;
 use crate::import::logger::{LogMessage, LogSink};
+use crate::import::model::ModelDescription;
 use crate::import::status::Status;
 
 /// A value for a structural parameter (set in configuration mode).
@@ -51,7 +50,7 @@ impl StepOutcome {
 
 /// The calls the master makes on an instance of a Co-Simulation FMU, whatever its FMI version.
 /// Variables are addressed by flat value reference: the FMU's own for FMI 2.0, the scalar view
-/// of the instance (every scalar and array element, see [`Layout`]) for FMI 3.0. Every call
+/// of the instance (every scalar and array element, see [`FlatView`]) for FMI 3.0. Every call
 /// takes `&mut self` (one call at a time, as FMI requires) and returns the FMU's failure as an
 /// [`FmiCallError`] naming the FMI function and status of that version.
 pub trait FmiInstance: Send + fmt::Debug {
@@ -66,10 +65,10 @@ pub trait FmiInstance: Send + fmt::Debug {
 
     /// The variables the master addresses: the FMU's for FMI 2.0, the instance's flat view
     /// (arrays at their configured sizes) for FMI 3.0.
-    fn description(&self) -> &FmiModelDescription;
+    fn description(&self) -> &ModelDescription;
 
     /// The scalar view of an FMI 3.0 instance (None for FMI 2.0).
-    fn layout(&self) -> Option<&Layout> {
+    fn layout(&self) -> Option<&FlatView> {
         None
     }
 

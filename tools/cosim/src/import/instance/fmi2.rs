@@ -1,4 +1,4 @@
-//! The FMI 2.0 adapter: [`Instance`], one instantiated FMI 2.0 Co-Simulation component with a
+//! The FMI 2.0 adapter: [`Fmi2Slave`], one instantiated FMI 2.0 Co-Simulation component with a
 //! safe, non-allocating call API (every fmi2 function the master may use), and its
 //! [`FmiInstance`] implementation.
 
@@ -14,7 +14,7 @@ use fmi_sys::fmi2::{
     fmi2String, fmi2True, fmi2Type,
 };
 
-use fmi2::schema::FmiModelDescription;
+use crate::import::model::ModelDescription;
 
 use super::common::{Base, FmiInstance, Scalar, StepOutcome, c_name, len_mismatch};
 use crate::import::error::{FmiCallError, ImportError};
@@ -49,7 +49,7 @@ enum Phase {
 }
 
 /// A snapshot of an instance's state (fmi2FMUstate). It belongs to the instance that made it
-/// and can only be used with that instance; states not freed with [`Instance::free_state`] are
+/// and can only be used with that instance; states not freed with [`Fmi2Slave::free_state`] are
 /// freed when the instance is dropped.
 pub struct FmuState {
     ptr: NonNull<c_void>,
@@ -57,7 +57,7 @@ pub struct FmuState {
 }
 
 // SAFETY: an FmuState is an opaque handle that is only dereferenced by the FMU, through the
-// owning Instance (checked by `owner`), whose methods take `&mut self`; moving the handle to
+// owning Fmi2Slave (checked by `owner`), whose methods take `&mut self`; moving the handle to
 // another thread moves no access with it.
 unsafe impl Send for FmuState {}
 
@@ -93,7 +93,7 @@ macro_rules! accessor {
 /// on the loaded library and unpacked FMU, so nothing it points to can go away before it.
 /// All FMI calls take `&mut self`: one call at a time, as the standard requires. `Send` (an
 /// instance may move to another thread), not `Sync`.
-pub struct Instance {
+pub struct Fmi2Slave {
     component: NonNull<c_void>,
     // Drop order: after fmi2FreeInstance (in Drop::drop) the library is released, then the
     // FMU directory, then the logger environment and callbacks the FMU may have pointed to.
@@ -108,11 +108,11 @@ pub struct Instance {
 // SAFETY: FMI 2.0 lets a master call one instance from any thread as long as calls are not
 // concurrent, which `&mut self` on every call guarantees; the FMU-facing parts (LogSink) are
 // `Sync`, and the raw pointers are owned by this value and not shared.
-unsafe impl Send for Instance {}
+unsafe impl Send for Fmi2Slave {}
 
-impl fmt::Debug for Instance {
+impl fmt::Debug for Fmi2Slave {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Instance")
+        f.debug_struct("Fmi2Slave")
             .field("name", &self.base.name)
             .field("model", &self.base.fmu.model_identifier())
             .field("phase", &self.phase)
@@ -130,7 +130,7 @@ fn fmi2_kind(kind: StatusKind) -> c_int {
     }) as c_int
 }
 
-impl Instance {
+impl Fmi2Slave {
     /// fmi2Instantiate as a Co-Simulation instance named `instance_name`, with the FMU's
     /// resources directory as fmuResourceLocation. A NULL result is an error carrying what the
     /// FMU logged (e.g. a GUID mismatch).
@@ -138,7 +138,7 @@ impl Instance {
         fmu: &Fmu,
         instance_name: &str,
         logging_on: bool,
-    ) -> Result<Instance, ImportError> {
+    ) -> Result<Fmi2Slave, ImportError> {
         let name_c = c_name(instance_name)?;
         let binary = fmu.binary_for_instance()?;
         let base = Base::new(instance_name, fmu);
@@ -152,7 +152,7 @@ impl Instance {
         // SAFETY: `instantiate` has the fmi2Instantiate signature; every string is a valid
         // NUL-terminated C string alive for the call (the FMU copies what it keeps), and the
         // callbacks struct and the environment it points to are boxed and kept alive by the
-        // Instance until after fmi2FreeInstance, as FMI requires.
+        // Fmi2Slave until after fmi2FreeInstance, as FMI requires.
         let c = unsafe {
             (binary.fns.instantiate)(
                 name_c.as_ptr(),
@@ -172,7 +172,7 @@ impl Instance {
                 messages: base.sink.all(),
             });
         };
-        Ok(Instance {
+        Ok(Fmi2Slave {
             component,
             binary,
             base,
@@ -504,7 +504,6 @@ impl Instance {
             .fmu
             .co_simulation()
             .provides_directional_derivative
-            != Some(true)
         {
             return Err(self.refused(
                 F,
@@ -588,10 +587,10 @@ impl Instance {
     fn require(
         &self,
         function: &'static str,
-        flag: Option<bool>,
+        flag: bool,
         attribute: &str,
     ) -> Result<(), FmiCallError> {
-        if flag == Some(true) {
+        if flag {
             Ok(())
         } else {
             Err(self.refused(
@@ -745,7 +744,7 @@ impl Instance {
     }
 }
 
-impl Drop for Instance {
+impl Drop for Fmi2Slave {
     fn drop(&mut self) {
         let c = self.c();
         let fns = self.binary.fns;
@@ -774,7 +773,7 @@ impl Drop for Instance {
 }
 
 /// The master's calls: FMI 2.0 maps them one to one onto the fmi2 functions.
-impl FmiInstance for Instance {
+impl FmiInstance for Fmi2Slave {
     fn fmi_version(&self) -> u8 {
         2
     }
@@ -794,7 +793,7 @@ impl FmiInstance for Instance {
         self.base.sink.all()
     }
 
-    fn description(&self) -> &FmiModelDescription {
+    fn description(&self) -> &ModelDescription {
         self.base.fmu.model_description()
     }
 

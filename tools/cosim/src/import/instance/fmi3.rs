@@ -1,5 +1,5 @@
-//! The FMI 3.0 adapter: [`Instance`], one instantiated FMI 3.0 Co-Simulation FMU, driven through its scalar view
-//! ([`Layout`]): the master gets and sets flat value references (scalars and array elements)
+//! The FMI 3.0 adapter: [`Fmi3Slave`], one instantiated FMI 3.0 Co-Simulation FMU, driven through its scalar view
+//! ([`FlatView`]): the master gets and sets flat value references (scalars and array elements)
 //! with the same Real/Integer/Boolean calls as for FMI 2.0; each call becomes one typed fmi3
 //! call per FMI type involved, on whole arrays.
 //!
@@ -14,10 +14,12 @@ use std::fmt;
 use std::ptr::NonNull;
 use std::sync::Arc;
 
-use fmi2::schema::{FmiModelDescription, xs_double};
+use fmi_schema::xs_double;
+
+use crate::import::model::{Causality, ModelDescription, Type};
 
 use super::common::{Base, FmiInstance, Scalar, StepOutcome, c_name, len_mismatch};
-use super::layout::{Array, Layout, STORES, Slot};
+use super::flat_view::{Array, FlatView, STORES, Slot};
 use crate::import::description::fmi3::Type3;
 use crate::import::error::{FmiCallError, ImportError};
 use crate::import::fmu::Fmu;
@@ -71,7 +73,7 @@ impl Elem for f32 {
 }
 
 /// The values of one FMI type: its arrays, the shadow of what was set, and call buffers.
-struct Store<T> {
+struct ValueStore<T> {
     arrays: Vec<Array>,
     shadow: Vec<T>,
     synced: Vec<bool>,
@@ -89,8 +91,8 @@ enum Fail {
     Convert(usize),
 }
 
-impl<T: Elem> Store<T> {
-    fn new(arrays: &[Array]) -> Store<T> {
+impl<T: Elem> ValueStore<T> {
+    fn new(arrays: &[Array]) -> ValueStore<T> {
         let total: usize = arrays.iter().map(|a| a.len).sum();
         let mut shadow = vec![T::default(); total];
         let mut synced = Vec::with_capacity(arrays.len());
@@ -104,7 +106,7 @@ impl<T: Elem> Store<T> {
             }
             synced.push(parsed.is_some());
         }
-        Store {
+        ValueStore {
             arrays: arrays.to_vec(),
             shadow,
             synced,
@@ -259,35 +261,35 @@ impl<T: Elem> Store<T> {
 }
 
 /// One store per FMI type, in the order of [`STORES`].
-struct Stores {
-    f32: Store<f32>,
-    f64: Store<f64>,
-    i8: Store<i8>,
-    u8: Store<u8>,
-    i16: Store<i16>,
-    u16: Store<u16>,
-    i32: Store<i32>,
-    u32: Store<u32>,
-    i64: Store<i64>,
-    u64: Store<u64>,
-    boolean: Store<u8>,
+struct ValueStores {
+    f32: ValueStore<f32>,
+    f64: ValueStore<f64>,
+    i8: ValueStore<i8>,
+    u8: ValueStore<u8>,
+    i16: ValueStore<i16>,
+    u16: ValueStore<u16>,
+    i32: ValueStore<i32>,
+    u32: ValueStore<u32>,
+    i64: ValueStore<i64>,
+    u64: ValueStore<u64>,
+    boolean: ValueStore<u8>,
 }
 
-impl Stores {
-    fn new(l: &Layout) -> Stores {
+impl ValueStores {
+    fn new(l: &FlatView) -> ValueStores {
         let a = &l.arrays;
-        Stores {
-            f32: Store::new(&a[0]),
-            f64: Store::new(&a[1]),
-            i8: Store::new(&a[2]),
-            u8: Store::new(&a[3]),
-            i16: Store::new(&a[4]),
-            u16: Store::new(&a[5]),
-            i32: Store::new(&a[6]),
-            u32: Store::new(&a[7]),
-            i64: Store::new(&a[8]),
-            u64: Store::new(&a[9]),
-            boolean: Store::new(&a[10]),
+        ValueStores {
+            f32: ValueStore::new(&a[0]),
+            f64: ValueStore::new(&a[1]),
+            i8: ValueStore::new(&a[2]),
+            u8: ValueStore::new(&a[3]),
+            i16: ValueStore::new(&a[4]),
+            u16: ValueStore::new(&a[5]),
+            i32: ValueStore::new(&a[6]),
+            u32: ValueStore::new(&a[7]),
+            i64: ValueStore::new(&a[8]),
+            u64: ValueStore::new(&a[9]),
+            boolean: ValueStore::new(&a[10]),
         }
     }
 }
@@ -311,13 +313,13 @@ fn kind_of_store(st: usize) -> Option<Kind> {
 
 /// One FMI 3.0 Co-Simulation instance. Owns the instance, the logger environment and a handle
 /// on the loaded library and unpacked FMU. All calls take `&mut self`. `Send`, not `Sync`.
-pub struct Instance {
+pub struct Fmi3Slave {
     instance: NonNull<c_void>,
     binary: Arc<Binary3>,
     base: Base,
     phase: Phase,
-    layout: Arc<Layout>,
-    stores: Stores,
+    layout: Arc<FlatView>,
+    stores: ValueStores,
     experiment: (f64, Option<f64>),
     structural: Vec<(u32, Scalar)>,
 }
@@ -325,11 +327,11 @@ pub struct Instance {
 // SAFETY: FMI 3.0 lets a master call one instance from any thread as long as calls are not
 // concurrent, which `&mut self` on every call guarantees; the LogSink is `Sync`, the raw
 // pointers are owned by this value and not shared.
-unsafe impl Send for Instance {}
+unsafe impl Send for Fmi3Slave {}
 
-impl fmt::Debug for Instance {
+impl fmt::Debug for Fmi3Slave {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("fmi3::Instance")
+        f.debug_struct("fmi3::Fmi3Slave")
             .field("name", &self.base.name)
             .field("model", &self.base.fmu.model_identifier())
             .field("phase", &self.phase)
@@ -337,7 +339,7 @@ impl fmt::Debug for Instance {
     }
 }
 
-impl Instance {
+impl Fmi3Slave {
     /// fmi3InstantiateCoSimulation (no event mode, no early return, no intermediate update),
     /// with the FMU's resources directory as resourcePath. A NULL result is an error carrying
     /// what the FMU logged.
@@ -345,13 +347,13 @@ impl Instance {
         fmu: &Fmu,
         instance_name: &str,
         logging_on: bool,
-    ) -> Result<Instance, ImportError> {
+    ) -> Result<Fmi3Slave, ImportError> {
         let name_c = c_name(instance_name)?;
         let (binary, layout) = fmu.fmi3_for_instance()?;
         let base = Base::new(instance_name, fmu);
         // SAFETY: the fmi3InstantiateCoSimulation signature; every string is a valid
         // NUL-terminated C string alive for the call; the environment (the boxed LogSink) is
-        // kept alive by the Instance until after fmi3FreeInstance.
+        // kept alive by the Fmi3Slave until after fmi3FreeInstance.
         let c = unsafe {
             (binary.fns.instantiate)(
                 name_c.as_ptr(),
@@ -376,12 +378,12 @@ impl Instance {
                 messages: base.sink.all(),
             });
         };
-        Ok(Instance {
+        Ok(Fmi3Slave {
             instance,
             binary,
             base,
             phase: Phase::Instantiated,
-            stores: Stores::new(&layout),
+            stores: ValueStores::new(&layout),
             layout,
             experiment: (0.0, None),
             structural: Vec::new(),
@@ -448,15 +450,15 @@ impl Instance {
     /// their values are read from the FMU and become the flat elements' start values (so they
     /// can be bound and set element by element). Where the FMU does not answer, they stay
     /// without one.
-    fn read_resized_starts(&mut self, layout: &mut Layout) {
+    fn read_resized_starts(&mut self, layout: &mut FlatView) {
         let c = self.c();
         let get = self.binary.fns.get_float64;
         let store = &mut self.stores.f64;
         // Only parameters and inputs have values to read before initialization.
         let mut settable = vec![false; store.arrays.len()];
         for (f, slot) in layout.slots.iter().enumerate() {
-            let v = &layout.description.model_variables.variables[f];
-            if slot.store == 1 && matches!(v.causality(), "parameter" | "input") {
+            let v = &layout.description.variables[f];
+            if slot.store == 1 && matches!(v.causality, Causality::Parameter | Causality::Input) {
                 settable[slot.array as usize] = true;
             }
         }
@@ -473,10 +475,10 @@ impl Instance {
             store.synced[ai] = true;
             for (f, slot) in layout.slots.iter().enumerate() {
                 if slot.store == 1 && slot.array as usize == ai {
-                    let v = &mut layout.description.model_variables.variables[f];
-                    if matches!(v.causality(), "parameter" | "input") {
-                        if let Some(r) = v.real.as_mut() {
-                            r.start = Some(dst[slot.elem as usize]);
+                    let v = &mut layout.description.variables[f];
+                    if matches!(v.causality, Causality::Parameter | Causality::Input) {
+                        if let Type::Real { start, .. } = &mut v.ty {
+                            *start = Some(dst[slot.elem as usize]);
                         }
                     }
                 }
@@ -606,16 +608,10 @@ impl Instance {
 
     #[cold]
     fn bad_vr(&self, function: &'static str, vr: u32) -> FmiCallError {
-        let what = self
-            .layout
-            .description
-            .model_variables
-            .variables
-            .get(vr as usize)
-            .map_or(
-                format!("no variable has the flat value reference {vr}"),
-                |v| format!("'{}' is not of the type this call reads or writes", v.name),
-            );
+        let what = self.layout.description.variables.get(vr as usize).map_or(
+            format!("no variable has the flat value reference {vr}"),
+            |v| format!("'{}' is not of the type this call reads or writes", v.name),
+        );
         self.refused(function, format!("not called: {what}"))
     }
 
@@ -624,7 +620,7 @@ impl Instance {
         match e {
             Fail::Status(s) => self.failed(function, s, mark),
             Fail::Convert(i) => {
-                let v = &self.layout.description.model_variables.variables[vrs[i] as usize];
+                let v = &self.layout.description.variables[vrs[i] as usize];
                 let ty = self.layout.slots[vrs[i] as usize].store;
                 let detail = format!(
                     "the value of '{}' does not fit the other side's type ({} vs. a 32-bit Integer)",
@@ -638,7 +634,7 @@ impl Instance {
 }
 
 /// The master's calls: FMI 3.0 through the instance's scalar view.
-impl FmiInstance for Instance {
+impl FmiInstance for Fmi3Slave {
     fn fmi_version(&self) -> u8 {
         3
     }
@@ -654,12 +650,12 @@ impl FmiInstance for Instance {
     }
 
     /// The scalar view of this instance (its array sizes follow its structural parameters).
-    fn layout(&self) -> Option<&Layout> {
+    fn layout(&self) -> Option<&FlatView> {
         Some(&self.layout)
     }
 
     /// The flat variables as a description (value reference = flat index).
-    fn description(&self) -> &FmiModelDescription {
+    fn description(&self) -> &ModelDescription {
         &self.layout.description
     }
 
@@ -692,7 +688,7 @@ impl FmiInstance for Instance {
         let fmu = self.base.fmu.clone();
         let md = fmu
             .model_description3()
-            .expect("an Instance is of an FMI 3.0 FMU");
+            .expect("an Fmi3Slave is of an FMI 3.0 FMU");
         let mut sizes = HashMap::new();
         for &(vr, x) in values {
             let v = md.by_vr(vr).ok_or_else(|| {
@@ -719,13 +715,13 @@ impl FmiInstance for Instance {
         // SAFETY: a live instance in configuration mode.
         let s = unsafe { (self.binary.fns.exit_configuration_mode)(self.c()) };
         self.check("fmi3ExitConfigurationMode", s, mark)?;
-        let mut layout = Layout::new(md, &sizes).map_err(|e| {
+        let mut layout = FlatView::new(md, &sizes).map_err(|e| {
             self.refused(
                 "fmi3ExitConfigurationMode",
                 format!("the array sizes after configuration: {e}"),
             )
         })?;
-        self.stores = Stores::new(&layout);
+        self.stores = ValueStores::new(&layout);
         self.read_resized_starts(&mut layout);
         self.layout = Arc::new(layout);
         self.structural = values.to_vec();
@@ -740,7 +736,7 @@ impl FmiInstance for Instance {
     }
 
     /// fmi3EnterInitializationMode(no tolerance, start, stop) with the times of
-    /// [`Instance::setup_experiment`].
+    /// [`Fmi3Slave::setup_experiment`].
     fn enter_initialization_mode(&mut self) -> Result<(), FmiCallError> {
         let (start, stop) = self.experiment;
         let mark = self.base.mark();
@@ -780,7 +776,7 @@ impl FmiInstance for Instance {
         Ok(())
     }
 
-    /// fmi3Reset, then the structural parameters of [`Instance::configure`] again: the same
+    /// fmi3Reset, then the structural parameters of [`Fmi3Slave::configure`] again: the same
     /// configuration with the start values, as after instantiation and configuration.
     fn reset(&mut self) -> Result<(), FmiCallError> {
         let mark = self.base.mark();
@@ -789,7 +785,7 @@ impl FmiInstance for Instance {
         self.check("fmi3Reset", s, mark)?;
         self.phase = Phase::Instantiated;
         let structural = std::mem::take(&mut self.structural);
-        self.stores = Stores::new(&self.layout);
+        self.stores = ValueStores::new(&self.layout);
         self.configure(&structural)
     }
 
@@ -972,13 +968,7 @@ impl FmiInstance for Instance {
     fn set_string(&mut self, vrs: &[u32], _values: &[&str]) -> Result<(), FmiCallError> {
         let name = vrs
             .first()
-            .and_then(|vr| {
-                self.layout
-                    .description
-                    .model_variables
-                    .variables
-                    .get(*vr as usize)
-            })
+            .and_then(|vr| self.layout.description.variables.get(*vr as usize))
             .map_or("?".to_string(), |v| v.name.clone());
         Err(self.refused(
             "fmi3SetString",
@@ -987,7 +977,7 @@ impl FmiInstance for Instance {
     }
 }
 
-impl Drop for Instance {
+impl Drop for Fmi3Slave {
     fn drop(&mut self) {
         let c = self.c();
         let fns = self.binary.fns;

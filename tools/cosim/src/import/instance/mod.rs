@@ -2,7 +2,7 @@
 //! instance whatever its FMI version, and [`Slave`], the instance the master holds (a boxed
 //! [`FmiInstance`]). Two adapters implement it: [`fmi2`] (FMI 2.0, one fmi2 call per master
 //! call) and [`fmi3`] (FMI 3.0: the master's flat value references are mapped onto the
-//! FMU's typed scalars and arrays through its [`Layout`]). What both adapters share lives
+//! FMU's typed scalars and arrays through its [`FlatView`]). What both adapters share lives
 //! in [`common`], below them: the instance name check, the error of a refused call and of a failed call (with the
 //! FMU's log messages of that call), and the argument checks.
 //!
@@ -10,9 +10,9 @@
 //! returns an error.
 
 mod common;
+pub mod flat_view;
 pub mod fmi2;
 pub mod fmi3;
-pub mod layout;
 
 use std::ops::{Deref, DerefMut};
 
@@ -28,8 +28,8 @@ impl Slave {
     /// Instantiate `fmu` as a Co-Simulation instance of its FMI version.
     pub fn instantiate(fmu: &Fmu, name: &str, logging_on: bool) -> Result<Slave, ImportError> {
         Ok(Slave(match fmu.fmi_version() {
-            "3.0" => Box::new(fmi3::Instance::instantiate(fmu, name, logging_on)?),
-            _ => Box::new(fmi2::Instance::instantiate(fmu, name, logging_on)?),
+            "3.0" => Box::new(fmi3::Fmi3Slave::instantiate(fmu, name, logging_on)?),
+            _ => Box::new(fmi2::Fmi2Slave::instantiate(fmu, name, logging_on)?),
         }))
     }
 }

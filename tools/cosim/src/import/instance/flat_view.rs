@@ -12,12 +12,12 @@
 
 use std::collections::HashMap;
 
-use fmi2::schema::{
-    BooleanXml, CoSimulation, FmiModelDescription, IntegerXml, ModelStructure, ModelVariables,
-    RealXml, ScalarVariable, StringXml, Unknown, UnknownList, VariableKind, xs_double,
-};
+use fmi_schema::xs_double;
 
 use crate::import::description::fmi3::{Dimension, ModelDescription3, Type3, Variable3};
+use crate::import::model::{
+    Causality, CoSimulation, Initial, ModelDescription, Output, Type, Variability, Variable,
+};
 
 /// The typed stores of an instance (the FMI 3.0 types with a get/set pair the master uses).
 pub(crate) const STORES: [Type3; 11] = [
@@ -65,9 +65,9 @@ pub(crate) struct Array {
 
 /// The flat view of one configuration of an FMI 3.0 FMU.
 #[derive(Clone, Debug)]
-pub struct Layout {
-    /// The flat variables as an FMI 2.0-style description (value reference = flat index).
-    pub description: FmiModelDescription,
+pub struct FlatView {
+    /// The flat variables in the master's description (value reference = flat index).
+    pub description: ModelDescription,
     pub(crate) slots: Vec<Slot>,
     pub(crate) arrays: [Vec<Array>; STORES.len()],
     /// The size of each array variable (by its FMI 3.0 value reference), per dimension.
@@ -115,31 +115,27 @@ fn element_name(name: &str, dims: &[u64], mut e: u64) -> String {
     format!("{name}[{}]", idx.join(","))
 }
 
-/// The FMI 2.0-style type element of one element with start value `start`.
-fn kind_of(v: &Variable3, start: Option<&str>) -> Option<VariableKind> {
+/// The master's type of one element with start value `start`.
+fn type_of(v: &Variable3, start: Option<&str>) -> Option<Type> {
     let int = |s: Option<&str>| s.and_then(|s| s.trim().parse::<i64>().ok()?.try_into().ok());
     Some(match v.ty {
-        Type3::Float32 | Type3::Float64 => VariableKind::Real(RealXml {
+        Type3::Float32 | Type3::Float64 => Type::Real {
             unit: v.unit.clone(),
             min: v.min.as_deref().and_then(|s| xs_double::parse(s).ok()),
             max: v.max.as_deref().and_then(|s| xs_double::parse(s).ok()),
             start: start.and_then(|s| xs_double::parse(s).ok()),
-            ..RealXml::default()
-        }),
-        t if t.is_integer() || t == Type3::Enumeration => VariableKind::Integer(IntegerXml {
+        },
+        t if t.is_integer() || t == Type3::Enumeration => Type::Integer {
             min: int(v.min.as_deref()),
             max: int(v.max.as_deref()),
             start: int(start),
-            ..IntegerXml::default()
-        }),
-        Type3::Boolean => VariableKind::Boolean(BooleanXml {
+        },
+        Type3::Boolean => Type::Boolean {
             start: start.map(|s| s == "true" || s == "1"),
-            ..BooleanXml::default()
-        }),
-        Type3::String => VariableKind::String(StringXml {
+        },
+        Type3::String => Type::String {
             start: start.map(str::to_string),
-            ..StringXml::default()
-        }),
+        },
         _ => return None,
     })
 }
@@ -152,10 +148,10 @@ fn rank(ty: Type3) -> usize {
     }
 }
 
-impl Layout {
+impl FlatView {
     /// The layout of `md` with the structural parameters `structural` (value reference →
     /// value; the others at their start values).
-    pub fn new(md: &ModelDescription3, structural: &HashMap<u32, u64>) -> Result<Layout, String> {
+    pub fn new(md: &ModelDescription3, structural: &HashMap<u32, u64>) -> Result<FlatView, String> {
         let mut order: Vec<&Variable3> = md
             .variables
             .iter()
@@ -213,14 +209,17 @@ impl Layout {
                     element_name(&v.name, &dims, e as u64)
                 };
                 let start = starts.as_ref().map(|s| s[e].as_str());
-                let kind = kind_of(v, start).expect("Binary and Clock are filtered out");
+                let ty = type_of(v, start).expect("Binary and Clock are filtered out");
                 let flat = vars.len() as u32;
-                let mut sv = ScalarVariable::new(name, flat, kind);
-                sv.description = v.description.clone();
-                sv.causality = Some(v.causality.clone());
-                sv.variability = Some(v.variability.clone());
-                sv.initial = v.initial.clone();
-                vars.push(sv);
+                vars.push(Variable {
+                    name,
+                    value_reference: flat,
+                    description: v.description.clone(),
+                    causality: Causality::from(v.causality.as_str()),
+                    variability: Variability::from(v.variability.as_str()),
+                    initial: v.initial.as_deref().map(Initial::from),
+                    ty,
+                });
                 slots.push(Slot {
                     store,
                     array,
@@ -230,7 +229,7 @@ impl Layout {
             }
         }
         let description = flat_description(md, vars, &flat_of);
-        Ok(Layout {
+        Ok(FlatView {
             description,
             slots,
             arrays,
@@ -244,7 +243,6 @@ impl Layout {
         let prefix = format!("{name}[");
         let v: Vec<&str> = self
             .description
-            .model_variables
             .variables
             .iter()
             .map(|v| v.name.as_str())
@@ -256,60 +254,47 @@ impl Layout {
 
 fn flat_description(
     md: &ModelDescription3,
-    variables: Vec<ScalarVariable>,
+    variables: Vec<Variable>,
     flat_of: &HashMap<u32, Vec<u32>>,
-) -> FmiModelDescription {
-    let index_list = |vrs: &[u32]| -> String {
-        let idx: Vec<String> = vrs
-            .iter()
+) -> ModelDescription {
+    let flat = |vrs: &[u32]| -> Vec<usize> {
+        vrs.iter()
             .flat_map(|vr| flat_of.get(vr).into_iter().flatten())
-            .map(|f| (f + 1).to_string())
-            .collect();
-        idx.join(" ")
+            .map(|f| *f as usize)
+            .collect()
     };
-    let unknowns: Vec<Unknown> = md
+    let outputs: Vec<Output> = md
         .outputs
         .iter()
         .flat_map(|o| {
-            let deps = o.dependencies.as_deref().map(index_list);
+            let deps = o.dependencies.as_deref().map(flat);
             flat_of
                 .get(&o.value_reference)
                 .into_iter()
                 .flatten()
-                .map(move |f| Unknown {
-                    index: f + 1,
+                .map(move |f| Output {
+                    variable: *f as usize,
                     dependencies: deps.clone(),
-                    dependencies_kind: None,
                 })
         })
         .collect();
     let cs = md.co_simulation.as_ref().map(|cs| CoSimulation {
         model_identifier: cs.model_identifier.clone(),
-        can_handle_variable_communication_step_size: Some(
-            cs.can_handle_variable_communication_step_size,
-        ),
-        can_be_instantiated_only_once_per_process: Some(
-            cs.can_be_instantiated_only_once_per_process,
-        ),
+        can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
+        can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
         // FMU state and directional derivatives of FMI 3.0 FMUs are not imported.
-        can_get_and_set_fmu_state: Some(false),
-        can_serialize_fmu_state: Some(false),
-        provides_directional_derivative: Some(false),
-        ..CoSimulation::default()
+        can_get_and_set_fmu_state: false,
+        can_serialize_fmu_state: false,
+        provides_directional_derivative: false,
     });
-    FmiModelDescription {
+    ModelDescription {
         fmi_version: md.fmi_version.clone(),
         model_name: md.model_name.clone(),
         guid: md.instantiation_token.clone(),
-        description: md.description.clone(),
         co_simulation: cs,
-        default_experiment: md.default_experiment.clone(),
-        model_variables: ModelVariables { variables },
-        model_structure: ModelStructure {
-            outputs: (!unknowns.is_empty()).then_some(UnknownList { unknowns }),
-            ..ModelStructure::default()
-        },
-        ..FmiModelDescription::default()
+        default_experiment: md.default_experiment,
+        variables,
+        outputs,
     }
 }
 
@@ -334,9 +319,8 @@ mod tests {
         .unwrap()
     }
 
-    fn names(l: &Layout) -> Vec<&str> {
+    fn names(l: &FlatView) -> Vec<&str> {
         l.description
-            .model_variables
             .variables
             .iter()
             .map(|v| v.name.as_str())
@@ -345,7 +329,7 @@ mod tests {
 
     #[test]
     fn arrays_are_flattened_row_major_and_ordered_by_type() {
-        let l = Layout::new(&md(), &HashMap::new()).unwrap();
+        let l = FlatView::new(&md(), &HashMap::new()).unwrap();
         assert_eq!(
             names(&l),
             [
@@ -353,20 +337,23 @@ mod tests {
                 "y[2]", "n", "b"
             ]
         );
-        let a12 = &l.description.model_variables.variables[1];
-        assert_eq!(a12.real.as_ref().unwrap().start, Some(2.0));
+        let a12 = &l.description.variables[1];
+        assert!(
+            matches!(
+                a12.ty,
+                Type::Real {
+                    start: Some(2.0),
+                    ..
+                }
+            ),
+            "{a12:?}"
+        );
         assert_eq!(l.sizes[&4], vec![2, 3]);
-        // y[i] depends on u[1], u[2] (flat indices 7, 8, 1-based); b on everything.
-        let outs = &l
-            .description
-            .model_structure
-            .outputs
-            .as_ref()
-            .unwrap()
-            .unknowns;
+        // y[i] depends on u[1], u[2] (flat indices 6, 7); b on everything.
+        let outs = &l.description.outputs;
         assert_eq!(outs.len(), 3);
-        assert_eq!(outs[0].index, 9);
-        assert_eq!(outs[0].dependencies.as_deref(), Some("7 8"));
+        assert_eq!(outs[0].variable, 8);
+        assert_eq!(outs[0].dependencies, Some(vec![6, 7]));
         assert_eq!(outs[2].dependencies, None);
         assert_eq!(l.elements("u"), Some(vec!["u[1]", "u[2]"]));
         assert_eq!(l.elements("n"), None);
@@ -374,18 +361,12 @@ mod tests {
 
     #[test]
     fn the_structural_parameter_sets_the_sizes() {
-        let l = Layout::new(&md(), &HashMap::from([(1, 4)])).unwrap();
+        let l = FlatView::new(&md(), &HashMap::from([(1, 4)])).unwrap();
         assert_eq!(l.elements("y").unwrap().len(), 4);
         // The start values no longer fit the size: none is claimed.
-        let u1 = l
-            .description
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == "u[1]")
-            .unwrap();
-        assert_eq!(u1.real.as_ref().unwrap().start, None);
-        let l0 = Layout::new(&md(), &HashMap::from([(1, 0)])).unwrap();
+        let u1 = l.description.variable("u[1]").unwrap();
+        assert!(matches!(u1.ty, Type::Real { start: None, .. }), "{u1:?}");
+        let l0 = FlatView::new(&md(), &HashMap::from([(1, 0)])).unwrap();
         assert_eq!(l0.elements("y"), None);
     }
 }
