@@ -8,7 +8,8 @@
 5. the same for FMI 3.0 (target/ssp/PrrTriangle3.ssp, the FMI 3.0 FMUs): `cosim.run` equals the
    CLI's CSV bit for bit (arrays as `comp.var[i]` columns, an element set with `var[i]`, the
    structural parameter `n` set on a bare FMU, a size mismatch raised), and equals the FMI 2.0
-   triangle's values bit for bit."""
+   triangle's values bit for bit;
+6. `output=` selects the columns of `cosim run --output`, bit for bit."""
 import os
 import subprocess
 import threading
@@ -84,6 +85,20 @@ def test_run_with_overrides_methods_and_times_equals_the_cli(tmp_path):
     jac = cosim.run(SSP, method="jacobi", stop=0.2)
     names, rows, _ = cli(tmp_path, SSP, "--method", "jacobi", "--stop", "0.2")
     assert_bit_equal(jac, names, rows)
+
+
+def test_output_selects_the_clis_columns_bit_for_bit(tmp_path):
+    need(SSP, "run `cargo xtask ssp`")
+    names, rows, _ = cli(tmp_path, SSP, "--output", "plant.*,controller.tau_*", "--stop", "0.2")
+    assert names[0] == "time" and all(n.startswith(("plant.", "controller.tau_")) for n in names[1:])
+    for output in (["plant.*", "controller.tau_*"], "plant.*, controller.tau_*"):
+        assert_bit_equal(cosim.run(SSP, output=output, stop=0.2), names, rows)
+    # Empty: time only; a name that selects nothing raises, naming it.
+    assert cosim.run(SSP, output=[], stop=0.01).names == []
+    with pytest.raises(cosim.CosimError, match="'plant.nothing' selects no variable"):
+        cosim.run(SSP, output=["plant.x", "plant.nothing"], stop=0.01)
+    with pytest.raises(TypeError, match="output"):
+        cosim.run(SSP, output=3, stop=0.01)
 
 
 def test_a_bare_fmu_runs_as_the_cli_runs_it(tmp_path):

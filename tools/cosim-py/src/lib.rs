@@ -19,7 +19,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
 
 use cosim::results::Results;
-use cosim::system::{Method, Outcome, Prepared, Request, SimError};
+use cosim::system::{Method, Outcome, Outputs, Prepared, Request, SimError};
 use prr_study::sweep;
 use prr_study::triangle::{Roles, demo_order};
 
@@ -234,6 +234,22 @@ fn set_texts(set: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
         .collect()
 }
 
+/// The `output=` argument: None (every output), a comma-separated string, or a list of names.
+fn outputs(output: Option<&Bound<'_, PyAny>>) -> PyResult<Outputs> {
+    let Some(o) = output.filter(|o| !o.is_none()) else {
+        return Ok(Outputs::All);
+    };
+    if let Ok(text) = o.extract::<String>() {
+        return Ok(Outputs::parse(&text));
+    }
+    let names: Vec<String> = o.extract().map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(
+            "output: expected None, a string of comma-separated names, or a list of names",
+        )
+    })?;
+    Ok(Outputs::Only(names))
+}
+
 fn cosim_error(
     py: Python<'_>,
     message: String,
@@ -253,9 +269,11 @@ fn cosim_error(
 /// `set` maps `component.variable` (a bare FMU: `variable`) to a value, checked as an SSP
 /// binding is. Times not given come from the DefaultExperiment. Returns a `cosim.Result`;
 /// raises `cosim.CosimError` when the run cannot be set up or an FMU fails (its `result`
-/// holds the rows computed up to there).
+/// holds the rows computed up to there). `output` selects the recorded variables, as fmpy's
+/// `output=`: a list of `component.variable` names and patterns (`*`, `?`; patterns match
+/// outputs), or one comma-separated string; None records every output, `[]` only `time`.
 #[pyfunction]
-#[pyo3(signature = (system, parameter_set=None, set=None, step=None, stop=None, start=None, method="ordered", ignore_bindings=false, fmu_logging=false))]
+#[pyo3(signature = (system, parameter_set=None, set=None, step=None, stop=None, start=None, method="ordered", ignore_bindings=false, fmu_logging=false, output=None))]
 #[allow(clippy::too_many_arguments)]
 fn run(
     py: Python<'_>,
@@ -268,6 +286,7 @@ fn run(
     method: &str,
     ignore_bindings: bool,
     fmu_logging: bool,
+    output: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<RunResult>> {
     let method = Method::parse(method).ok_or_else(|| {
         pyo3::exceptions::PyValueError::new_err(format!(
@@ -282,6 +301,7 @@ fn run(
         sets: set_texts(set)?,
         apply_bindings: !ignore_bindings,
         fmu_logging,
+        outputs: outputs(output)?,
         ..Request::default()
     };
     let (ran, log) = py.detach(|| {

@@ -10,8 +10,8 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 
 use cosim::input::InputTable;
-use cosim::results::{CsvWriter, Results, Tolerance, compare};
-use cosim::system::{self, Method, Outcome, SimError, Simulation};
+use cosim::results::{CsvWriter, Recorder, Results, RowCount, Tolerance, compare};
+use cosim::system::{self, Method, Outcome, Outputs, SimError, Simulation};
 
 mod info;
 
@@ -68,6 +68,12 @@ struct RunArgs {
     /// simulate_ssp and fmucontainer do); --set still applies.
     #[arg(long)]
     ignore_bindings: bool,
+    /// Record only these variables: comma-separated `component.variable` names and patterns
+    /// (`*` any characters, `?` one), e.g. 'plant.*,controller.tau_*'. Patterns match outputs;
+    /// an exact name may also name an input, parameter or local. Default: every output. An
+    /// empty selection ('') writes no file. A name or pattern that selects nothing is an error.
+    #[arg(long, value_name = "NAMES")]
+    output: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -174,6 +180,7 @@ fn request(args: &RunArgs) -> Result<system::Request> {
         fmu_logging: args.fmu_logging,
         apply_bindings: !args.ignore_bindings,
         interrupt: Some(interrupt_flag()?),
+        outputs: args.output.as_deref().map_or(Outputs::All, Outputs::parse),
     })
 }
 
@@ -208,8 +215,11 @@ fn check_writable(out: &Path) -> Result<()> {
 }
 
 fn run(system: &Path, set: Option<&str>, args: &RunArgs, out: &Path) -> Result<ExitCode> {
-    check_writable(out)?;
     let req = request(args)?;
+    let file = !req.outputs.is_empty();
+    if file {
+        check_writable(out)?;
+    }
     let mut sim = system::open(system, set, &req).map_err(|e| {
         let e = anyhow::Error::new(e);
         // Say where, unless the message already does.
@@ -222,33 +232,41 @@ fn run(system: &Path, set: Option<&str>, args: &RunArgs, out: &Path) -> Result<E
     for w in sim.warnings() {
         eprintln!("warning: {w}");
     }
-    let mut csv = CsvWriter::create_typed(out, sim.column_names(), &sim.column_types())?;
     let t0 = std::time::Instant::now();
-    let outcome = with_progress(&mut sim, &mut csv);
-    let rows = csv.rows();
-    csv.finish()?;
+    let (outcome, rows) = if file {
+        let mut csv = CsvWriter::create_typed(out, sim.column_names(), &sim.column_types())?;
+        let outcome = with_progress(&mut sim, &mut csv);
+        let rows = csv.rows();
+        csv.finish()?;
+        (outcome, rows)
+    } else {
+        let mut count = RowCount::default();
+        (with_progress(&mut sim, &mut count), count.0)
+    };
     let secs = t0.elapsed().as_secs_f64();
+    // Where the rows are: the file, or nowhere (an empty --output).
+    let (written, kept) = if file {
+        let p = out.display();
+        (format!("written to {p}"), format!("are in {p}"))
+    } else {
+        let none = "computed; empty --output, so no file was written".to_string();
+        (none.clone(), none)
+    };
     match outcome {
         Ok(o) => {
-            eprintln!(
-                "{rows} rows written to {} ({secs:.2} s); {o}",
-                out.display()
-            );
+            eprintln!("{rows} rows {written} ({secs:.2} s); {o}");
             Ok(ExitCode::SUCCESS)
         }
         Err(e @ SimError::Interrupted { .. }) => {
-            eprintln!("{e}: {rows} rows written to {}", out.display());
+            eprintln!("{e}: {rows} rows {written}");
             Ok(ExitCode::from(EXIT_INTERRUPTED))
         }
-        Err(e) => bail!(
-            "the run stopped early ({rows} rows up to there are in {}): {e}",
-            out.display()
-        ),
+        Err(e) => bail!("the run stopped early ({rows} rows up to there {kept}): {e}"),
     }
 }
 
 /// Run with a progress bar (drawn only on a terminal, after half a second).
-fn with_progress(sim: &mut Simulation, csv: &mut CsvWriter) -> Result<Outcome, SimError> {
+fn with_progress(sim: &mut Simulation, rec: &mut dyn Recorder) -> Result<Outcome, SimError> {
     let g = sim.grid();
     let bar = indicatif::ProgressBar::new(1000);
     if let Ok(style) =
@@ -258,7 +276,7 @@ fn with_progress(sim: &mut Simulation, csv: &mut CsvWriter) -> Result<Outcome, S
     }
     bar.set_prefix("run");
     let t0 = std::time::Instant::now();
-    let r = sim.run(csv, &mut |t| {
+    let r = sim.run(rec, &mut |t| {
         if t0.elapsed().as_secs_f64() > 0.5 {
             bar.set_position(((t - g.start) / (g.stop - g.start) * 1000.0) as u64);
         }

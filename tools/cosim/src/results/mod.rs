@@ -1,5 +1,5 @@
 //! Recorded time series: where the master puts each row ([`Recorder`]): a table in memory
-//! ([`Results`]) or a CSV written as the rows come ([`CsvWriter`]), both in fmpy's layout (a
+//! ([`Results`]), a CSV written as the rows come ([`CsvWriter`]) or nothing ([`RowCount`]), both in fmpy's layout (a
 //! header of quoted names, `time` first); reading CSVs back, and the regression comparison
 //! ([`compare`]).
 
@@ -10,5 +10,5 @@ mod table;
 
 pub use compare::{Comparison, Deviation, Tolerance, compare};
 pub use csv::{CsvWriter, FLUSH_INTERVAL};
-pub use record::{ColumnType, Recorder, ResultsError};
+pub use record::{ColumnType, Recorder, ResultsError, RowCount};
 pub use table::Results;

@@ -49,3 +49,14 @@ pub trait Recorder {
     /// Record one row.
     fn record(&mut self, row: &[f64]) -> Result<(), ResultsError>;
 }
+
+/// A recorder that keeps nothing and counts the rows: a run whose output selection is empty.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RowCount(pub u64);
+
+impl Recorder for RowCount {
+    fn record(&mut self, _row: &[f64]) -> Result<(), ResultsError> {
+        self.0 += 1;
+        Ok(())
+    }
+}

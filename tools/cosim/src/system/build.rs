@@ -8,7 +8,7 @@ use super::plan::{Kind, Plan, Probe, Scratch, Transfer, kind_of};
 use super::schedule::{self, Link};
 use super::simulation::{Comp, Structure};
 use super::{Method, Options, SimError, Simulation};
-use crate::import::{Causality, Fmu, ModelDescription, Slave, Variable};
+use crate::import::{Fmu, ModelDescription, Slave, Variable};
 use crate::ssp::{self, Connection, System};
 
 /// A connection resolved to components and variables.
@@ -36,7 +36,8 @@ impl Simulation {
         let warnings = ssp::validate(system, &descriptions)?;
         check_step_sizes(&comps, &grid)?;
         let edges = resolve(system, &comps)?;
-        let plan = plan(&comps, &edges, opts.method)?;
+        let mut plan = plan(&comps, &edges, opts.method)?;
+        plan.probes = super::select::probes(&comps, &opts.outputs)?;
         let names = column_names(&plan.probes);
         let width = names.len().max(edges.len()) + 1;
         let mut sim = Simulation {
@@ -274,41 +275,9 @@ fn plan(comps: &[Comp], edges: &[Edge], method: Method) -> Result<Plan, SimError
             .collect(),
         order,
         into,
-        probes: probes(comps),
+        probes: Vec::new(),
         inputs: Vec::new(),
     })
-}
-
-/// Every output of every component whose type fits a number (Real, Integer, Enumeration,
-/// Boolean; as fmpy records them, by type in declaration order); String outputs are not
-/// recorded.
-fn probes(comps: &[Comp]) -> Vec<Probe> {
-    comps
-        .iter()
-        .enumerate()
-        .map(|(ci, c)| {
-            let mut p = Probe {
-                comp: ci,
-                ..Probe::default()
-            };
-            let mut names: [Vec<String>; 3] = Default::default();
-            for v in &c.md.variables {
-                if v.causality != Causality::Output {
-                    continue;
-                }
-                let (list, k) = match kind_of(v) {
-                    Some(Kind::Real) => (&mut p.real, 0),
-                    Some(Kind::Integer) => (&mut p.integer, 1),
-                    Some(Kind::Boolean) => (&mut p.boolean, 2),
-                    None => continue,
-                };
-                list.push(v.value_reference);
-                names[k].push(format!("{}.{}", c.name, v.name));
-            }
-            p.names = names.concat();
-            p
-        })
-        .collect()
 }
 
 /// `time`, then per component its recorded outputs in the probes' column order.

@@ -33,6 +33,7 @@ mod request;
 mod reuse;
 mod run;
 pub mod schedule;
+mod select;
 mod simulation;
 mod values;
 
@@ -42,5 +43,6 @@ pub use load::{Prepared, load, load_fmu, load_fmus};
 pub use options::{Method, Options};
 pub use request::{Request, open};
 pub use run::Outcome;
+pub use select::Outputs;
 pub use simulation::Simulation;
 pub use values::parse_set;

@@ -3,6 +3,7 @@
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
+use super::Outputs;
 use crate::input::InputTable;
 
 /// How the connections are evaluated within a communication step (see the module docs).
@@ -52,6 +53,8 @@ pub struct Options {
     pub inputs: Option<Arc<InputTable>>,
     /// Set (e.g. by a signal handler) to stop the run at the next communication point.
     pub interrupt: Option<Arc<AtomicBool>>,
+    /// The recorded variables (default: every output).
+    pub outputs: Outputs,
 }
 
 impl Default for Options {
@@ -66,6 +69,7 @@ impl Default for Options {
             apply_bindings: true,
             inputs: None,
             interrupt: None,
+            outputs: Outputs::All,
         }
     }
 }

@@ -30,6 +30,8 @@ pub struct Request {
     pub apply_bindings: bool,
     /// Stops the run at the next communication point when set.
     pub interrupt: Option<Arc<AtomicBool>>,
+    /// The recorded variables (default: every output).
+    pub outputs: super::Outputs,
 }
 
 impl Default for Request {
@@ -44,6 +46,7 @@ impl Default for Request {
             fmu_logging: false,
             apply_bindings: true,
             interrupt: None,
+            outputs: super::Outputs::All,
         }
     }
 }
@@ -86,6 +89,7 @@ impl Request {
             apply_bindings: self.apply_bindings,
             inputs: self.inputs.clone(),
             interrupt: self.interrupt.clone(),
+            outputs: self.outputs.clone(),
         })
     }
 }
