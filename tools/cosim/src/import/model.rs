@@ -287,23 +287,28 @@ impl ModelDescription {
     /// `<ModelStructure>`: true unless the output's entry lists its dependencies and `input`
     /// is not among them.
     pub fn depends(&self, output: u32, input: u32) -> bool {
-        let Some(pos) = self
+        self.declared_dependency(output, input).unwrap_or(true)
+    }
+
+    /// What `<ModelStructure>` declares of output `output` on input `input` (value
+    /// references): None where it declares nothing (`output` is no output, has no entry, or
+    /// its entry has no readable `dependencies` attribute), which FMI reads as "depends".
+    pub fn declared_dependency(&self, output: u32, input: u32) -> Option<bool> {
+        let pos = self
             .variables
             .iter()
-            .position(|v| v.value_reference == output && v.causality == Causality::Output)
-        else {
-            return true;
-        };
-        match self.outputs.iter().find(|o| o.variable == pos) {
-            Some(Output {
-                dependencies: Some(deps),
-                ..
-            }) => deps
-                .iter()
+            .position(|v| v.value_reference == output && v.causality == Causality::Output)?;
+        let deps = self
+            .outputs
+            .iter()
+            .find(|o| o.variable == pos)?
+            .dependencies
+            .as_ref()?;
+        Some(
+            deps.iter()
                 .filter_map(|&i| self.variables.get(i))
                 .any(|v| v.causality == Causality::Input && v.value_reference == input),
-            _ => true,
-        }
+        )
     }
 }
 
@@ -460,6 +465,8 @@ mod tests {
         // An unreadable list, and a variable that is no output: every input.
         assert!(md.depends(4, 2));
         assert!(md.depends(1, 2));
+        assert_eq!(md.declared_dependency(3, 2), Some(false));
+        assert_eq!(md.declared_dependency(4, 2), None);
     }
 
     #[test]
