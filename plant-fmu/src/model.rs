@@ -1,6 +1,7 @@
 //! The PrrPlant model: its table (value references in [`vr`]) and its equations, on the
 //! version-free core `fmu-core`; the crate root exports it for each FMI version.
 
+use fmu_core::time::Time;
 use fmu_core::{
     Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Restored, Store, Variability,
     Variable, real_parameter,
@@ -264,14 +265,20 @@ impl Model for PrrPlant {
 fn step_error(e: PlantError, t0: f64, h: f64) -> ModelError {
     match e {
         PlantError::Kinematics { t, source, .. } => ModelError::discard(format!(
-            "PrrPlant: the step from t = {t0} s to t = {} s failed at t = {t:.6} s: {source}; the plant was rolled back to the start of the step, t = {t0} s (its outputs and fmi2LastSuccessfulTime)",
-            t0 + h
+            "PrrPlant: the step from t = {} s to t = {} s failed at t = {t:.6} s: {source}; the plant was rolled back to the start of the step, t = {} s (its outputs and fmi2LastSuccessfulTime)",
+            Time(t0),
+            Time(t0 + h),
+            Time(t0)
         )),
         // Refused before anything changed (bounded work per call): the instance goes on.
-        e @ PlantError::TooManySubsteps { .. } => {
-            ModelError::refused(format!("PrrPlant: fmi2DoStep(t = {t0}, h = {h}): {e}"))
-        }
-        e => ModelError::error(format!("PrrPlant: fmi2DoStep(t = {t0}, h = {h}): {e}")),
+        e @ PlantError::TooManySubsteps { .. } => ModelError::refused(format!(
+            "PrrPlant: fmi2DoStep(t = {} s, h = {h} s): {e}",
+            Time(t0)
+        )),
+        e => ModelError::error(format!(
+            "PrrPlant: fmi2DoStep(t = {} s, h = {h} s): {e}",
+            Time(t0)
+        )),
     }
 }
 

@@ -153,7 +153,7 @@ fn unreachable_pose_is_a_discard_with_time_pose_and_leg_and_no_nan() {
             fmi2OK
         );
     }
-    assert_eq!(term, 1);
+    assert_eq!(term, 0, "a singularity is a failure, not a request to end");
     assert!(
         (last - t).abs() < 1e-12,
         "last successful time {last} vs {t}"

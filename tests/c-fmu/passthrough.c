@@ -472,6 +472,14 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint
         LOG_ERROR(inst, "fmi2DoStep: step to t = %g goes past stopTime %g", end, inst->stop_time);
         return ret(inst, fmi2Error);
     }
+    /* Test triggers for the master's failure paths: gain = -99 fails the step with fmi2Error,
+     * gain = -999 with fmi2Fatal. */
+    if (inst->gain == -99.0 || inst->gain == -999.0) {
+        fmi2Status st = inst->gain == -99.0 ? fmi2Error : fmi2Fatal;
+        logf_(inst, st, CAT_ERROR, "fmi2DoStep: gain = %g is the test trigger for %s; step from t = %g failed", inst->gain,
+              st == fmi2Error ? "fmi2Error" : "fmi2Fatal", t);
+        return ret(inst, st);
+    }
     for (i = 0; i < N; i++) {
         if (!isfinite(inst->gain * inst->u[i])) {
             logf_(inst, fmi2Discard, CAT_DISCARD, "fmi2DoStep: y_%d = gain * u_%d = %g * %g is not finite; step from t = %g discarded", i + 1,

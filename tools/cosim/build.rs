@@ -3,7 +3,9 @@
 //! 2. the C test FMUs from `tests/c-fmu/`: `Passthrough.fmu` and `PassthroughBroken.fmu` (built
 //!    with `-DOMIT_DOSTEP`, so `fmi2DoStep` is missing) under `OUT_DIR`, exported to the tests
 //!    and benchmarks as `env!("PASSTHROUGH_FMU")` and `env!("PASSTHROUGH_BROKEN_FMU")`; and
-//!    `Integrator.fmu` (`-DINTEGRATOR`, `integrator.xml`) as `env!("INTEGRATOR_FMU")`;
+//!    `Integrator.fmu` (`-DINTEGRATOR`, `integrator.xml`) as `env!("INTEGRATOR_FMU")`, and the
+//!    same binary as a third-party FMU that declares no dependencies
+//!    (`integrator_nodeps.xml`) as `env!("INTEGRATOR_NODEPS_FMU")`;
 //! 3. the FMI 3.0 test FMU `tests/c-fmu3/` (`Gain3.fmu`: a structural parameter, arrays, an
 //!    FMU that ends the run or returns early on request) as `env!("GAIN3_FMU")`.
 //!
@@ -52,6 +54,16 @@ fn main() {
         &["-DINTEGRATOR"],
     );
     println!("cargo:rustc-env=INTEGRATOR_FMU={}", integrator.display());
+    let nodeps_xml = c_fmu.join("integrator_nodeps.xml");
+    println!("cargo:rerun-if-changed={}", nodeps_xml.display());
+    let nodeps = build_fmu(
+        &source,
+        &nodeps_xml,
+        &out,
+        ("IntegratorNoDeps", "Integrator"),
+        &["-DINTEGRATOR"],
+    );
+    println!("cargo:rustc-env=INTEGRATOR_NODEPS_FMU={}", nodeps.display());
 
     // 3. The FMI 3.0 test FMU.
     let c_fmu3 = manifest.join("tests/c-fmu3");

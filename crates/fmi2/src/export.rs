@@ -14,6 +14,7 @@ use crate::types::*;
 use fmi_sys::ffi::{panic_text, slice, slice_mut, str_arg};
 use fmu_core::Status;
 use fmu_core::engine::Engine as _;
+use fmu_core::model::State;
 use fmu_core::variables::Accessor;
 
 /// Run `f` on the instance behind `c` if `func` is allowed in its state; contain panics.
@@ -499,7 +500,7 @@ pub unsafe fn get_status<M: Model>(
             // Steps are never asynchronous: the last step's status is final.
             // SAFETY: writable.
             unsafe {
-                *value = if inst.terminated() {
+                *value = if inst.state() == State::StepFailed {
                     fmi2Discard
                 } else {
                     fmi2OK

@@ -73,7 +73,7 @@ fn panic_is_contained_and_instance_becomes_unusable() {
 }
 
 #[test]
-fn discard_sets_terminated_and_last_successful_time() {
+fn a_failed_step_is_a_discard_without_terminated_and_keeps_the_last_successful_time() {
     let sink = LogSink::default();
     let c = new(&sink);
     init(c);
@@ -98,7 +98,44 @@ fn discard_sets_terminated_and_last_successful_time() {
             fmi2OK
         );
     }
-    assert_eq!((term, t), (1, 0.25));
+    assert_eq!((term, t), (0, 0.25), "a failed step is no request to end");
+    assert_eq!(
+        fmi2DoStep(c, 0.25, 0.25, 1),
+        fmi2Error,
+        "no step after a discarded one"
+    );
+    assert_eq!(fmi2Terminate(c), fmi2OK);
+    // SAFETY: valid instance.
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn a_model_that_ends_by_design_sets_terminated() {
+    let sink = LogSink::default();
+    let c = new(&sink);
+    init(c);
+    assert_eq!(set_u(c, 1.0), fmi2OK);
+    assert_eq!(fmi2DoStep(c, 0.0, 0.25, 1), fmi2OK);
+    assert_eq!(set_u(c, -2.0), fmi2OK);
+    assert_eq!(fmi2DoStep(c, 0.25, 0.25, 1), fmi2Discard);
+    assert!(
+        sink.text().contains("[logStatusDiscard]"),
+        "{}",
+        sink.text()
+    );
+    let (mut term, mut t) = (0, 0.0);
+    // SAFETY: valid out pointers.
+    unsafe {
+        assert_eq!(
+            fmi2GetBooleanStatus(c, fmi2StatusKind::fmi2Terminated as i32, &mut term),
+            fmi2OK
+        );
+        assert_eq!(
+            fmi2GetRealStatus(c, fmi2StatusKind::fmi2LastSuccessfulTime as i32, &mut t),
+            fmi2OK
+        );
+    }
+    assert_eq!((term, t), (1, 0.25), "the model asked to end");
     assert_eq!(
         fmi2DoStep(c, 0.25, 0.25, 1),
         fmi2Error,
@@ -414,9 +451,9 @@ fn crafted_states_with_a_valid_checksum_are_rejected() {
         ),
         ("Fatal state", vec![u(layout::STATE, 1 << 9)], "Fatal"),
         (
-            "stepFailed without a Discard",
-            vec![u(layout::STATE, 1 << 5)],
-            "terminated = false",
+            "terminated without a Discard",
+            vec![(layout::TERMINATED, vec![1u8])],
+            "terminated = true",
         ),
         (
             "Integer above its max",

@@ -83,6 +83,12 @@ impl Model for Gain {
         if u == -1.0 {
             return Err(ModelError::discard(format!("u = -1 at t = {}", ctx.time)));
         }
+        if u == -2.0 {
+            return Err(ModelError::end_simulation(format!(
+                "u = -2 at t = {}: the end",
+                ctx.time
+            )));
+        }
         self.x += h * u;
         Ok(())
     }

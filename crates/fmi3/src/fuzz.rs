@@ -814,9 +814,10 @@ impl<F: Fmu3> Fuzzer<'_, F> {
                 }
                 self.check_outputs();
             }
-            fmi3Discard if outs && !term => {
-                self.fail("fmi3DoStep returned fmi3Discard without terminateSimulation")
-            }
+            // A failed step is no request to end: none of these models ends by design.
+            fmi3Discard if outs && term => self.fail(
+                "fmi3DoStep returned fmi3Discard with terminateSimulation for a step that failed",
+            ),
             _ => self.failed_steps += 1,
         }
         if let Some(b) = before.filter(|_| s == fmi3Error) {

@@ -573,8 +573,9 @@ impl<F: Fmu3> Instance3<F> {
         }
     }
 
-    /// `fmi3DoStep`; the out-arguments: no event handling, `terminateSimulation` after a
-    /// discarded step, no early return, the last successful time.
+    /// `fmi3DoStep`; the out-arguments: no event handling, `terminateSimulation` where the
+    /// model ends the simulation by design (a discarded step that failed leaves it false),
+    /// no early return, the last successful time.
     pub fn do_step(&mut self, t: f64, h: f64) -> (Status, bool, f64) {
         let e = self.engine();
         let st = e.do_step(t, h);

@@ -20,6 +20,7 @@ pub mod engine;
 pub mod fuzz;
 pub mod model;
 pub mod table;
+pub mod time;
 pub mod units;
 pub mod variables;
 

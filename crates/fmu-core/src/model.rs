@@ -202,6 +202,10 @@ pub struct ModelError {
     /// model's work limit): `fmi2Error` for the call, but the instance keeps its state and
     /// may go on (with a shorter step).
     pub refused: bool,
+    /// The model asks to end the simulation (a designed end, e.g. a stop condition it
+    /// reached): with `Discard` from a step, FMI 2.0 fmi2Terminated = true and FMI 3.0
+    /// terminateSimulation = true. A plain failure to complete a step leaves it false.
+    pub end_simulation: bool,
 }
 
 impl ModelError {
@@ -211,6 +215,7 @@ impl ModelError {
             status: Status::Error,
             message: message.into(),
             refused: false,
+            end_simulation: false,
         }
     }
     /// The call is refused before anything changed: `Error`, the instance state stays.
@@ -220,12 +225,23 @@ impl ModelError {
             ..Self::error(message)
         }
     }
-    /// The step could not be completed; the master may stop or retry (CS fmi2Discard).
+    /// The step could not be completed, a failure (CS fmi2Discard with fmi2Terminated =
+    /// false; FMI 3.0 fmi3Discard with terminateSimulation = false): the master may go back
+    /// to a saved state and retry, or stop with an error.
     pub fn discard(message: impl Into<String>) -> Self {
         ModelError {
             status: Status::Discard,
             message: message.into(),
             refused: false,
+            end_simulation: false,
+        }
+    }
+    /// The model ends the simulation by design at the start of this step (CS fmi2Discard
+    /// with fmi2Terminated = true; FMI 3.0 terminateSimulation = true): a normal end.
+    pub fn end_simulation(message: impl Into<String>) -> Self {
+        ModelError {
+            end_simulation: true,
+            ..Self::discard(message)
         }
     }
 }

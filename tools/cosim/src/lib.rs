@@ -18,3 +18,4 @@ pub mod input;
 pub mod results;
 pub mod ssp;
 pub mod system;
+pub mod time;

@@ -70,10 +70,22 @@ struct RunArgs {
     ignore_bindings: bool,
 }
 
+/// The exit codes of `cosim run` (docs/master.md; tests/exit_codes.rs).
+const RUN_EXIT_CODES: &str = "Exit codes:
+  0    completed at the stop time, or an FMU ended the simulation by design (FMI 2.0
+       fmi2Discard with fmi2Terminated = true, FMI 3.0 terminateSimulation = true)
+  1    a model failed during the run (fmi2Error/fmi3Error, Fatal, or a Discard the FMU did
+       not mark as an end; the message names the component, the time and the FMU's reason),
+       or the run could not be set up or its results not written
+  2    the command line is invalid
+  130  interrupted by SIGINT or SIGTERM
+The rows computed up to the end are in the CSV in every case.";
+
 #[derive(Subcommand)]
 enum Cmd {
     /// Co-simulate a system (.ssp archive or .ssd) or a bare FMU (.fmu) and stream its results
     /// to a CSV (time plus every output).
+    #[command(after_help = RUN_EXIT_CODES)]
     Run {
         system: PathBuf,
         /// Use this parameter set (resources/<NAME>.ssv) instead of the SSD's default binding.
@@ -240,6 +252,7 @@ fn run(system: &Path, set: Option<&str>, args: &RunArgs, out: &Path) -> Result<E
             eprintln!("{e}: {rows} rows written to {}", out.display());
             Ok(ExitCode::from(EXIT_INTERRUPTED))
         }
+        // A model failure (or a failure to record): exit 1, the rows so far kept.
         Err(e) => bail!(
             "the run stopped early ({rows} rows up to there are in {}): {e}",
             out.display()
@@ -277,10 +290,10 @@ fn compare_files(expected: &Path, actual: &Path, rtol: f64, atol: f64) -> Result
     }
     if let Some(w) = c.worst.as_ref().filter(|w| w.ratio > 0.0) {
         println!(
-            "worst point: column '{}' row {} (t = {}): expected {:?}, actual {:?}, |diff| = {:.3e} = {:.3} x tolerance",
+            "worst point: column '{}' row {} (t = {} s): expected {:?}, actual {:?}, |diff| = {:.3e} = {:.3} x tolerance",
             w.column,
             w.row,
-            w.time,
+            cosim::time::Time(w.time),
             w.expected,
             w.actual,
             (w.actual - w.expected).abs(),

@@ -121,12 +121,14 @@ fn compare_fails_with_the_worst_point_on_a_deviation() {
 }
 
 #[test]
-fn an_fmu_ending_the_run_mid_way_says_so_in_words_and_keeps_the_results() {
+fn a_plant_failing_mid_way_exits_1_naming_component_time_and_reason_and_keeps_the_results() {
     require!(artifacts::triangle_ssp());
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("fail.csv");
-    // A 2 kN load on axis 2 from 0.1 s drives the platform out of its workspace: PrrPlant
-    // discards the step and asks to terminate (fmi2Terminated), which ends the run normally.
+    // A 2 kN load on axis 2 from 0.1 s drives the platform out of its workspace (a type-II
+    // singularity): PrrPlant discards the step, a failure, not a request to end the
+    // simulation (fmi2Terminated = false). Until issue 18 the engine set fmi2Terminated on
+    // every Discard and this run ended "normally" with exit 0.
     let o = cosim(&[
         "run",
         ssp().to_str().unwrap(),
@@ -140,11 +142,15 @@ fn an_fmu_ending_the_run_mid_way_says_so_in_words_and_keeps_the_results() {
         "plant.dist_duration=0",
     ]);
     let t = text(&o);
-    assert!(o.status.success(), "{t}");
+    assert_eq!(o.status.code(), Some(1), "{t}");
     assert!(
-        t.contains("component 'plant' ended the simulation at t = 0.12") && t.contains("leg"),
+        t.contains("at t = 0.12 s: component 'plant' could not complete the step")
+            && t.contains("a model failure")
+            && t.contains("the FMU said: ")
+            && t.contains("leg"),
         "{t}"
     );
+    assert!(!t.contains("0.12000000000000001"), "readable times: {t}");
     let csv = std::fs::read_to_string(&out).expect("the results so far are written");
     let rows = csv.lines().count() - 1;
     assert!(

@@ -27,6 +27,7 @@ use std::any::Any;
 use super::log::{Category, Logger, Sink};
 use super::snapshot::{self, Snapshot, SnapshotError, time_tolerance};
 use crate::model::{Context, Model, ModelError, ModelInfo, Restored, State, Status, Store};
+use crate::time::Time;
 use crate::variables::{Accessor, Causality, Dependencies, EnumType, VarType, Variable};
 
 /// The adapter's function names, as the engine's messages use them (`fmi2SetReal: ...`).
@@ -237,7 +238,8 @@ pub trait Engine<S: Sink>: Send {
     /// The time (s) reached by the last successful step.
     fn last_successful_time(&self) -> f64;
 
-    /// True after a step was discarded (the FMU cannot continue).
+    /// True after the model ended the simulation by design (a Discard from
+    /// [`ModelError::end_simulation`]); false after a step that failed.
     fn terminated(&self) -> bool;
 
     /// Log an error message (the adapter's own checks).
@@ -344,7 +346,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         let status = e.status;
         self.logger.status(
             status,
-            &format!("{func} at t = {}: {}", self.cur.time, e.message),
+            &format!("{func} at t = {} s: {}", Time(self.cur.time), e.message),
         );
         match status {
             Status::Error if !e.refused => self.cur.state = State::Error,
@@ -376,7 +378,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if self.cur.state == State::Error {
             // The model is not run after an error (its state may be the one the error left):
             // the outputs stay uncomputed, and every getter answers as the failed one did.
-            self.logger.status(Status::Error, &format!("{func}: the outputs were not computed since the error at t = {}; they are not usable (call {} or {} to an earlier state)", self.cur.time, self.names.reset, self.names.set_fmu_state));
+            self.logger.status(Status::Error, &format!("{func}: the outputs were not computed since the error at t = {} s; they are not usable (call {} or {} to an earlier state)", Time(self.cur.time), self.names.reset, self.names.set_fmu_state));
             return Status::Error;
         }
         if let Err(e) = self.ctx_run(|m, c| m.calculate(c)) {
@@ -650,7 +652,7 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
             self.logger.log(
                 Status::Ok,
                 Category::Events,
-                &format!("initialized at t = {t}"),
+                &format!("initialized at t = {} s", Time(t)),
             );
         }
         st
@@ -827,7 +829,7 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
         let func = self.names.do_step;
         let now = self.cur.time;
         if !(h.is_finite() && h > 0.0) {
-            self.logger.status(Status::Error, &format!("{func}: communication step size {h} at t = {now} must be a positive finite number"));
+            self.logger.status(Status::Error, &format!("{func}: communication step size {h} at t = {} s must be a positive finite number", Time(now)));
             return Status::Error;
         }
         if !(t + h).is_finite() {
@@ -840,7 +842,7 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
             return Status::Error;
         }
         if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
-            self.logger.status(Status::Error, &format!("{func}: currentCommunicationPoint {t} does not match the FMU's time {now}; steps must be contiguous (use {} to go back)", self.names.set_fmu_state));
+            self.logger.status(Status::Error, &format!("{func}: currentCommunicationPoint {} s does not match the FMU's time {} s; steps must be contiguous (use {} to go back)", Time(t), Time(now), self.names.set_fmu_state));
             return Status::Error;
         }
         if let Some(stop) = self.cur.stop_time {
@@ -848,7 +850,9 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
                 self.logger.status(
                     Status::Error,
                     &format!(
-                        "{func}: step from {t} by {h} goes past the stop time {stop} given in {}",
+                        "{func}: step from t = {} s by {h} s goes past the stop time {} s given in {}",
+                        Time(t),
+                        Time(stop),
                         self.names.setup_experiment
                     ),
                 );
@@ -872,7 +876,8 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
             }
             Err(e) if e.status == Status::Discard => {
                 self.cur.state = State::StepFailed;
-                self.cur.terminated = true;
+                // Terminated only where the model asks to end: a failed step is no end.
+                self.cur.terminated = e.end_simulation;
                 self.cur.dirty = true;
                 self.fail(func, e)
             }

@@ -235,7 +235,7 @@ pub fn deserialize<M: Model>(
 }
 
 /// The instance part of a decoded state: a state an instance can be saved in (not Fatal),
-/// the Discard flag where only a Discard leads, finite times with `start <= time <= stop`
+/// the terminated flag only where a Discard leads, finite times with `start <= time <= stop`
 /// (within [`time_tolerance`]), time = fmi2LastSuccessfulTime (both move together), and
 /// time = start time before initialization (only fmi2DoStep advances it).
 #[doc(hidden)]
@@ -244,9 +244,10 @@ pub fn check_times<M: Model>(s: &Snapshot<M>) -> Result<(), String> {
     if s.state == Fatal {
         return Err("the instance state is Fatal, which no FMU state can be saved in".into());
     }
-    // A Discard is the only way to stepFailed, and only reset clears the flag.
+    // Only a Discard that ends the simulation sets the flag (it leads to stepFailed), and
+    // only reset clears it; a Discard that is a failure leaves it false.
     let discard_ok = match s.state {
-        StepFailed => s.terminated,
+        StepFailed => true,
         Instantiated | InitializationMode | StepComplete => !s.terminated,
         Terminated | Error | Fatal => true,
     };

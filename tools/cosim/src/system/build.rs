@@ -28,7 +28,7 @@ impl Simulation {
     pub fn from_fmus(
         system: &System,
         fmus: &HashMap<String, Fmu>,
-        opts: Options,
+        mut opts: Options,
     ) -> Result<Simulation, SimError> {
         let grid = super::TimeGrid::new(opts.start, opts.stop, opts.step)?;
         let (comps, descriptions) = instantiate(system, fmus, &opts)?;
@@ -38,7 +38,12 @@ impl Simulation {
         let warnings = ssp::validate(system, &descriptions)?;
         check_step_sizes(&comps, &grid)?;
         let edges = resolve(system, &comps)?;
-        let plan = plan(&comps, &edges, opts.method)?;
+        let (plan, fallback) = plan(&comps, &edges, opts.method)?;
+        let mut warnings = warnings;
+        if let Some(w) = fallback {
+            opts.method = Method::GaussSeidel;
+            warnings.push(w);
+        }
         let names = column_names(&plan.probes);
         let width = names.len().max(edges.len()) + 1;
         let mut sim = Simulation {
@@ -206,24 +211,28 @@ fn resolve(system: &System, comps: &[Comp]) -> Result<Vec<Edge>, SimError> {
 /// Whether output `out` of `md` depends directly on input `input` (value references), from
 /// the ModelStructure (no entry or no `dependencies` attribute: on every input).
 fn depends(md: &FmiModelDescription, out: u32, input: u32) -> bool {
+    declared(md, out, input).unwrap_or(true)
+}
+
+/// What the ModelStructure declares of output `out` on input `input`: None where it
+/// declares nothing (no entry, or no `dependencies` attribute).
+fn declared(md: &FmiModelDescription, out: u32, input: u32) -> Option<bool> {
     let vars = &md.model_variables.variables;
-    let Some(pos) = vars
+    let pos = vars
         .iter()
-        .position(|v| v.value_reference == out && v.causality() == "output")
-    else {
-        return true;
-    };
+        .position(|v| v.value_reference == out && v.causality() == "output")?;
     let unknown = md
         .model_structure
         .outputs
         .as_ref()
         .and_then(|o| o.unknowns.iter().find(|u| u.index as usize == pos + 1));
     match unknown.map(|u| u.dependency_indices()) {
-        Some(Ok(Some(deps))) => deps
-            .iter()
-            .filter_map(|i| md.variable_by_index(*i))
-            .any(|v| v.causality() == "input" && v.value_reference == input),
-        _ => true,
+        Some(Ok(Some(deps))) => Some(
+            deps.iter()
+                .filter_map(|i| md.variable_by_index(*i))
+                .any(|v| v.causality() == "input" && v.value_reference == input),
+        ),
+        _ => None,
     }
 }
 
@@ -258,7 +267,14 @@ fn batches(edges: &[Edge], idx: impl IntoIterator<Item = usize>) -> Vec<Transfer
     out
 }
 
-fn plan(comps: &[Comp], edges: &[Edge], method: Method) -> Result<Plan, SimError> {
+/// The plan of the exchange, and the warning where an assumed loop makes `Ordered` fall back
+/// to `GaussSeidel` (the caller switches the method).
+fn plan(
+    comps: &[Comp],
+    edges: &[Edge],
+    method: Method,
+) -> Result<(Plan, Option<String>), SimError> {
+    let mut fallback = None;
     let links: Vec<Link> = edges
         .iter()
         .map(|e| Link {
@@ -273,24 +289,23 @@ fn plan(comps: &[Comp], edges: &[Edge], method: Method) -> Result<Plan, SimError
         // Gauss-Seidel initializes with one pass in its stepping order instead.
         (Method::GaussSeidel, Err(_)) => Vec::new(),
         (Method::Ordered, Err(cycle)) => {
-            let names: Vec<String> = cycle
-                .iter()
-                .map(|&e| {
-                    let e = &edges[e];
-                    format!(
-                        "{}.{} -> {}.{}",
-                        comps[e.src].name, e.src_var.name, comps[e.dst].name, e.dst_var.name
-                    )
-                })
-                .collect();
-            return Err(SimError::AlgebraicLoop(names.join(", ")));
+            let names = cycle_text(comps, edges, &cycle);
+            // Declared feedthrough alone, without the outputs that declare nothing: no cycle
+            // means the loop is only assumed (FMI 2.0: undeclared = on every input).
+            if schedule::stages(&links, |c, o, i| declared(&comps[c].md, o, i) == Some(true))
+                .is_err()
+            {
+                return Err(SimError::AlgebraicLoop(names));
+            }
+            fallback = Some(fallback_warning(comps, edges, &cycle, &names));
+            Vec::new()
         }
     };
     let order = schedule::component_order(comps.len(), &links);
     let into = (0..comps.len())
         .map(|c| batches(edges, (0..edges.len()).filter(|&e| edges[e].dst == c)))
         .collect();
-    Ok(Plan {
+    let plan = Plan {
         stages: stages_idx
             .into_iter()
             .map(|st| batches(edges, st))
@@ -299,7 +314,48 @@ fn plan(comps: &[Comp], edges: &[Edge], method: Method) -> Result<Plan, SimError
         into,
         probes: probes(comps),
         inputs: Vec::new(),
-    })
+    };
+    Ok((plan, fallback))
+}
+
+/// The connections of a cycle, `a.y -> b.u, ...`.
+fn cycle_text(comps: &[Comp], edges: &[Edge], cycle: &[usize]) -> String {
+    let names: Vec<String> = cycle
+        .iter()
+        .map(|&e| {
+            let e = &edges[e];
+            format!(
+                "{}.{} -> {}.{}",
+                comps[e.src].name, e.src_var.name, comps[e.dst].name, e.dst_var.name
+            )
+        })
+        .collect();
+    names.join(", ")
+}
+
+/// The warning of the Gauss-Seidel fallback: the components on the cycle whose outputs
+/// declare no dependencies, and what that means.
+fn fallback_warning(comps: &[Comp], edges: &[Edge], cycle: &[usize], loop_text: &str) -> String {
+    let mut silent: Vec<String> = Vec::new();
+    for (k, &e) in cycle.iter().enumerate() {
+        let (into, out) = (&edges[e], &edges[cycle[(k + 1) % cycle.len()]]);
+        let c = &comps[into.dst];
+        let text = format!("'{}' ({})", c.name, c.md.model_name);
+        if declared(
+            &c.md,
+            out.src_var.value_reference,
+            into.dst_var.value_reference,
+        )
+        .is_none()
+            && !silent.contains(&text)
+        {
+            silent.push(text);
+        }
+    }
+    format!(
+        "component {} declares no dependencies of its outputs (no <ModelStructure><Outputs> dependencies in its modelDescription.xml, which FMI 2.0 reads as every output depending on every input), so the connections {loop_text} form an assumed algebraic loop; running --method gauss-seidel instead of ordered (the components step one after the other in connection order, each with the new outputs of those before it). Declare the dependencies in the FMU, or choose --method gauss-seidel or jacobi, to run without this fallback",
+        silent.join(", component ")
+    )
 }
 
 /// Every output of every component whose type fits a number (Real, Integer, Enumeration,

@@ -6,8 +6,19 @@ use std::sync::atomic::Ordering;
 use super::plan::{Kind, Scratch, Transfer};
 use super::simulation::Comp;
 use super::{Method, SimError, Simulation};
+use crate::import::LogMessage;
 use crate::import::StepOutcome;
 use crate::results::Recorder;
+use crate::time::Time;
+
+/// The FMU's reason for a failed step: its last messages at Discard, Error or Fatal (the
+/// messages of the step), at most three.
+#[cold]
+fn failure_reason(log: &[LogMessage]) -> Vec<String> {
+    let bad: Vec<&LogMessage> = log.iter().filter(|m| m.status as i32 >= 2).collect();
+    let from = bad.len().saturating_sub(3);
+    bad[from..].iter().map(|m| m.message.clone()).collect()
+}
 
 /// How a run ended that is not an error.
 #[derive(Clone, Debug, PartialEq)]
@@ -31,7 +42,8 @@ impl std::fmt::Display for Outcome {
             Outcome::Completed => f.write_str("completed at the stop time"),
             Outcome::Terminated { component, time } => write!(
                 f,
-                "component '{component}' ended the simulation at t = {time} (it asked to terminate: fmi2DoStep returned fmi2Discard with fmi2Terminated = true, or fmi3DoStep terminateSimulation = true)"
+                "component '{component}' ended the simulation at t = {} s (it asked to terminate: fmi2DoStep returned fmi2Discard with fmi2Terminated = true, or fmi3DoStep terminateSimulation = true)",
+                Time(*time)
             ),
         }
     }
@@ -242,6 +254,8 @@ impl Simulation {
                 time: t,
                 component: comp.name.clone(),
                 last: last_successful_time,
+                version: if comp.inst.layout().is_some() { 3 } else { 2 },
+                reason: failure_reason(&comp.inst.log_messages()),
             }),
         }
     }

@@ -2,7 +2,8 @@
  * The master's FMI 3.0 Co-Simulation test double: structural parameter n (1..8), array input
  * u[n], array output y[n] = k u[n] (direct feedthrough), x += h sum(u) per step, a step count.
  * stop_at: from that time on fmi3DoStep answers terminateSimulation = true; early = true:
- * fmi3DoStep returns earlyReturn = true half way (although the master did not allow it).
+ * fmi3DoStep returns earlyReturn = true half way (although the master did not allow it);
+ * fail_at: from that time on fmi3DoStep fails, fmi3Discard with terminateSimulation = false.
  * No global state: everything lives in the instance.
  */
 #include <stdbool.h>
@@ -24,7 +25,7 @@ typedef struct {
     LogFn log;
     Mode mode;
     uint64_t n;
-    double k, u[N_MAX], x, stop_at, time;
+    double k, u[N_MAX], x, stop_at, fail_at, time;
     bool early;
     int32_t steps;
 } Gain;
@@ -36,6 +37,7 @@ static void reset(Gain *g) {
     for (int i = 0; i < N_MAX; i++) g->u[i] = i + 1;
     g->x = 0;
     g->stop_at = 1e300;
+    g->fail_at = 1e300;
     g->early = false;
     g->steps = 0;
     g->time = 0;
@@ -120,6 +122,11 @@ EXPORT Status fmi3DoStep(void *i, double t, double h, bool noSet, bool *event, b
         g->time = *last;
         return OK;
     }
+    if (t + h > g->fail_at) {
+        *last = t;
+        if (g->log) g->log(g->env, Discard, "logStatusDiscard", "fmi3DoStep: the step passes fail_at; discarded");
+        return Discard;
+    }
     double s = 0;
     for (uint64_t j = 0; j < g->n; j++) s += g->u[j];
     g->x += h * s;
@@ -143,6 +150,7 @@ EXPORT Status fmi3GetFloat64(void *i, const uint32_t vr[], size_t nvr, double v[
         case 4: for (size_t e = 0; e < len; e++) v[k + e] = g->k * g->u[e]; break;
         case 5: v[k] = g->x; break;
         case 6: v[k] = g->stop_at; break;
+        case 9: v[k] = g->fail_at; break;
         default: return error(g, "fmi3GetFloat64: no such Float64 variable");
         }
         k += len;
@@ -161,6 +169,7 @@ EXPORT Status fmi3SetFloat64(void *i, const uint32_t vr[], size_t nvr, const dou
         case 2: g->k = v[k]; break;
         case 3: memcpy(g->u, v + k, len * sizeof(double)); break;
         case 6: g->stop_at = v[k]; break;
+        case 9: g->fail_at = v[k]; break;
         default: return error(g, "fmi3SetFloat64: variable cannot be set");
         }
         k += len;

@@ -370,6 +370,7 @@ impl Instance {
     #[cold]
     fn discarded(&mut self, t: f64) -> StepOutcome {
         self.phase = Phase::StepFailed;
+        let t = crate::time::Time(t);
         let mut terminated: fmi2Boolean = fmi2False;
         // SAFETY: a live component; `terminated` is writable.
         let s1 = unsafe {
@@ -393,7 +394,7 @@ impl Instance {
             tracing::warn!(
                 target: "cosim::import",
                 instance = self.base.name.as_str(),
-                "fmi2DoStep at t = {t} was discarded and the FMU did not answer fmi2GetBooleanStatus(fmi2Terminated) \
+                "fmi2DoStep at t = {t} s was discarded and the FMU did not answer fmi2GetBooleanStatus(fmi2Terminated) \
                  (status {s1}) or fmi2GetRealStatus(fmi2LastSuccessfulTime) (status {s2})"
             );
         }
@@ -408,11 +409,13 @@ impl Instance {
         else {
             unreachable!("built above")
         };
-        let last = last_successful_time.map_or("unknown".to_string(), |l| format!("t = {l}"));
+        let last = last_successful_time.map_or("unknown".to_string(), |l| {
+            format!("t = {} s", crate::time::Time(l))
+        });
         if terminated {
-            tracing::info!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2DoStep at t = {t}: the FMU ends the simulation (fmi2Terminated), last successful time {last}");
+            tracing::info!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2DoStep at t = {t} s: the FMU ends the simulation (fmi2Terminated), last successful time {last}");
         } else {
-            tracing::warn!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2DoStep at t = {t}: the FMU could not complete the step (fmi2Discard), last successful time {last}");
+            tracing::debug!(target: "cosim::import", instance = self.base.name.as_str(), "fmi2DoStep at t = {t} s: the FMU could not complete the step (fmi2Discard), last successful time {last}");
         }
         outcome
     }

@@ -566,11 +566,14 @@ impl Instance {
 
     #[cold]
     fn ended(&mut self, t: f64, last: Option<f64>, terminated: bool) -> StepOutcome {
-        let at = last.map_or("unknown".to_string(), |l| format!("t = {l}"));
+        let t = crate::time::Time(t);
+        let at = last.map_or("unknown".to_string(), |l| {
+            format!("t = {} s", crate::time::Time(l))
+        });
         if terminated {
-            tracing::info!(target: "cosim::import", instance = self.base.name.as_str(), "fmi3DoStep at t = {t}: the FMU ends the simulation (terminateSimulation), last successful time {at}");
+            tracing::info!(target: "cosim::import", instance = self.base.name.as_str(), "fmi3DoStep at t = {t} s: the FMU ends the simulation (terminateSimulation), last successful time {at}");
         } else {
-            tracing::warn!(target: "cosim::import", instance = self.base.name.as_str(), "fmi3DoStep at t = {t}: the FMU could not complete the step (fmi3Discard), last successful time {at}");
+            tracing::debug!(target: "cosim::import", instance = self.base.name.as_str(), "fmi3DoStep at t = {t} s: the FMU could not complete the step (fmi3Discard), last successful time {at}");
         }
         StepOutcome::Discarded {
             terminated,
@@ -821,8 +824,9 @@ impl FmiInstance for Instance {
             0 | 1 if early != 0 && last.is_none_or(|l| l < t + h) => Err(self.refused(
                 "fmi3DoStep",
                 format!(
-                    "the FMU returned early (earlyReturn = true, lastSuccessfulTime = {}) from the step at t = {t}, although it was instantiated with earlyReturnAllowed = false",
-                    last.map_or("unknown".into(), |l| l.to_string())
+                    "the FMU returned early (earlyReturn = true, lastSuccessfulTime = {}) from the step at t = {} s, although it was instantiated with earlyReturnAllowed = false",
+                    last.map_or("unknown".into(), |l| l.to_string()),
+                    crate::time::Time(t)
                 ),
             )),
             0 | 1 => {
