@@ -17,10 +17,14 @@ fn system(dir: &Path, integrator: &str) -> PathBuf {
     let mut sys = System::new("Loop");
     let mut nd = Component::fmu("nd", "resources/Integrator.fmu");
     let mut p = Component::fmu("p", "resources/Passthrough.fmu");
-    nd.connectors.push(Connector::real("u_2", ConnectorKind::Input));
-    nd.connectors.push(Connector::real("y_1", ConnectorKind::Output));
-    p.connectors.push(Connector::real("u_1", ConnectorKind::Input));
-    p.connectors.push(Connector::real("y_1", ConnectorKind::Output));
+    nd.connectors
+        .push(Connector::real("u_2", ConnectorKind::Input));
+    nd.connectors
+        .push(Connector::real("y_1", ConnectorKind::Output));
+    p.connectors
+        .push(Connector::real("u_1", ConnectorKind::Input));
+    p.connectors
+        .push(Connector::real("y_1", ConnectorKind::Output));
     sys.components.extend([nd, p]);
     sys.connections
         .push(Connection::new("nd", "y_1", "p", "u_1"));

@@ -39,6 +39,7 @@ mod archive;
 mod error;
 mod model;
 mod validate;
+mod wellformed;
 mod xml;
 
 pub use archive::{SSD_FILE_NAME, SspArchive, write_ssp};

@@ -533,6 +533,7 @@ fn check_version(what: &str, version: &str) -> Result<(), SspError> {
 
 /// Parse a `SystemStructure.ssd`. Source bindings are not resolved (see `SspArchive`).
 pub fn parse_ssd(xml: &str, what: &str) -> Result<System, SspError> {
+    super::wellformed::check(xml, what)?;
     check_root(xml, what, "SystemStructureDescription", NS_SSD)?;
     let doc: SsdXml = quick_xml::de::from_str(xml).map_err(|e| parse_err(what, e.to_string()))?;
     check_version(what, &doc.version)?;
@@ -724,6 +725,7 @@ fn connection_from_xml(c: ConnectionXml, what: &str) -> Result<Connection, SspEr
 
 /// Parse an `.ssv` document.
 pub fn parse_ssv(xml: &str, what: &str) -> Result<ParameterSet, SspError> {
+    super::wellformed::check(xml, what)?;
     check_root(xml, what, "ParameterSet", NS_SSV)?;
     let doc: ParameterSetXml =
         quick_xml::de::from_str(xml).map_err(|e| parse_err(what, e.to_string()))?;
