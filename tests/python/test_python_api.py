@@ -95,16 +95,20 @@ def test_a_bare_fmu_runs_as_the_cli_runs_it(tmp_path):
     assert "x_ref" in res.names  # a bare FMU's columns carry no component prefix
 
 
-def test_an_fmu_ending_the_run_is_a_status_with_its_message(tmp_path):
+def test_a_plant_singularity_mid_run_raises_with_component_time_and_reason(tmp_path):
+    # Until issue 18 the engine set fmi2Terminated on every Discard, and this crash was a
+    # result with status "terminated"; the plant's singularity is a failure, not an end.
     need(SSP, "run `cargo xtask ssp`")
     sets = ["--set", "plant.dist_force=2000", "--set", "plant.dist_start=0.1", "--stop", "0.3"]
-    names, rows, _ = cli(tmp_path, SSP, *sets)
-    res = cosim.run(SSP, set={"plant.dist_force": 2000, "plant.dist_start": 0.1}, stop=0.3)
-    assert res.status == "terminated"
-    assert "component 'plant' ended the simulation" in res.message
+    names, rows, _ = cli(tmp_path, SSP, *sets, ok=False)
+    with pytest.raises(cosim.CosimError) as e:
+        cosim.run(SSP, set={"plant.dist_force": 2000, "plant.dist_start": 0.1}, stop=0.3)
+    text = str(e.value)
+    assert "component 'plant' could not complete the step" in text and "at t = 0.1" in text
     # The FMU's own words (logged by the plant) come with it.
-    assert "type-II singularity" in res.message and any("type-II singularity" in m for m in res.log)
-    assert_bit_equal(res, names, rows)
+    assert "type-II singularity" in text and any("type-II singularity" in m for m in e.value.result.log)
+    assert e.value.result.status == "error"
+    assert_bit_equal(e.value.result, names, rows)
 
 
 def test_a_missing_system_raises_with_the_path():

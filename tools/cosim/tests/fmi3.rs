@@ -138,7 +138,7 @@ fn an_early_return_that_was_not_allowed_is_an_error_keeping_the_rows() {
     assert!(!ok);
     assert!(
         t.contains("fmi3DoStep")
-            && t.contains("returned early (earlyReturn = true, lastSuccessfulTime = 0.05)"),
+            && t.contains("returned early (earlyReturn = true, lastSuccessfulTime = 0.05 s)"),
         "{t}"
     );
     assert!(t.contains("earlyReturnAllowed = false"), "{t}");

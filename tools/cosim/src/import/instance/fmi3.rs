@@ -825,7 +825,7 @@ impl FmiInstance for Instance {
                 "fmi3DoStep",
                 format!(
                     "the FMU returned early (earlyReturn = true, lastSuccessfulTime = {}) from the step at t = {} s, although it was instantiated with earlyReturnAllowed = false",
-                    last.map_or("unknown".into(), |l| l.to_string()),
+                    last.map_or("unknown".into(), |l| format!("{} s", crate::time::Time(l))),
                     crate::time::Time(t)
                 ),
             )),
