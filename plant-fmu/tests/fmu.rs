@@ -161,7 +161,8 @@ fn unreachable_pose_is_a_discard_with_time_pose_and_leg_and_no_nan() {
     // The message says what is true: the plant went back to the start of the step.
     assert!(
         log.contains(&format!(
-            "rolled back to the start of the step, t = {last} s"
+            "rolled back to the start of the step, t = {} s",
+            fmu_core::time::Time(last)
         )),
         "{log}"
     );
