@@ -396,18 +396,27 @@ pub fn write_csv_rows(rows: &[CsvRow], axes: usize, path: &Path) -> std::io::Res
     w.flush()
 }
 
-/// The failed runs, grouped by their error: one line per distinct error with how many runs
-/// it stopped and the first of them.
+/// The failed runs, grouped by the master's error (the FMU's own words, which name each run's
+/// pose and numbers, are left out of the grouping): one line per distinct error with how many
+/// runs it stopped and the first of them, with the first's full text.
 pub fn error_summary(failed: &[&Row]) -> String {
-    let mut groups: Vec<(&str, usize, &Row)> = Vec::new();
+    let key = |status: &str| {
+        status
+            .split("; the FMU said: ")
+            .next()
+            .unwrap_or("")
+            .to_string()
+    };
+    let mut groups: Vec<(String, &str, usize, &Row)> = Vec::new();
     for r in failed {
-        match groups.iter_mut().find(|g| g.0 == r.status) {
-            Some(g) => g.1 += 1,
-            None => groups.push((&r.status, 1, r)),
+        let k = key(&r.status);
+        match groups.iter_mut().find(|g| g.0 == k) {
+            Some(g) => g.2 += 1,
+            None => groups.push((k, &r.status, 1, r)),
         }
     }
     let mut s = format!("error: {} of the runs stopped early:", failed.len());
-    for (err, n, first) in groups {
+    for (_, err, n, first) in groups {
         let sample = first
             .task
             .sample
