@@ -1,46 +1,13 @@
-//! Which variables are recorded ([`Outputs`]): every output of every component (the default),
-//! or those a selection names, as fmpy's `output=` and Ecos's CSV configuration do.
+//! Which variables are recorded: every output of every component (the default), or those an
+//! [`Outputs`] selection names, as fmpy's `output=` and Ecos's CSV configuration do.
 
 use wildmatch::WildMatch;
 
 use super::SimError;
+use super::options::Outputs;
 use super::plan::{Kind, Probe, kind_of};
 use super::simulation::Comp;
 use crate::import::{Causality, Variable};
-
-/// The recorded variables of a run. Columns keep fmpy's order whatever the selection's order:
-/// per component, Real, then Integer and Enumeration, then Boolean, each in declaration order.
-/// String variables are never recorded.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub enum Outputs {
-    /// Every output (the default).
-    #[default]
-    All,
-    /// The variables named: `component.variable`, exactly or as a pattern where `*` stands
-    /// for any characters and `?` for one. A pattern selects among the outputs; an exact name
-    /// may also name an input, a parameter or a local. In a system of one component the
-    /// `component.` prefix may be left out. Empty: only `time` (the CLI then writes no file).
-    Only(Vec<String>),
-}
-
-impl Outputs {
-    /// Comma-separated names and patterns (`plant.*,controller.tau_*`); blank entries are
-    /// ignored, so `""` selects nothing.
-    pub fn parse(text: &str) -> Outputs {
-        Outputs::Only(
-            text.split(',')
-                .map(str::trim)
-                .filter(|s| !s.is_empty())
-                .map(str::to_string)
-                .collect(),
-        )
-    }
-
-    /// True when nothing but `time` is recorded.
-    pub fn is_empty(&self) -> bool {
-        matches!(self, Outputs::Only(p) if p.is_empty())
-    }
-}
 
 /// One selection entry, compiled once.
 struct Entry<'a> {
@@ -137,20 +104,4 @@ fn unmatched(unused: &[&str], comps: &[Comp]) -> String {
         "the output selection {} selects no variable: give component.variable names, or patterns with * and ? that match outputs{example}; `cosim info` lists the variables",
         quoted.join(", ")
     )
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn parse_splits_on_commas_and_drops_blanks() {
-        assert_eq!(
-            Outputs::parse(" plant.*, controller.tau_1 ,"),
-            Outputs::Only(vec!["plant.*".into(), "controller.tau_1".into()])
-        );
-        assert!(Outputs::parse("").is_empty());
-        assert!(Outputs::parse(" , ").is_empty());
-        assert!(!Outputs::All.is_empty());
-    }
 }
