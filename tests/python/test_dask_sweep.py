@@ -86,8 +86,9 @@ def test_the_cluster_gives_the_local_sweep_byte_for_byte(cluster, tmp_path):
     r = cosim.dask.sweep(SSP, grid=GRID, plants=4, seed=3, stop=0.3, out=out, client=cluster.client, chunk=5)
     assert out.read_bytes() == local
     assert r.task_errors == []
-    # Runs that fail (a 2 kN load) are rows with the FMU's reason; the others completed.
-    assert r.failed and all("ended the simulation" in row[4] or "stopped early" in row[4] for row in r.failed)
+    # Runs that fail (a 2 kN load) are rows with the master's error and the FMU's reason (a
+    # discarded step is a model failure, not an end); the others completed.
+    assert r.failed and all("could not complete the step" in row[4] for row in r.failed)
     assert len(r.rows) - len(r.failed) >= 12
 
 
