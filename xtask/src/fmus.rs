@@ -13,6 +13,7 @@ use std::process::Command;
 
 use crate::archive::{Entry, write_zip};
 use crate::cmd::{cargo, output, root};
+use crate::platforms::Platform;
 use crate::portable;
 
 /// The FMI version of an FMU.
@@ -156,10 +157,7 @@ impl Fmu {
     pub fn so(&self) -> PathBuf {
         root()
             .join("target/fmu-bin")
-            .join(match self.version {
-                Fmi::V2 => "2.0",
-                Fmi::V3 => "3.0",
-            })
+            .join(self.version.bin_dir())
             .join(format!("{}.so", self.model_identifier))
     }
 
@@ -219,9 +217,73 @@ pub fn build(venv: Result<&Path, String>) -> Result<bool> {
     Ok(portable.unwrap_or(false))
 }
 
-/// Pack target/fmu/[3.0/]<id>.fmu: modelDescription.xml, the binary, and (FMI 2.0) the
-/// documentation.
-pub fn pack(f: &Fmu) -> Result<PathBuf> {
+impl Fmi {
+    /// The folder of this version's binaries under target/fmu-bin ("2.0" or "3.0").
+    pub fn bin_dir(self) -> &'static str {
+        match self {
+            Fmi::V2 => "2.0",
+            Fmi::V3 => "3.0",
+        }
+    }
+}
+
+/// The feature sets of [`FMUS`], in order, each with its FMUs.
+fn feature_sets() -> Vec<(&'static str, Vec<&'static Fmu>)> {
+    let mut features: Vec<&str> = FMUS.iter().map(|f| f.feature).collect();
+    features.dedup();
+    features
+        .into_iter()
+        .map(|feature| (feature, FMUS.iter().filter(|f| f.feature == feature).collect()))
+        .collect()
+}
+
+/// Build every FMU's binary for each of `platforms` (once per feature set and platform), each
+/// copied to [`Platform::binary`].
+pub fn build_cross(venv: Result<&Path, &str>, platforms: &[&Platform]) -> Result<()> {
+    for p in platforms {
+        for (feature, fmus) in feature_sets() {
+            let mut packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
+            packages.dedup();
+            let libs: Vec<&str> = fmus.iter().map(|f| f.lib).collect();
+            let args = vec![
+                "--no-default-features".to_string(),
+                "--features".into(),
+                packages
+                    .iter()
+                    .map(|p| format!("{p}/{feature}"))
+                    .collect::<Vec<_>>()
+                    .join(","),
+            ];
+            crate::platforms::build(p, venv, &packages, &libs, &args)?;
+            for f in fmus {
+                let from = p.out_dir().join(p.lib_file(f.lib));
+                let to = p.binary(f.version.bin_dir(), f.model_identifier);
+                std::fs::create_dir_all(to.parent().unwrap())?;
+                std::fs::copy(&from, &to).with_context(|| {
+                    format!(
+                        "{} not found: the {} release build of {} (feature {feature}) did not produce it",
+                        from.display(),
+                        p.label,
+                        f.package
+                    )
+                })?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The folder of `f`'s binary for `p` in the FMU (None: no binary of this version for `p`).
+pub fn folder(f: &Fmu, p: &Platform) -> Option<&'static str> {
+    match f.version {
+        Fmi::V2 => p.fmi2,
+        Fmi::V3 => Some(p.fmi3),
+    }
+}
+
+/// Pack target/fmu/[3.0/]<id>.fmu: modelDescription.xml, the x86_64 Linux binary and that of
+/// each of `platforms`, and (FMI 2.0) the documentation.
+pub fn pack(f: &Fmu, platforms: &[&Platform]) -> Result<PathBuf> {
     let so = f.so();
     let xml = f.description("xml")?;
     let mut entries = vec![
@@ -236,6 +298,15 @@ pub fn pack(f: &Fmu) -> Result<PathBuf> {
                 .with_context(|| format!("{} (run cargo xtask fmu)", so.display()))?,
         ),
     ];
+    for p in platforms {
+        let Some(dir) = folder(f, p) else { continue };
+        let bin = p.binary(f.version.bin_dir(), f.model_identifier);
+        entries.push(Entry::executable(
+            format!("binaries/{dir}/{}{}", f.model_identifier, p.suffix),
+            std::fs::read(&bin)
+                .with_context(|| format!("{} (run cargo xtask fmu)", bin.display()))?,
+        ));
+    }
     if f.version == Fmi::V2 {
         entries.push(Entry::file(
             "documentation/index.html",
@@ -245,6 +316,16 @@ pub fn pack(f: &Fmu) -> Result<PathBuf> {
     let fmu = f.packed();
     write_zip(&fmu, entries)?;
     Ok(fmu)
+}
+
+/// The checks of `f`'s binary for `p` against its x86_64 Linux binary (see
+/// [`crate::platforms::check_binary`]).
+pub fn check_cross(f: &Fmu, p: &Platform) -> Result<()> {
+    if folder(f, p).is_none() {
+        return Ok(());
+    }
+    let bin = p.binary(f.version.bin_dir(), f.model_identifier);
+    crate::platforms::check_binary(p, &f.label(), &bin, &f.so(), f.version.symbols().0)
 }
 
 /// `nm -D` of the binary must show exactly the FMU's fmi2 (34) or fmi3 (75) functions and

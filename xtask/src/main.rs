@@ -20,9 +20,11 @@ use fmus::{FMUS, Fmi, Fmu};
 
 mod archive;
 mod cmd;
+mod crossrun;
 mod cycles;
 mod fmus;
 mod memcheck;
+mod platforms;
 mod portable;
 mod prereq;
 mod reference;
@@ -71,34 +73,73 @@ fn model_descriptions() -> Result<bool> {
 
 /// Build and pack every FMU; returns the packed FMI 2.0 FMUs.
 fn fmu() -> Result<Vec<PathBuf>> {
-    fmu_binaries().map(|(fmus, _)| fmus)
+    fmu_binaries().map(|b| b.fmus2)
 }
 
-/// Build (portably where zig can be had, see `portable`) and pack the FMUs; returns the packed
-/// FMI 2.0 FMUs and whether the binaries are portable.
-fn fmu_binaries() -> Result<(Vec<PathBuf>, bool)> {
+/// What [`fmu_binaries`] built.
+struct Built {
+    /// The packed FMI 2.0 FMUs.
+    fmus2: Vec<PathBuf>,
+    /// The x86_64 Linux binaries were built against glibc 2.17.
+    portable: bool,
+    /// The other platforms whose binaries are in the FMUs.
+    platforms: Vec<&'static platforms::Platform>,
+}
+
+/// Build (portably where zig can be had, see `portable`) and pack the FMUs, with a binary for
+/// each platform whose toolchain is installed (`platforms`).
+fn fmu_binaries() -> Result<Built> {
+    let started = std::time::Instant::now();
     let venv = venv().map_err(|e| format!("{e:#}"));
     let portable = fmus::build(venv.as_deref().map_err(String::clone))?;
+    let venv_ref = venv.as_deref().map_err(String::as_str);
+    let platforms = platforms::available(venv_ref);
+    fmus::build_cross(venv_ref, &platforms)?;
     model_descriptions()?;
     let mut fmus2 = Vec::new();
     for f in FMUS {
-        let packed = fmus::pack(f)?;
+        let packed = fmus::pack(f, &platforms)?;
         if f.version == Fmi::V2 {
             fmus2.push(packed);
         }
     }
-    Ok((fmus2, portable))
+    eprintln!(
+        "xtask: packed {} FMUs for x86_64 Linux{} in {:.0} s",
+        FMUS.len(),
+        platforms
+            .iter()
+            .map(|p| format!(", {}", p.label))
+            .collect::<String>(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(Built {
+        fmus2,
+        portable,
+        platforms,
+    })
+}
+
+/// The checks of the other platforms' binaries (format, architecture, the same exports as
+/// x86_64 Linux, system libraries only, glibc).
+fn check_cross_binaries(platforms: &[&platforms::Platform]) -> Result<()> {
+    for p in platforms {
+        for f in FMUS {
+            fmus::check_cross(f, p)?;
+        }
+    }
+    Ok(())
 }
 
 /// The checks of the packed binaries: the exported symbols, the glibc baseline, valgrind
-/// memcheck.
-fn check_binaries(portable: bool) -> Result<()> {
+/// memcheck, and those of the other platforms' binaries.
+fn check_binaries(portable: bool, platforms: &[&platforms::Platform]) -> Result<()> {
     let mut xmls = Vec::new();
     for f in FMUS {
         fmus::check_symbols(f)?;
         portable::check_glibc(&f.label(), &f.so(), portable)?;
         xmls.push(f.description("xml")?);
     }
+    check_cross_binaries(platforms)?;
     let sos: Vec<PathBuf> = FMUS.iter().map(Fmu::so).collect();
     let of = |version: Fmi| -> Vec<memcheck::Fmu> {
         FMUS.iter()
@@ -395,7 +436,11 @@ fn test() -> Result<()> {
     clippy()?;
     cycles::run(&root())?;
     // The master's tests load the packed FMUs and the SSP: build them first.
-    let (fmus, portable) = fmu_binaries()?;
+    let Built {
+        fmus2: fmus,
+        portable,
+        platforms,
+    } = fmu_binaries()?;
     ssp(&fmus)?;
     let venv = venv()?;
     let reference = reference::build(&root(), Some(&venv))?;
@@ -411,8 +456,9 @@ fn test() -> Result<()> {
     tests.args(["test", "--workspace", "--release"]);
     with_artifacts(&mut tests);
     run(&mut tests)?;
-    check_binaries(portable)?;
+    check_binaries(portable, &platforms)?;
     run(cargo().args(["build", "--release", "-p", "cosim", "-p", "prr-study"]))?;
+    run_platforms(&platforms, &venv)?;
     python_package(&venv)?;
     let mut pytest = Command::new(venv.join("bin/python"));
     pytest
@@ -444,6 +490,32 @@ fn test() -> Result<()> {
     Ok(())
 }
 
+/// The triangles and every FMU run by the other platforms' `cosim` (Wine, qemu) against the
+/// native one (`target/release/cosim`, built before), see `crossrun`.
+fn run_platforms(platforms: &[&'static platforms::Platform], venv: &Path) -> Result<()> {
+    let native = root().join("target/release/cosim");
+    let table = crossrun::run(platforms, Ok(venv), &native)?;
+    if !table.is_empty() {
+        eprintln!(
+            "xtask: every FMU and triangle on {} platform(s) within {:e} relative of x86_64 Linux:\n| platform | run | under | values | largest difference | time |\n|---|---|---|---|---|---|\n{}",
+            platforms.len(),
+            crossrun::RTOL,
+            table.join("\n")
+        );
+    }
+    Ok(())
+}
+
+/// `cargo xtask platforms`: the FMUs for every platform, their checks, and the runs under
+/// Wine and qemu (the platform part of `test`).
+fn platforms_cmd() -> Result<()> {
+    let built = fmu_binaries()?;
+    ssp(&built.fmus2)?;
+    check_cross_binaries(&built.platforms)?;
+    run(cargo().args(["build", "--release", "-p", "cosim"]))?;
+    run_platforms(&built.platforms, &venv()?)
+}
+
 fn main() -> Result<()> {
     let cmd = std::env::args().nth(1).unwrap_or_default();
     match cmd.as_str() {
@@ -451,6 +523,7 @@ fn main() -> Result<()> {
         "md" => model_descriptions().map(|_| ()),
         "test" => test(),
         "cycles" => cycles::run(&root()),
+        "platforms" => platforms_cmd(),
         "ssp" => fmu().and_then(|f| ssp(&f)).map(|_| ()),
         "demo" => demo(),
         "doctor" => {
@@ -465,7 +538,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask <demo|test|cycles|doctor|fmu|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
+                "usage: cargo xtask <demo|test|cycles|doctor|fmu|platforms|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu (every platform whose toolchain is installed)\n  platforms  fmu, ssp, the checks of the other platforms' binaries and the runs under Wine and qemu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
             );
             std::process::exit(2);
         }

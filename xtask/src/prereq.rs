@@ -214,6 +214,45 @@ pub fn checks() -> Vec<Check> {
         cmake(),
         libclang(),
     ]
+    .into_iter()
+    .chain(cross())
+    .collect()
+}
+
+/// One line per other platform (its Rust target and linker), and per runner (Wine, qemu-user).
+fn cross() -> Vec<Check> {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let venv = manifest.parent().unwrap_or(manifest).join("target/venv");
+    let mut checks = Vec::new();
+    for p in crate::platforms::PLATFORMS {
+        let linker = match p.linker {
+            crate::platforms::Linker::Zig => format!("cargo-zigbuild of {}", venv.display()),
+            crate::platforms::Linker::Mingw => crate::platforms::MINGW_GCC.to_string(),
+        };
+        checks.push(Check {
+            name: p.triple,
+            needed_for: "the FMU binaries of that platform (cargo xtask fmu)",
+            result: match p.missing(Ok(&venv)) {
+                None => Ok(format!("{}: Rust target and {linker}", p.label)),
+                Some(fix) => Err(format!(
+                    "install {fix} (`cargo xtask test` makes the venv with cargo-zigbuild and zig)"
+                )),
+            },
+        });
+        if p.runner != crate::platforms::Runner::None {
+            checks.push(Check {
+                name: match p.runner {
+                    crate::platforms::Runner::Wine => "wine64",
+                    _ => "qemu-aarch64",
+                },
+                needed_for: "running cosim and the FMUs of that platform in the tests",
+                result: crate::crossrun::runner(p)
+                    .map(|r| format!("{} (runs the {} binaries)", r.display(), p.label))
+                    .map_err(|fix| format!("install: {fix}")),
+            });
+        }
+    }
+    checks
 }
 
 /// `cargo xtask doctor`: one line per prerequisite; returns whether all are found.

@@ -37,7 +37,14 @@ pub fn file_uri_to_path(uri: &str) -> Option<PathBuf> {
     if !path.starts_with('/') {
         return None;
     }
-    Some(PathBuf::from(percent_decode(path)?))
+    let path = percent_decode(path)?;
+    // Windows: `file:///C:/a/b` is the path `C:/a/b` (no leading `/` before the drive).
+    #[cfg(windows)]
+    let path = match path.as_bytes() {
+        [b'/', d, b':', ..] if d.is_ascii_alphabetic() => path[1..].to_string(),
+        _ => path,
+    };
+    Some(PathBuf::from(path))
 }
 
 #[cfg(test)]

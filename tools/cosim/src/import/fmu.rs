@@ -15,11 +15,39 @@ use super::functions::fmi3::Binary3;
 use super::functions::{Binary, FunctionTable};
 use super::instance::layout::Layout;
 
-/// The binaries folder of this platform, as the FMI 2.0 standard names it.
-pub const PLATFORM: &str = "linux64";
+/// The binaries folder of this platform, as the FMI 2.0 standard names it (`linux64`,
+/// `win64`, `darwin64`). The standard names no folder for aarch64 Linux; like fmpy, the master
+/// looks there for the FMI 3.0 name `aarch64-linux` (see docs/platforms.md).
+pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+    "linux64"
+} else if cfg!(all(target_os = "linux", target_arch = "aarch64")) {
+    "aarch64-linux"
+} else if cfg!(all(windows, target_arch = "x86_64")) {
+    "win64"
+} else if cfg!(target_os = "macos") {
+    "darwin64"
+} else {
+    "unsupported-platform"
+};
 
-/// The binaries folder of this platform, as the FMI 3.0 standard names it.
-pub const PLATFORM3: &str = "x86_64-linux";
+/// The binaries folder of this platform, as the FMI 3.0 standard names it
+/// (`<arch>-<os>`: `x86_64-linux`, `aarch64-linux`, `x86_64-windows`, `aarch64-darwin`, ...).
+pub const PLATFORM3: &str = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+    "x86_64-linux"
+} else if cfg!(all(target_os = "linux", target_arch = "aarch64")) {
+    "aarch64-linux"
+} else if cfg!(all(windows, target_arch = "x86_64")) {
+    "x86_64-windows"
+} else if cfg!(all(target_os = "macos", target_arch = "x86_64")) {
+    "x86_64-darwin"
+} else if cfg!(all(target_os = "macos", target_arch = "aarch64")) {
+    "aarch64-darwin"
+} else {
+    "unsupported-platform"
+};
+
+/// The file name ending of an FMU binary on this platform (`.so`, `.dll`, `.dylib`).
+pub const LIBRARY_SUFFIX: &str = std::env::consts::DLL_SUFFIX;
 
 /// A loaded FMU: unpacked into a temporary directory (removed when the last handle and the last
 /// instance are dropped), its modelDescription, and its binary with every fmi2 Co-Simulation
@@ -153,7 +181,7 @@ impl Fmu {
         let once_per_process = cs.can_be_instantiated_only_once_per_process == Some(true);
 
         let platform = if v3.is_some() { PLATFORM3 } else { PLATFORM };
-        let rel = format!("binaries/{platform}/{model_identifier}.so");
+        let rel = format!("binaries/{platform}/{model_identifier}{LIBRARY_SUFFIX}");
         let so = dir.path().join(&rel);
         if !so.is_file() {
             let found: Vec<&str> = archive
@@ -186,7 +214,7 @@ impl Fmu {
             None => file_uri(&resources_dir),
             Some(_) => {
                 let abs = std::path::absolute(&resources_dir).unwrap_or(resources_dir.clone());
-                format!("{}/", abs.display())
+                format!("{}{}", abs.display(), std::path::MAIN_SEPARATOR)
             }
         };
         let resources_uri = CString::new(location).map_err(|_| ImportError::TempDir {
@@ -354,7 +382,7 @@ impl Fmu {
         let n = self.inner.copies.fetch_add(1, Ordering::Relaxed);
         let from = &shared.path;
         let to_dir = self.inner.dir.path().join(format!("instances/{n}"));
-        let to = to_dir.join(format!("{}.so", self.inner.model_identifier));
+        let to = to_dir.join(format!("{}{LIBRARY_SUFFIX}", self.inner.model_identifier));
         std::fs::create_dir_all(&to_dir)
             .and_then(|_| std::fs::copy(from, &to))
             .map_err(|source| ImportError::CopyLibrary {
@@ -383,11 +411,25 @@ fn fmi_version(xml: &str) -> Option<String> {
 
 /// `file://` URI of an absolute path, percent-encoding everything but unreserved characters and `/`.
 pub(crate) fn file_uri(path: &Path) -> String {
-    use std::os::unix::ffi::OsStrExt;
     let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
     let mut uri = String::from("file://");
-    for &b in abs.as_os_str().as_bytes() {
-        if b.is_ascii_alphanumeric() || matches!(b, b'-' | b'.' | b'_' | b'~' | b'/') {
+    #[cfg(unix)]
+    let bytes = {
+        use std::os::unix::ffi::OsStrExt;
+        abs.as_os_str().as_bytes().to_vec()
+    };
+    // Windows: `C:\a\b` is `file:///C:/a/b` (the path's UTF-8, separators as `/`).
+    #[cfg(windows)]
+    let bytes = {
+        let s = abs.to_string_lossy().replace('\\', "/");
+        if s.starts_with('/') { s } else { format!("/{s}") }.into_bytes()
+    };
+    for &b in &bytes {
+        // The drive's `:` stays as it is on Windows (`file:///C:/...`).
+        if b.is_ascii_alphanumeric()
+            || matches!(b, b'-' | b'.' | b'_' | b'~' | b'/')
+            || (cfg!(windows) && b == b':')
+        {
             uri.push(b as char);
         } else {
             uri.push_str(&format!("%{b:02X}"));

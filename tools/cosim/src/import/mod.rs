@@ -46,7 +46,7 @@ mod logger;
 mod status;
 
 pub use error::{FmiCallError, ImportError};
-pub use fmu::{Fmu, PLATFORM, PLATFORM3};
+pub use fmu::{Fmu, LIBRARY_SUFFIX, PLATFORM, PLATFORM3};
 pub use functions::SYMBOLS;
 pub use functions::fmi3::SYMBOLS3;
 pub use instance::fmi2::{FmuState, Instance};

@@ -10,7 +10,10 @@ use std::ffi::c_int;
 use std::path::Path;
 
 use fmi_sys::fmi3::*;
+#[cfg(unix)]
 use libloading::os::unix::Library;
+#[cfg(windows)]
+use libloading::os::windows::Library;
 
 use super::{Binary, FunctionTable, check_strings};
 use crate::import::ImportError;

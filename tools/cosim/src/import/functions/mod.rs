@@ -8,7 +8,10 @@
 use std::path::{Path, PathBuf};
 
 use fmi_sys::fmi2::*;
+#[cfg(unix)]
 use libloading::os::unix::{Library, RTLD_LOCAL, RTLD_NOW};
+#[cfg(windows)]
+use libloading::os::windows::Library;
 
 use super::ImportError;
 
@@ -134,13 +137,22 @@ pub(crate) struct Binary<F: FunctionTable = Functions> {
 
 impl<F: FunctionTable> Binary<F> {
     /// dlopen `so` with RTLD_LOCAL | RTLD_NOW (every FMU exports the same names; unresolved
-    /// symbols fail now, not in the middle of a simulation) and resolve all functions.
-    /// `fmu` is the .fmu file it came from (for messages).
+    /// symbols fail now, not in the middle of a simulation; on Windows LoadLibraryExW, which
+    /// resolves imports at load and keeps each DLL's exports to itself) and resolve all
+    /// functions. `fmu` is the .fmu file it came from (for messages).
     pub(crate) fn load(so: &Path, fmu: &Path, remove_file: bool) -> Result<Binary<F>, ImportError> {
         // SAFETY: loading a shared object runs its initializers; an FMU binary is foreign code
         // that the user chose to load, which is the premise of importing FMUs. RTLD_LOCAL keeps
         // its symbols out of the global namespace.
-        let lib = unsafe { Library::open(Some(so), RTLD_LOCAL | RTLD_NOW) }.map_err(|source| {
+        #[cfg(unix)]
+        let lib = unsafe { Library::open(Some(so), RTLD_LOCAL | RTLD_NOW) };
+        // SAFETY: as above; LOAD_WITH_ALTERED_SEARCH_PATH finds the DLL's own dependencies
+        // next to it first (the FMI 3.0 rule for binaries/<platform>/).
+        #[cfg(windows)]
+        let lib = unsafe {
+            Library::load_with_flags(so, libloading::os::windows::LOAD_WITH_ALTERED_SEARCH_PATH)
+        };
+        let lib = lib.map_err(|source| {
             ImportError::LoadLibrary {
                 fmu: fmu.to_path_buf(),
                 so: so.to_path_buf(),

@@ -1,0 +1,334 @@
+//! The FMUs and `cosim` run on the other platforms: `cosim.exe` under Wine with the win64 /
+//! x86_64-windows binaries, the aarch64 `cosim` under qemu-user with the aarch64-linux ones.
+//!
+//! For each platform that has a runner here: the triangle systems (PrrTriangle.ssp with the
+//! synchronous parameter set, PrrTriangle3.ssp) and every FMU alone, each run by that
+//! platform's `cosim` on the packed multi-platform FMUs and by the native x86_64 `cosim` on
+//! the same files; the CSVs are compared value by value, the largest relative difference
+//! printed, and any above [`RTOL`] fails. A platform whose runner is missing is skipped with
+//! one line naming the package.
+
+use anyhow::{Context, Result, bail};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::cmd::root;
+use crate::fmus::{FMUS, folder};
+use crate::platforms::{MINGW_GCC, Platform, Runner};
+use crate::prereq::which;
+
+/// The largest relative difference allowed against the x86_64 Linux run.
+pub const RTOL: f64 = 1e-12;
+
+/// The sysroot qemu-user loads aarch64 programs from (Debian's libc6-arm64-cross).
+const AARCH64_SYSROOT: &str = "/usr/aarch64-linux-gnu";
+
+/// The program that runs `p`'s executables here, or what to install.
+pub fn runner(p: &Platform) -> Result<PathBuf, String> {
+    match p.runner {
+        Runner::Wine => which("wine64")
+            .or_else(|| {
+                let p = PathBuf::from("/usr/lib/wine/wine64");
+                p.is_file().then_some(p)
+            })
+            .ok_or_else(|| "sudo apt-get install wine64".into()),
+        Runner::Qemu => match which("qemu-aarch64") {
+            None => Err("sudo apt-get install qemu-user".into()),
+            Some(_) if !Path::new(AARCH64_SYSROOT).join("lib/ld-linux-aarch64.so.1").is_file() => {
+                Err("sudo apt-get install libc6-dev-arm64-cross (the aarch64 glibc qemu-user loads)".into())
+            }
+            Some(q) => Ok(q),
+        },
+        Runner::None => Err("nothing here runs its binaries (built and checked only)".into()),
+    }
+}
+
+/// One run: what it is, the file, and `cosim run`'s arguments after the file.
+struct Case {
+    name: String,
+    file: PathBuf,
+    args: Vec<String>,
+}
+
+fn cases() -> Vec<Case> {
+    let ssp = root().join("target/ssp");
+    let mut cases = vec![
+        Case {
+            name: "PrrTriangle.ssp".into(),
+            file: ssp.join("PrrTriangle.ssp"),
+            args: vec!["--parameter-set".into(), "synchronous".into()],
+        },
+        Case {
+            name: "PrrTriangle3.ssp".into(),
+            file: ssp.join("PrrTriangle3.ssp"),
+            args: vec!["--parameter-set".into(), "synchronous".into()],
+        },
+    ];
+    for f in FMUS {
+        cases.push(Case {
+            name: f.label(),
+            file: f.packed(),
+            args: vec!["--stop".into(), "0.5".into()],
+        });
+    }
+    cases
+}
+
+/// A path as the program run by `p` sees it (Wine: the Z: drive, backslashes).
+fn guest_path(p: &Platform, path: &Path) -> String {
+    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    match p.runner {
+        Runner::Wine => format!("Z:{}", abs.display().to_string().replace('/', "\\")),
+        _ => abs.display().to_string(),
+    }
+}
+
+/// Build `cosim` for `p`; returns the executable.
+fn build_cosim(p: &Platform, venv: Result<&Path, &str>) -> Result<PathBuf> {
+    crate::platforms::build(p, venv, &["cosim"], &[], &[])?;
+    let exe = p.out_dir().join(match p.runner {
+        Runner::Wine => "cosim.exe",
+        _ => "cosim",
+    });
+    if !exe.is_file() {
+        bail!("{} not found after the {} build of cosim", exe.display(), p.label);
+    }
+    if p.runner == Runner::Wine {
+        // Rust's std imports ProcessPrng from bcryptprimitives.dll, which every Windows 10/11
+        // has and Debian's Wine 8 lacks: a stand-in next to cosim.exe, for this test only (it
+        // is never packed into an FMU).
+        let src = root().join("tests/wine/bcryptprimitives.c");
+        let dll = p.out_dir().join("bcryptprimitives.dll");
+        crate::cmd::run(
+            Command::new(MINGW_GCC)
+                .args(["-shared", "-O2", "-Wall", "-o"])
+                .arg(&dll)
+                .arg(&src)
+                .arg("-ladvapi32"),
+        )
+        .with_context(|| format!("building the Wine stand-in {}", dll.display()))?;
+    }
+    Ok(exe)
+}
+
+/// Run `cosim run <case> --out <csv>` with `exe`, under `runner` (None: natively).
+fn run_case(
+    p: Option<(&Platform, &Path)>,
+    exe: &Path,
+    case: &Case,
+    csv: &Path,
+) -> Result<std::time::Duration> {
+    let started = std::time::Instant::now();
+    let mut c = match p {
+        None => Command::new(exe),
+        Some((p, runner)) => {
+            let mut c = Command::new(runner);
+            c.arg(exe);
+            match p.runner {
+                Runner::Wine => {
+                    c.env("WINEPREFIX", root().join("target/wine"))
+                        .env("WINEDEBUG", "-all")
+                        // No Mono or Gecko installer prompts when the prefix is created.
+                        .env("WINEDLLOVERRIDES", "mscoree,mshtml=");
+                }
+                _ => {
+                    c.env("QEMU_LD_PREFIX", AARCH64_SYSROOT);
+                }
+            }
+            c
+        }
+    };
+    let guest = |path: &Path| match p {
+        None => path.display().to_string(),
+        Some((p, _)) => guest_path(p, path),
+    };
+    c.arg("run")
+        .arg(guest(&case.file))
+        .args(&case.args)
+        .arg("--out")
+        .arg(guest(csv))
+        .current_dir(root());
+    let out = c.output().with_context(|| format!("could not start {c:?}"))?;
+    if !out.status.success() {
+        bail!(
+            "{c:?} failed ({}):\n{}{}",
+            out.status,
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    Ok(started.elapsed())
+}
+
+/// The largest difference between two CSVs of the same run.
+#[derive(Debug, PartialEq)]
+pub struct Difference {
+    /// The largest |a - b| / max(|a|, |b|) (0 where a == b).
+    pub relative: f64,
+    /// The largest |a - b|.
+    pub absolute: f64,
+    /// Where the largest relative one is: column and row (1 = the first data row).
+    pub at: (String, usize),
+    /// How many values were compared.
+    pub values: usize,
+}
+
+/// Compare the CSVs `a` (the reference) and `b` value by value: the same header and rows.
+pub fn compare_csv(a: &str, b: &str) -> Result<Difference> {
+    let mut la = a.lines();
+    let mut lb = b.lines();
+    let (ha, hb) = (la.next().unwrap_or(""), lb.next().unwrap_or(""));
+    if ha != hb {
+        bail!("the headers differ:\n  {ha}\n  {hb}");
+    }
+    let cols: Vec<&str> = ha.split(',').collect();
+    let mut d = Difference {
+        relative: 0.0,
+        absolute: 0.0,
+        at: (String::new(), 0),
+        values: 0,
+    };
+    let (ra, rb): (Vec<&str>, Vec<&str>) = (la.collect(), lb.collect());
+    if ra.len() != rb.len() {
+        bail!("{} rows against {}", ra.len(), rb.len());
+    }
+    for (row, (x, y)) in ra.iter().zip(&rb).enumerate() {
+        let (xs, ys): (Vec<&str>, Vec<&str>) = (x.split(',').collect(), y.split(',').collect());
+        if xs.len() != ys.len() {
+            bail!("row {}: {} values against {}", row + 1, xs.len(), ys.len());
+        }
+        for (i, (u, v)) in xs.iter().zip(&ys).enumerate() {
+            let col = cols.get(i).copied().unwrap_or("?");
+            match (u.trim().parse::<f64>(), v.trim().parse::<f64>()) {
+                (Ok(u), Ok(v)) => {
+                    d.values += 1;
+                    if u == v || (u.is_nan() && v.is_nan()) {
+                        continue;
+                    }
+                    let abs = (u - v).abs();
+                    let rel = abs / u.abs().max(v.abs());
+                    d.absolute = d.absolute.max(abs);
+                    if !(rel <= d.relative) {
+                        d.relative = rel;
+                        d.at = (col.to_string(), row + 1);
+                    }
+                }
+                _ if u == v => {}
+                _ => bail!("row {}, column {col}: {u:?} against {v:?}", row + 1),
+            }
+        }
+    }
+    Ok(d)
+}
+
+/// Run every case on each platform of `platforms` that has a runner here, against the native
+/// `cosim` (`native`); returns the lines of the summary table.
+pub fn run(
+    platforms: &[&Platform],
+    venv: Result<&Path, &str>,
+    native: &Path,
+) -> Result<Vec<String>> {
+    let dir = root().join("target/platforms");
+    std::fs::create_dir_all(dir.join("x86_64-linux"))?;
+    let mut table = Vec::new();
+    let cases = cases();
+    for case in &cases {
+        let csv = dir.join("x86_64-linux").join(format!("{}.csv", slug(&case.name)));
+        run_case(None, native, case, &csv)?;
+    }
+    for p in platforms {
+        let runner = match runner(p) {
+            Ok(r) => r,
+            Err(fix) => {
+                if p.runner != Runner::None {
+                    eprintln!(
+                        "xtask: SKIPPED running the {} binaries: install {fix}",
+                        p.label
+                    );
+                }
+                continue;
+            }
+        };
+        let exe = build_cosim(p, venv)?;
+        std::fs::create_dir_all(dir.join(p.fmi3))?;
+        let how = match p.runner {
+            Runner::Wine => "cosim.exe under Wine",
+            _ => "cosim under qemu-aarch64",
+        };
+        for case in &cases {
+            if let Some(f) = FMUS.iter().find(|f| f.label() == case.name)
+                && folder(f, p).is_none()
+            {
+                continue;
+            }
+            let name = format!("{}.csv", slug(&case.name));
+            let (want, got) = (dir.join("x86_64-linux").join(&name), dir.join(p.fmi3).join(&name));
+            let took = run_case(Some((p, &runner)), &exe, case, &got)
+                .with_context(|| format!("{}: {} with {how}", p.label, case.name))?;
+            let read = |f: &Path| {
+                std::fs::read_to_string(f).with_context(|| format!("{}", f.display()))
+            };
+            let d = compare_csv(&read(&want)?, &read(&got)?).with_context(|| {
+                format!(
+                    "{}: {} with {how}: {} against {}",
+                    p.label,
+                    case.name,
+                    got.display(),
+                    want.display()
+                )
+            })?;
+            let line = format!(
+                "| {} | {} | {how} | {} values | {:.3e} relative ({:.3e} absolute{}) | {:.1} s |",
+                p.label,
+                case.name,
+                d.values,
+                d.relative,
+                d.absolute,
+                if d.relative > 0.0 {
+                    format!(", at {} row {}", d.at.0, d.at.1)
+                } else {
+                    String::new()
+                },
+                took.as_secs_f64()
+            );
+            eprintln!("xtask: {line}");
+            if !(d.relative <= RTOL) {
+                bail!(
+                    "{}: {} with {how} differs from x86_64 Linux by {:.3e} relative (limit {RTOL:e}) at {} row {}: compare {} with {}",
+                    p.label,
+                    case.name,
+                    d.relative,
+                    d.at.0,
+                    d.at.1,
+                    got.display(),
+                    want.display()
+                );
+            }
+            table.push(line);
+        }
+    }
+    Ok(table)
+}
+
+/// A file name for a case: `3.0/PrrPlant` is `3.0-PrrPlant`.
+fn slug(name: &str) -> String {
+    name.replace('/', "-")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_largest_relative_difference_and_where() {
+        let a = "time,x,y\n0,1,0\n1,2,4\n";
+        let b = "time,x,y\n0,1,0\n1,2.000002,4\n";
+        let d = compare_csv(a, b).unwrap();
+        assert_eq!(d.values, 6);
+        assert!((d.relative - 1e-6).abs() < 1e-9, "{d:?}");
+        assert_eq!(d.at, ("x".to_string(), 2));
+        assert_eq!(compare_csv(a, a).unwrap().relative, 0.0);
+        assert!(compare_csv(a, "time,x\n").is_err());
+        assert!(compare_csv(a, "time,x,y\n0,1,0\n").is_err());
+    }
+}
