@@ -408,9 +408,12 @@ fn python_package(venv: &Path) -> Result<()> {
     if wheels.exists() {
         std::fs::remove_dir_all(&wheels)?;
     }
+    // One abi3 wheel (CPython >= 3.9, pyo3's abi3-py39) for glibc 2.17 and later
+    // (manylinux2014), linked by zig from the venv; maturin checks the manylinux policy.
     run(Command::new(venv.join("bin/maturin"))
         .current_dir(root().join("tools/cosim-py"))
-        .args(["build", "--release", "--quiet", "--interpreter"])
+        .args(["build", "--release", "--quiet", "--zig"])
+        .args(["--compatibility", WHEEL_POLICY, "--interpreter"])
         .arg(venv.join("bin/python"))
         .arg("--out")
         .arg(&wheels)
@@ -420,6 +423,12 @@ fn python_package(venv: &Path) -> Result<()> {
         .map(|e| e.path())
         .find(|p| p.extension().is_some_and(|e| e == "whl"))
         .with_context(|| format!("maturin wrote no wheel into {}", wheels.display()))?;
+    let name = file_name(&wheel);
+    if !(name.contains("-cp39-abi3-") && name.contains(WHEEL_POLICY)) {
+        bail!("the wheel {name} is not tagged cp39-abi3 and {WHEEL_POLICY} (tools/cosim-py: pyo3's abi3-py39 feature, maturin --compatibility)");
+    }
+    eprintln!("xtask: built the wheel {name}");
+    fresh_venv_triangle(&wheel)?;
     run(Command::new(venv.join("bin/python"))
         .args([
             "-m",
@@ -430,6 +439,44 @@ fn python_package(venv: &Path) -> Result<()> {
         ])
         .args(["--force-reinstall", "--no-deps"])
         .arg(&wheel))
+}
+
+/// The manylinux policy of the Python wheel (glibc 2.17, the FMU binaries' baseline).
+const WHEEL_POLICY: &str = "manylinux2014";
+
+/// Install `wheel` (and numpy) into a new venv (target/wheel-venv, made afresh each time) and
+/// run the FMI 2.0 and the FMI 3.0 triangle from it: the wheel works outside the test venv.
+fn fresh_venv_triangle(wheel: &Path) -> Result<()> {
+    let dir = root().join("target/wheel-venv");
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    run(Command::new(&python).args(["-m", "venv", "--clear"]).arg(&dir))
+        .context("could not create the fresh venv for the wheel test (Debian: python3-venv)")?;
+    let py = dir.join("bin/python");
+    let numpy = std::fs::read_to_string(root().join("tests/python/requirements.txt"))?
+        .lines()
+        .find(|l| l.starts_with("numpy=="))
+        .unwrap_or("numpy")
+        .to_string();
+    run(Command::new(&py)
+        .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"])
+        .arg(wheel)
+        .arg(&numpy))?;
+    let script = r#"
+import sys, cosim
+for ssp in sys.argv[1:]:
+    res = cosim.run(ssp, parameter_set="synchronous")
+    assert res.status == "completed", (ssp, res.status, res.message)
+    assert res.values.shape[0] == len(res.time) > 100, res.values.shape
+    print(f"fresh venv, Python {sys.version.split()[0]}: {ssp}: {len(res.time)} rows of {len(res.names)} outputs")
+"#;
+    let ssp = root().join("target/ssp");
+    run(Command::new(&py)
+        .current_dir(std::env::temp_dir())
+        .arg("-c")
+        .arg(script)
+        .arg(ssp.join("PrrTriangle.ssp"))
+        .arg(ssp.join("PrrTriangle3.ssp")))
+    .context("the wheel installed into a fresh venv did not run the triangles")
 }
 
 fn test() -> Result<()> {
