@@ -242,6 +242,10 @@ fn feature_sets() -> Vec<(&'static str, Vec<&'static Fmu>)> {
 pub fn build_cross(venv: Result<&Path, &str>, platforms: &[&Platform]) -> Result<()> {
     for p in platforms {
         for (feature, fmus) in feature_sets() {
+            let fmus: Vec<&Fmu> = fmus.into_iter().filter(|f| folder(f, p).is_some()).collect();
+            if fmus.is_empty() {
+                continue;
+            }
             let mut packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
             packages.dedup();
             let libs: Vec<&str> = fmus.iter().map(|f| f.lib).collect();

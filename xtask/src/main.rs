@@ -91,10 +91,21 @@ struct Built {
 fn fmu_binaries() -> Result<Built> {
     let started = std::time::Instant::now();
     let venv = venv().map_err(|e| format!("{e:#}"));
-    let portable = fmus::build(venv.as_deref().map_err(String::clone))?;
     let venv_ref = venv.as_deref().map_err(String::as_str);
     let platforms = platforms::available(venv_ref);
-    fmus::build_cross(venv_ref, &platforms)?;
+    // x86_64 Linux and each other platform at the same time, each in its own target folder
+    // (the rustc front end is single-threaded: two builds keep both cores busy).
+    let portable = std::thread::scope(|s| {
+        let cross: Vec<_> = platforms
+            .iter()
+            .map(|p| s.spawn(move || fmus::build_cross(venv_ref, &[p])))
+            .collect();
+        let host = fmus::build(venv.as_deref().map_err(String::clone));
+        for c in cross {
+            c.join().map_err(|_| anyhow::anyhow!("a platform build panicked"))??;
+        }
+        host
+    })?;
     model_descriptions()?;
     let mut fmus2 = Vec::new();
     for f in FMUS {

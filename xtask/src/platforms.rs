@@ -111,9 +111,15 @@ impl Platform {
         format!("{}{lib}{}", self.prefix, self.suffix)
     }
 
+    /// The target folder of this platform's builds: one per platform, so that the platforms
+    /// build at the same time (cargo locks a target folder for the whole build).
+    pub fn target_dir(&self) -> PathBuf {
+        root().join("target/cross").join(self.triple)
+    }
+
     /// The release output folder of this target.
     pub fn out_dir(&self) -> PathBuf {
-        root().join("target").join(self.triple).join("release")
+        self.target_dir().join(self.triple).join("release")
     }
 
     /// What is missing to build for this platform (the command that installs it), or None.
@@ -168,7 +174,7 @@ impl Platform {
                 c
             }
         };
-        c.current_dir(root());
+        c.current_dir(root()).arg("--target-dir").arg(self.target_dir());
         Ok(c)
     }
 
