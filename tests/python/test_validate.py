@@ -54,3 +54,29 @@ def test_fmutool_check_fmi3(name):
     assert r.returncode == 0, out
     assert "No semantic error" in out and "compliant with FMI-3.0" in out, out
     assert "ERROR" not in out, out
+
+
+# The platforms `cargo xtask test` built (SYNCFMU_PLATFORMS: their FMI 3.0 folders, e.g.
+# "x86_64-windows,aarch64-linux"): every FMU must carry their binaries, so the validators above
+# ran on the multi-platform FMUs. FMI 2.0 folder of each (None: no FMI 2.0 binary).
+FMI2_FOLDER = {"x86_64-windows": "win64", "aarch64-linux": "aarch64-linux",
+               "x86_64-darwin": "darwin64", "aarch64-darwin": None}
+SUFFIX = {"windows": ".dll", "linux": ".so", "darwin": ".dylib"}
+
+
+@pytest.mark.parametrize("name", FMUS + FMUS3)
+def test_every_fmu_carries_the_built_platforms(name):
+    import os
+    import zipfile
+    platforms = [p for p in os.environ.get("SYNCFMU_PLATFORMS", "").split(",") if p]
+    if not platforms:
+        pytest.skip("SYNCFMU_PLATFORMS unset: run under cargo xtask test")
+    names = set(zipfile.ZipFile(fmu_path(name)).namelist())
+    ident = name.split("/")[-1]
+    fmi3 = name.startswith("3.0/")
+    for p in ["x86_64-linux"] + platforms:
+        folder = p if fmi3 else {"x86_64-linux": "linux64", **FMI2_FOLDER}[p]
+        if folder is None:
+            continue
+        entry = f"binaries/{folder}/{ident}{SUFFIX[p.split('-')[1]]}"
+        assert entry in names, f"{name} lacks {entry}: {sorted(n for n in names if n.startswith('binaries/'))}"

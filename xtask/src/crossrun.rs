@@ -206,9 +206,11 @@ pub fn compare_csv(a: &str, b: &str) -> Result<Difference> {
                         continue;
                     }
                     let abs = (u - v).abs();
+                    // inf against a finite value, or NaN against a number: the largest.
                     let rel = abs / u.abs().max(v.abs());
+                    let rel = if rel.is_nan() { f64::INFINITY } else { rel };
                     d.absolute = d.absolute.max(abs);
-                    if !(rel <= d.relative) {
+                    if rel > d.relative {
                         d.relative = rel;
                         d.at = (col.to_string(), row + 1);
                     }
@@ -292,7 +294,7 @@ pub fn run(
                 took.as_secs_f64()
             );
             eprintln!("xtask: {line}");
-            if !(d.relative <= RTOL) {
+            if d.relative > RTOL {
                 bail!(
                     "{}: {} with {how} differs from x86_64 Linux by {:.3e} relative (limit {RTOL:e}) at {} row {}: compare {} with {}",
                     p.label,

@@ -522,7 +522,11 @@ fn test() -> Result<()> {
     pytest
         .current_dir(root())
         .args(["-m", "pytest", "-q", "-rs", "tests/python"])
-        .env("PATH", venv_path(&venv));
+        .env("PATH", venv_path(&venv))
+        .env(
+            "SYNCFMU_PLATFORMS",
+            platforms.iter().map(|p| p.fmi3).collect::<Vec<_>>().join(","),
+        );
     with_artifacts(&mut pytest);
     run(&mut pytest)?;
     if prereq::find_libclang().is_some() {
