@@ -249,7 +249,9 @@ pub fn build_cross(venv: Result<&Path, &str>, platforms: &[&Platform]) -> Result
             let mut packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
             packages.dedup();
             let libs: Vec<&str> = fmus.iter().map(|f| f.lib).collect();
+            // The cdylibs only: not the packages' description binaries (x86_64 Linux runs them).
             let args = vec![
+                "--lib".to_string(),
                 "--no-default-features".to_string(),
                 "--features".into(),
                 packages
