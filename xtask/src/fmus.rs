@@ -273,6 +273,7 @@ pub fn build_cross(venv: Result<&Path, &str>, platforms: &[&Platform]) -> Result
                         f.package
                     )
                 })?;
+                crate::platforms::strip(p, &to)?;
             }
         }
     }

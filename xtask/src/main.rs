@@ -568,14 +568,31 @@ fn run_platforms(platforms: &[&'static platforms::Platform], venv: &Path) -> Res
     Ok(())
 }
 
-/// `cargo xtask platforms`: the FMUs for every platform, their checks, and the runs under
-/// Wine and qemu (the platform part of `test`).
+/// `cargo xtask platforms`: on the FMUs of the last `cargo xtask fmu`, the checks of the other
+/// platforms' binaries and the runs under Wine and qemu (the platform part of `test`).
 fn platforms_cmd() -> Result<()> {
-    let built = fmu_binaries()?;
-    ssp(&built.fmus2)?;
-    check_cross_binaries(&built.platforms)?;
+    let venv = venv()?;
+    let platforms: Vec<&platforms::Platform> = platforms::available(Ok(&venv))
+        .into_iter()
+        .filter(|p| {
+            let built = FMUS.iter().all(|f| {
+                fmus::folder(f, p).is_none() || p.binary(f.version.bin_dir(), f.model_identifier).is_file()
+            });
+            if !built {
+                eprintln!("xtask: SKIPPED {}: its FMU binaries are not built (run cargo xtask fmu)", p.label);
+            }
+            built
+        })
+        .collect();
+    let fmus2: Vec<PathBuf> = FMUS
+        .iter()
+        .filter(|f| f.version == Fmi::V2)
+        .map(Fmu::packed)
+        .collect();
+    ssp(&fmus2)?;
+    check_cross_binaries(&platforms)?;
     run(cargo().args(["build", "--release", "-p", "cosim"]))?;
-    run_platforms(&built.platforms, &venv()?)
+    run_platforms(&platforms, &venv)
 }
 
 fn main() -> Result<()> {

@@ -189,6 +189,23 @@ impl Platform {
     }
 }
 
+/// Windows: the DLL without its COFF symbol table (mingw's linker keeps it; the exports are in
+/// the export table and stay), a third of its size. Other platforms: as built.
+pub fn strip(p: &Platform, dll: &Path) -> Result<()> {
+    if p.linker != Linker::Mingw {
+        return Ok(());
+    }
+    let st = Command::new("x86_64-w64-mingw32-strip")
+        .arg("--strip-unneeded")
+        .arg(dll)
+        .status()
+        .context("x86_64-w64-mingw32-strip (Debian: binutils-mingw-w64-x86-64, with gcc-mingw-w64-x86-64)")?;
+    if !st.success() {
+        bail!("x86_64-w64-mingw32-strip --strip-unneeded {} failed ({st})", dll.display());
+    }
+    Ok(())
+}
+
 /// Is the Rust standard library of `triple` installed (`rustup target add`)?
 pub fn rust_target_installed(triple: &str) -> bool {
     let Ok(out) = Command::new("rustc")
