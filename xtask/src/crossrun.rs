@@ -15,7 +15,7 @@ use std::process::Command;
 use crate::cmd::root;
 use crate::fmus::{FMUS, folder};
 use crate::platforms::{MINGW_GCC, Platform, Runner};
-use crate::prereq::which;
+use crate::cmd::which;
 
 /// The largest relative difference allowed against the x86_64 Linux run.
 pub const RTOL: f64 = 1e-12;

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::cmd::root;
-use crate::prereq::which;
+use crate::cmd::which;
 
 /// How a platform's binaries are linked.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]

@@ -7,6 +7,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::cmd::which;
+
 /// Directories clang-sys searches on Linux when `LIBCLANG_PATH` is unset (besides
 /// `llvm-config --libdir`, which Debian does not ship without the -dev package).
 const LIBCLANG_DIRS: &[&str] = &[
@@ -94,13 +96,6 @@ pub fn find_cmake(venv: Option<&Path>) -> Option<PathBuf> {
     which("cmake").or_else(|| venv.map(|v| v.join("bin/cmake")).filter(|p| p.is_file()))
 }
 
-/// Full path of `program` on PATH.
-pub fn which(program: &str) -> Option<PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|d| d.join(program))
-        .find(|p| p.is_file())
-}
 
 /// One prerequisite's state: found (with where/version) or missing (with what to do).
 pub struct Check {
