@@ -289,8 +289,12 @@ pub struct BinaryInfo {
 pub fn inspect(path: &Path) -> Result<BinaryInfo> {
     use object::{Object, ObjectSymbol};
     let data = std::fs::read(path).with_context(|| format!("{}", path.display()))?;
-    let file = object::File::parse(&*data)
-        .with_context(|| format!("{}: not an ELF, PE or Mach-O binary", path.display()))?;
+    let file = object::File::parse(&*data).map_err(|e| {
+        anyhow::anyhow!(
+            "{}: not an ELF, PE or Mach-O binary object can read ({e})",
+            path.display()
+        )
+    })?;
     let format = match &file {
         object::File::Elf64(e) => {
             let kind = if e.elf_header().e_type.get(e.endian()) == object::elf::ET_DYN {
@@ -323,6 +327,13 @@ pub fn inspect(path: &Path) -> Result<BinaryInfo> {
         object::File::Elf64(_) => file
             .dynamic_symbols()
             .filter(|s| s.is_definition() && s.is_global())
+            .filter_map(|s| s.name().ok().map(str::to_string))
+            .collect(),
+        // Mach-O: the defined external symbols that are not private externs (N_PEXT, which
+        // the linker's exported-symbols list makes of everything else).
+        object::File::MachO64(_) => file
+            .symbols()
+            .filter(|s| s.is_definition() && s.scope() == object::SymbolScope::Dynamic)
             .filter_map(|s| s.name().ok().map(str::to_string))
             .collect(),
         _ => file
@@ -514,8 +525,18 @@ pub fn check_binary(p: &Platform, label: &str, bin: &Path, linux: &Path, prefix:
             format!(", needs at most GLIBC_{a}.{b}")
         });
     }
+    let rust = info
+        .exports
+        .iter()
+        .filter(|s| is_runtime_export(p, s))
+        .count();
+    let rust = if rust > 0 {
+        format!(" (and {rust} toolchain symbols: Rust-mangled, linker, compiler-rt; see is_runtime_export)")
+    } else {
+        String::new()
+    };
     eprintln!(
-        "xtask: {label} ({}): {}, {:?}, the same {} {prefix} functions as x86_64 Linux, links only {}{glibc}",
+        "xtask: {label} ({}): {}, {:?}, the same {} {prefix} functions as x86_64 Linux{rust}, links only {}{glibc}",
         p.label,
         info.format,
         info.arch,
@@ -525,9 +546,23 @@ pub fn check_binary(p: &Platform, label: &str, bin: &Path, linux: &Path, prefix:
     Ok(())
 }
 
-/// Exports that the platform's runtime adds to every DLL and that are none of ours: none on
-/// any platform so far (mingw's DLLs export only what is marked), kept as the one place to
-/// name one if a toolchain starts adding it.
-fn is_runtime_export(_p: &Platform, _name: &str) -> bool {
-    false
+/// Exports that the toolchain adds and that are none of ours. macOS: zig's linker does not
+/// apply rustc's exported-symbols list, so the dylibs also export the Rust-mangled symbols of
+/// std and the crates (`_R...`, `_ZN...`); with the two-level namespace of dyld they cannot
+/// clash with another FMU's. Windows and Linux: none (only what is marked is exported).
+fn is_runtime_export(p: &Platform, name: &str) -> bool {
+    // Besides: the linker's `__dso_handle` and `_mh_dylib_header`, compiler-rt's OS version
+    // checks, and Rust's `rust_eh_personality`.
+    p.runner == Runner::None
+        && (name.starts_with("_R")
+            || name.starts_with("_ZN")
+            || name.starts_with("__ZN")
+            || [
+                "__dso_handle",
+                "_mh_dylib_header",
+                "__isOSVersionAtLeast",
+                "__isPlatformVersionAtLeast",
+                "rust_eh_personality",
+            ]
+            .contains(&name))
 }
