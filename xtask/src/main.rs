@@ -559,8 +559,8 @@ fn run_platforms(platforms: &[&'static platforms::Platform], venv: &Path) -> Res
     let table = crossrun::run(platforms, Ok(venv), &native)?;
     if !table.is_empty() {
         eprintln!(
-            "xtask: every FMU and triangle on {} platform(s) within {:e} relative of x86_64 Linux:\n| platform | run | under | values | largest difference | time |\n|---|---|---|---|---|---|\n{}",
-            platforms.len(),
+            "xtask: {} runs on the other platforms, each within {:e} relative of x86_64 Linux:\n| platform | run | under | values | largest difference | time |\n|---|---|---|---|---|---|\n{}",
+            table.len(),
             crossrun::RTOL,
             table.join("\n")
         );
