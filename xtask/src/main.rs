@@ -20,9 +20,11 @@ use fmus::{FMUS, Fmi, Fmu};
 
 mod archive;
 mod cmd;
+mod crossrun;
 mod cycles;
 mod fmus;
 mod memcheck;
+mod platforms;
 mod portable;
 mod prereq;
 mod reference;
@@ -71,34 +73,84 @@ fn model_descriptions() -> Result<bool> {
 
 /// Build and pack every FMU; returns the packed FMI 2.0 FMUs.
 fn fmu() -> Result<Vec<PathBuf>> {
-    fmu_binaries().map(|(fmus, _)| fmus)
+    fmu_binaries().map(|b| b.fmus2)
 }
 
-/// Build (portably where zig can be had, see `portable`) and pack the FMUs; returns the packed
-/// FMI 2.0 FMUs and whether the binaries are portable.
-fn fmu_binaries() -> Result<(Vec<PathBuf>, bool)> {
+/// What [`fmu_binaries`] built.
+struct Built {
+    /// The packed FMI 2.0 FMUs.
+    fmus2: Vec<PathBuf>,
+    /// The x86_64 Linux binaries were built against glibc 2.17.
+    portable: bool,
+    /// The other platforms whose binaries are in the FMUs.
+    platforms: Vec<&'static platforms::Platform>,
+}
+
+/// Build (portably where zig can be had, see `portable`) and pack the FMUs, with a binary for
+/// each platform whose toolchain is installed (`platforms`).
+fn fmu_binaries() -> Result<Built> {
+    let started = std::time::Instant::now();
     let venv = venv().map_err(|e| format!("{e:#}"));
-    let portable = fmus::build(venv.as_deref().map_err(String::clone))?;
+    let venv_ref = venv.as_deref().map_err(String::as_str);
+    let platforms = platforms::available(venv_ref);
+    // x86_64 Linux and each other platform at the same time, each in its own target folder
+    // (the rustc front end is single-threaded: two builds keep both cores busy).
+    let portable = std::thread::scope(|s| {
+        let cross: Vec<_> = platforms
+            .iter()
+            .map(|p| s.spawn(move || fmus::build_cross(venv_ref, &[p])))
+            .collect();
+        let host = fmus::build(venv.as_deref().map_err(String::clone));
+        for c in cross {
+            c.join().map_err(|_| anyhow::anyhow!("a platform build panicked"))??;
+        }
+        host
+    })?;
     model_descriptions()?;
     let mut fmus2 = Vec::new();
     for f in FMUS {
-        let packed = fmus::pack(f)?;
+        let packed = fmus::pack(f, &platforms)?;
         if f.version == Fmi::V2 {
             fmus2.push(packed);
         }
     }
-    Ok((fmus2, portable))
+    eprintln!(
+        "xtask: packed {} FMUs for x86_64 Linux{} in {:.0} s",
+        FMUS.len(),
+        platforms
+            .iter()
+            .map(|p| format!(", {}", p.label))
+            .collect::<String>(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(Built {
+        fmus2,
+        portable,
+        platforms,
+    })
+}
+
+/// The checks of the other platforms' binaries (format, architecture, the same exports as
+/// x86_64 Linux, system libraries only, glibc).
+fn check_cross_binaries(platforms: &[&platforms::Platform]) -> Result<()> {
+    for p in platforms {
+        for f in FMUS {
+            fmus::check_cross(f, p)?;
+        }
+    }
+    Ok(())
 }
 
 /// The checks of the packed binaries: the exported symbols, the glibc baseline, valgrind
-/// memcheck.
-fn check_binaries(portable: bool) -> Result<()> {
+/// memcheck, and those of the other platforms' binaries.
+fn check_binaries(portable: bool, platforms: &[&platforms::Platform]) -> Result<()> {
     let mut xmls = Vec::new();
     for f in FMUS {
         fmus::check_symbols(f)?;
         portable::check_glibc(&f.label(), &f.so(), portable)?;
         xmls.push(f.description("xml")?);
     }
+    check_cross_binaries(platforms)?;
     let sos: Vec<PathBuf> = FMUS.iter().map(Fmu::so).collect();
     let of = |version: Fmi| -> Vec<memcheck::Fmu> {
         FMUS.iter()
@@ -367,9 +419,12 @@ fn python_package(venv: &Path) -> Result<()> {
     if wheels.exists() {
         std::fs::remove_dir_all(&wheels)?;
     }
+    // One abi3 wheel (CPython >= 3.9, pyo3's abi3-py39) for glibc 2.17 and later
+    // (manylinux2014), linked by zig from the venv; maturin checks the manylinux policy.
     run(Command::new(venv.join("bin/maturin"))
         .current_dir(root().join("tools/cosim-py"))
-        .args(["build", "--release", "--quiet", "--interpreter"])
+        .args(["build", "--release", "--quiet", "--zig"])
+        .args(["--compatibility", WHEEL_POLICY, "--interpreter"])
         .arg(venv.join("bin/python"))
         .arg("--out")
         .arg(&wheels)
@@ -379,6 +434,12 @@ fn python_package(venv: &Path) -> Result<()> {
         .map(|e| e.path())
         .find(|p| p.extension().is_some_and(|e| e == "whl"))
         .with_context(|| format!("maturin wrote no wheel into {}", wheels.display()))?;
+    let name = file_name(&wheel);
+    if !(name.contains("-cp39-abi3-") && name.contains(WHEEL_POLICY)) {
+        bail!("the wheel {name} is not tagged cp39-abi3 and {WHEEL_POLICY} (tools/cosim-py: pyo3's abi3-py39 feature, maturin --compatibility)");
+    }
+    eprintln!("xtask: built the wheel {name}");
+    fresh_venv_triangle(&wheel)?;
     run(Command::new(venv.join("bin/python"))
         .args([
             "-m",
@@ -391,11 +452,53 @@ fn python_package(venv: &Path) -> Result<()> {
         .arg(&wheel))
 }
 
+/// The manylinux policy of the Python wheel (glibc 2.17, the FMU binaries' baseline).
+const WHEEL_POLICY: &str = "manylinux2014";
+
+/// Install `wheel` (and numpy) into a new venv (target/wheel-venv, made afresh each time) and
+/// run the FMI 2.0 and the FMI 3.0 triangle from it: the wheel works outside the test venv.
+fn fresh_venv_triangle(wheel: &Path) -> Result<()> {
+    let dir = root().join("target/wheel-venv");
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    run(Command::new(&python).args(["-m", "venv", "--clear"]).arg(&dir))
+        .context("could not create the fresh venv for the wheel test (Debian: python3-venv)")?;
+    let py = dir.join("bin/python");
+    let numpy = std::fs::read_to_string(root().join("tests/python/requirements.txt"))?
+        .lines()
+        .find(|l| l.starts_with("numpy=="))
+        .unwrap_or("numpy")
+        .to_string();
+    run(Command::new(&py)
+        .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"])
+        .arg(wheel)
+        .arg(&numpy))?;
+    let script = r#"
+import sys, cosim
+for ssp in sys.argv[1:]:
+    res = cosim.run(ssp, parameter_set="synchronous")
+    assert res.status == "completed", (ssp, res.status, res.message)
+    assert res.values.shape[0] == len(res.time) > 100, res.values.shape
+    print(f"fresh venv, Python {sys.version.split()[0]}: {ssp}: {len(res.time)} rows of {len(res.names)} outputs")
+"#;
+    let ssp = root().join("target/ssp");
+    run(Command::new(&py)
+        .current_dir(std::env::temp_dir())
+        .arg("-c")
+        .arg(script)
+        .arg(ssp.join("PrrTriangle.ssp"))
+        .arg(ssp.join("PrrTriangle3.ssp")))
+    .context("the wheel installed into a fresh venv did not run the triangles")
+}
+
 fn test() -> Result<()> {
     clippy()?;
     cycles::run(&root())?;
     // The master's tests load the packed FMUs and the SSP: build them first.
-    let (fmus, portable) = fmu_binaries()?;
+    let Built {
+        fmus2: fmus,
+        portable,
+        platforms,
+    } = fmu_binaries()?;
     ssp(&fmus)?;
     let venv = venv()?;
     let reference = reference::build(&root(), Some(&venv))?;
@@ -411,14 +514,19 @@ fn test() -> Result<()> {
     tests.args(["test", "--workspace", "--release"]);
     with_artifacts(&mut tests);
     run(&mut tests)?;
-    check_binaries(portable)?;
+    check_binaries(portable, &platforms)?;
     run(cargo().args(["build", "--release", "-p", "cosim", "-p", "prr-study"]))?;
+    run_platforms(&platforms, &venv)?;
     python_package(&venv)?;
     let mut pytest = Command::new(venv.join("bin/python"));
     pytest
         .current_dir(root())
         .args(["-m", "pytest", "-q", "-rs", "tests/python"])
-        .env("PATH", venv_path(&venv));
+        .env("PATH", venv_path(&venv))
+        .env(
+            "SYNCFMU_PLATFORMS",
+            platforms.iter().map(|p| p.fmi3).collect::<Vec<_>>().join(","),
+        );
     with_artifacts(&mut pytest);
     run(&mut pytest)?;
     if prereq::find_libclang().is_some() {
@@ -444,6 +552,49 @@ fn test() -> Result<()> {
     Ok(())
 }
 
+/// The triangles and every FMU run by the other platforms' `cosim` (Wine, qemu) against the
+/// native one (`target/release/cosim`, built before), see `crossrun`.
+fn run_platforms(platforms: &[&'static platforms::Platform], venv: &Path) -> Result<()> {
+    let native = root().join("target/release/cosim");
+    let table = crossrun::run(platforms, Ok(venv), &native)?;
+    if !table.is_empty() {
+        eprintln!(
+            "xtask: {} runs on the other platforms, each within {:e} relative of x86_64 Linux:\n| platform | run | under | values | largest difference | time |\n|---|---|---|---|---|---|\n{}",
+            table.len(),
+            crossrun::RTOL,
+            table.join("\n")
+        );
+    }
+    Ok(())
+}
+
+/// `cargo xtask platforms`: on the FMUs of the last `cargo xtask fmu`, the checks of the other
+/// platforms' binaries and the runs under Wine and qemu (the platform part of `test`).
+fn platforms_cmd() -> Result<()> {
+    let venv = venv()?;
+    let platforms: Vec<&platforms::Platform> = platforms::available(Ok(&venv))
+        .into_iter()
+        .filter(|p| {
+            let built = FMUS.iter().all(|f| {
+                fmus::folder(f, p).is_none() || p.binary(f.version.bin_dir(), f.model_identifier).is_file()
+            });
+            if !built {
+                eprintln!("xtask: SKIPPED {}: its FMU binaries are not built (run cargo xtask fmu)", p.label);
+            }
+            built
+        })
+        .collect();
+    let fmus2: Vec<PathBuf> = FMUS
+        .iter()
+        .filter(|f| f.version == Fmi::V2)
+        .map(Fmu::packed)
+        .collect();
+    ssp(&fmus2)?;
+    check_cross_binaries(&platforms)?;
+    run(cargo().args(["build", "--release", "-p", "cosim"]))?;
+    run_platforms(&platforms, &venv)
+}
+
 fn main() -> Result<()> {
     let cmd = std::env::args().nth(1).unwrap_or_default();
     match cmd.as_str() {
@@ -451,6 +602,7 @@ fn main() -> Result<()> {
         "md" => model_descriptions().map(|_| ()),
         "test" => test(),
         "cycles" => cycles::run(&root()),
+        "platforms" => platforms_cmd(),
         "ssp" => fmu().and_then(|f| ssp(&f)).map(|_| ()),
         "demo" => demo(),
         "doctor" => {
@@ -465,7 +617,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask <demo|test|cycles|doctor|fmu|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
+                "usage: cargo xtask <demo|test|cycles|doctor|fmu|platforms|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu (every platform whose toolchain is installed)\n  platforms  fmu, ssp, the checks of the other platforms' binaries and the runs under Wine and qemu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
             );
             std::process::exit(2);
         }

@@ -7,6 +7,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::cmd::which;
+
 /// Directories clang-sys searches on Linux when `LIBCLANG_PATH` is unset (besides
 /// `llvm-config --libdir`, which Debian does not ship without the -dev package).
 const LIBCLANG_DIRS: &[&str] = &[
@@ -94,13 +96,6 @@ pub fn find_cmake(venv: Option<&Path>) -> Option<PathBuf> {
     which("cmake").or_else(|| venv.map(|v| v.join("bin/cmake")).filter(|p| p.is_file()))
 }
 
-/// Full path of `program` on PATH.
-pub fn which(program: &str) -> Option<PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|d| d.join(program))
-        .find(|p| p.is_file())
-}
 
 /// One prerequisite's state: found (with where/version) or missing (with what to do).
 pub struct Check {
@@ -214,6 +209,45 @@ pub fn checks() -> Vec<Check> {
         cmake(),
         libclang(),
     ]
+    .into_iter()
+    .chain(cross())
+    .collect()
+}
+
+/// One line per other platform (its Rust target and linker), and per runner (Wine, qemu-user).
+fn cross() -> Vec<Check> {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let venv = manifest.parent().unwrap_or(manifest).join("target/venv");
+    let mut checks = Vec::new();
+    for p in crate::platforms::PLATFORMS {
+        let linker = match p.linker {
+            crate::platforms::Linker::Zig => format!("cargo-zigbuild of {}", venv.display()),
+            crate::platforms::Linker::Mingw => crate::platforms::MINGW_GCC.to_string(),
+        };
+        checks.push(Check {
+            name: p.triple,
+            needed_for: "the FMU binaries of that platform (cargo xtask fmu)",
+            result: match p.missing(Ok(&venv)) {
+                None => Ok(format!("{}: Rust target and {linker}", p.label)),
+                Some(fix) => Err(format!(
+                    "install {fix} (`cargo xtask test` makes the venv with cargo-zigbuild and zig)"
+                )),
+            },
+        });
+        if p.runner != crate::platforms::Runner::None {
+            checks.push(Check {
+                name: match p.runner {
+                    crate::platforms::Runner::Wine => "wine64",
+                    _ => "qemu-aarch64",
+                },
+                needed_for: "running cosim and the FMUs of that platform in the tests",
+                result: crate::crossrun::runner(p)
+                    .map(|r| format!("{} (runs the {} binaries)", r.display(), p.label))
+                    .map_err(|fix| format!("install: {fix}")),
+            });
+        }
+    }
+    checks
 }
 
 /// `cargo xtask doctor`: one line per prerequisite; returns whether all are found.

@@ -49,7 +49,7 @@ pub mod model;
 mod status;
 
 pub use error::{FmiCallError, ImportError};
-pub use fmu::{Fmu, PLATFORM, PLATFORM3};
+pub use fmu::{Fmu, LIBRARY_SUFFIX, PLATFORM, PLATFORM3};
 pub use functions::SYMBOLS;
 pub use functions::fmi3::SYMBOLS3;
 pub use instance::flat_view::FlatView;
