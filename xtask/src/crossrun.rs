@@ -13,9 +13,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::cmd::root;
+use crate::cmd::which;
 use crate::fmus::{FMUS, folder};
 use crate::platforms::{MINGW_GCC, Platform, Runner};
-use crate::cmd::which;
 
 /// The largest relative difference allowed against the x86_64 Linux run.
 pub const RTOL: f64 = 1e-12;
@@ -91,7 +91,11 @@ fn build_cosim(p: &Platform, venv: Result<&Path, &str>) -> Result<PathBuf> {
         _ => "cosim",
     });
     if !exe.is_file() {
-        bail!("{} not found after the {} build of cosim", exe.display(), p.label);
+        bail!(
+            "{} not found after the {} build of cosim",
+            exe.display(),
+            p.label
+        );
     }
     if p.runner == Runner::Wine {
         // Rust's std imports ProcessPrng from bcryptprimitives.dll, which every Windows 10/11
@@ -148,7 +152,9 @@ fn run_case(
         .arg("--out")
         .arg(guest(csv))
         .current_dir(root());
-    let out = c.output().with_context(|| format!("could not start {c:?}"))?;
+    let out = c
+        .output()
+        .with_context(|| format!("could not start {c:?}"))?;
     if !out.status.success() {
         bail!(
             "{c:?} failed ({}):\n{}{}",
@@ -235,7 +241,9 @@ pub fn run(
     let mut table = Vec::new();
     let cases = cases();
     for case in &cases {
-        let csv = dir.join("x86_64-linux").join(format!("{}.csv", slug(&case.name)));
+        let csv = dir
+            .join("x86_64-linux")
+            .join(format!("{}.csv", slug(&case.name)));
         run_case(None, native, case, &csv)?;
     }
     for p in platforms {
@@ -264,12 +272,14 @@ pub fn run(
                 continue;
             }
             let name = format!("{}.csv", slug(&case.name));
-            let (want, got) = (dir.join("x86_64-linux").join(&name), dir.join(p.fmi3).join(&name));
+            let (want, got) = (
+                dir.join("x86_64-linux").join(&name),
+                dir.join(p.fmi3).join(&name),
+            );
             let took = run_case(Some((p, &runner)), &exe, case, &got)
                 .with_context(|| format!("{}: {} with {how}", p.label, case.name))?;
-            let read = |f: &Path| {
-                std::fs::read_to_string(f).with_context(|| format!("{}", f.display()))
-            };
+            let read =
+                |f: &Path| std::fs::read_to_string(f).with_context(|| format!("{}", f.display()));
             let d = compare_csv(&read(&want)?, &read(&got)?).with_context(|| {
                 format!(
                     "{}: {} with {how}: {} against {}",

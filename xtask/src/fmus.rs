@@ -233,7 +233,12 @@ fn feature_sets() -> Vec<(&'static str, Vec<&'static Fmu>)> {
     features.dedup();
     features
         .into_iter()
-        .map(|feature| (feature, FMUS.iter().filter(|f| f.feature == feature).collect()))
+        .map(|feature| {
+            (
+                feature,
+                FMUS.iter().filter(|f| f.feature == feature).collect(),
+            )
+        })
         .collect()
 }
 
@@ -242,7 +247,10 @@ fn feature_sets() -> Vec<(&'static str, Vec<&'static Fmu>)> {
 pub fn build_cross(venv: Result<&Path, &str>, platforms: &[&Platform]) -> Result<()> {
     for p in platforms {
         for (feature, fmus) in feature_sets() {
-            let fmus: Vec<&Fmu> = fmus.into_iter().filter(|f| folder(f, p).is_some()).collect();
+            let fmus: Vec<&Fmu> = fmus
+                .into_iter()
+                .filter(|f| folder(f, p).is_some())
+                .collect();
             if fmus.is_empty() {
                 continue;
             }

@@ -102,7 +102,8 @@ fn fmu_binaries() -> Result<Built> {
             .collect();
         let host = fmus::build(venv.as_deref().map_err(String::clone));
         for c in cross {
-            c.join().map_err(|_| anyhow::anyhow!("a platform build panicked"))??;
+            c.join()
+                .map_err(|_| anyhow::anyhow!("a platform build panicked"))??;
         }
         host
     })?;
@@ -436,7 +437,9 @@ fn python_package(venv: &Path) -> Result<()> {
         .with_context(|| format!("maturin wrote no wheel into {}", wheels.display()))?;
     let name = file_name(&wheel);
     if !(name.contains("-cp39-abi3-") && name.contains(WHEEL_POLICY)) {
-        bail!("the wheel {name} is not tagged cp39-abi3 and {WHEEL_POLICY} (tools/cosim-py: pyo3's abi3-py39 feature, maturin --compatibility)");
+        bail!(
+            "the wheel {name} is not tagged cp39-abi3 and {WHEEL_POLICY} (tools/cosim-py: pyo3's abi3-py39 feature, maturin --compatibility)"
+        );
     }
     eprintln!("xtask: built the wheel {name}");
     fresh_venv_triangle(&wheel)?;
@@ -460,8 +463,10 @@ const WHEEL_POLICY: &str = "manylinux2014";
 fn fresh_venv_triangle(wheel: &Path) -> Result<()> {
     let dir = root().join("target/wheel-venv");
     let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
-    run(Command::new(&python).args(["-m", "venv", "--clear"]).arg(&dir))
-        .context("could not create the fresh venv for the wheel test (Debian: python3-venv)")?;
+    run(Command::new(&python)
+        .args(["-m", "venv", "--clear"])
+        .arg(&dir))
+    .context("could not create the fresh venv for the wheel test (Debian: python3-venv)")?;
     let py = dir.join("bin/python");
     let numpy = std::fs::read_to_string(root().join("tests/python/requirements.txt"))?
         .lines()
@@ -469,7 +474,13 @@ fn fresh_venv_triangle(wheel: &Path) -> Result<()> {
         .unwrap_or("numpy")
         .to_string();
     run(Command::new(&py)
-        .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"])
+        .args([
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--disable-pip-version-check",
+        ])
         .arg(wheel)
         .arg(&numpy))?;
     let script = r#"
@@ -525,7 +536,11 @@ fn test() -> Result<()> {
         .env("PATH", venv_path(&venv))
         .env(
             "SYNCFMU_PLATFORMS",
-            platforms.iter().map(|p| p.fmi3).collect::<Vec<_>>().join(","),
+            platforms
+                .iter()
+                .map(|p| p.fmi3)
+                .collect::<Vec<_>>()
+                .join(","),
         );
     with_artifacts(&mut pytest);
     run(&mut pytest)?;
@@ -576,10 +591,14 @@ fn platforms_cmd() -> Result<()> {
         .into_iter()
         .filter(|p| {
             let built = FMUS.iter().all(|f| {
-                fmus::folder(f, p).is_none() || p.binary(f.version.bin_dir(), f.model_identifier).is_file()
+                fmus::folder(f, p).is_none()
+                    || p.binary(f.version.bin_dir(), f.model_identifier).is_file()
             });
             if !built {
-                eprintln!("xtask: SKIPPED {}: its FMU binaries are not built (run cargo xtask fmu)", p.label);
+                eprintln!(
+                    "xtask: SKIPPED {}: its FMU binaries are not built (run cargo xtask fmu)",
+                    p.label
+                );
             }
             built
         })

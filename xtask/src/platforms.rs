@@ -134,9 +134,7 @@ impl Platform {
                     "cargo-zigbuild in {} (tests/python/requirements.txt pins it; delete the venv to remake it)",
                     v.display()
                 )),
-                Err(e) => Some(format!(
-                    "the pinned venv with zig and cargo-zigbuild ({e})"
-                )),
+                Err(e) => Some(format!("the pinned venv with zig and cargo-zigbuild ({e})")),
             },
             Linker::Mingw => which(MINGW_GCC)
                 .is_none()
@@ -164,17 +162,15 @@ impl Platform {
                 c
             }
             Linker::Mingw => {
-                let mut c =
-                    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+                let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
                 c.args(["build", "--release", "--target", self.triple, "--config"])
-                    .arg(format!(
-                        "target.{}.linker=\"{MINGW_GCC}\"",
-                        self.triple
-                    ));
+                    .arg(format!("target.{}.linker=\"{MINGW_GCC}\"", self.triple));
                 c
             }
         };
-        c.current_dir(root()).arg("--target-dir").arg(self.target_dir());
+        c.current_dir(root())
+            .arg("--target-dir")
+            .arg(self.target_dir());
         Ok(c)
     }
 
@@ -201,7 +197,10 @@ pub fn strip(p: &Platform, dll: &Path) -> Result<()> {
         .status()
         .context("x86_64-w64-mingw32-strip (Debian: binutils-mingw-w64-x86-64, with gcc-mingw-w64-x86-64)")?;
     if !st.success() {
-        bail!("x86_64-w64-mingw32-strip --strip-unneeded {} failed ({st})", dll.display());
+        bail!(
+            "x86_64-w64-mingw32-strip --strip-unneeded {} failed ({st})",
+            dll.display()
+        );
     }
     Ok(())
 }
@@ -217,9 +216,7 @@ pub fn rust_target_installed(triple: &str) -> bool {
     let dir = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
     out.status.success()
         && std::fs::read_dir(&dir).is_ok_and(|mut d| {
-            d.any(|e| {
-                e.is_ok_and(|e| e.file_name().to_string_lossy().starts_with("libstd-"))
-            })
+            d.any(|e| e.is_ok_and(|e| e.file_name().to_string_lossy().starts_with("libstd-")))
         })
 }
 
@@ -260,7 +257,9 @@ pub fn build(
     }
     c.args(args);
     eprintln!("xtask: running {c:?}");
-    let st = c.status().with_context(|| format!("could not start {c:?}"))?;
+    let st = c
+        .status()
+        .with_context(|| format!("could not start {c:?}"))?;
     if !st.success() {
         bail!(
             "the {} build ({}) of {} failed ({st}); `cargo xtask doctor` lists its toolchain",
@@ -305,7 +304,11 @@ pub fn inspect(path: &Path) -> Result<BinaryInfo> {
             format!("ELF {kind}")
         }
         object::File::Pe64(pe) => {
-            let dll = pe.nt_headers().file_header.characteristics.get(object::LittleEndian)
+            let dll = pe
+                .nt_headers()
+                .file_header
+                .characteristics
+                .get(object::LittleEndian)
                 & object::pe::IMAGE_FILE_DLL
                 != 0;
             format!("PE {}", if dll { "DLL" } else { "not a DLL" })
@@ -456,7 +459,13 @@ fn arch_of(p: &Platform) -> object::Architecture {
 /// The checks of `p`'s binary `bin` of FMU `label` against the x86_64 Linux one (`linux`):
 /// format and architecture, exactly the same exported `prefix` functions (and nothing else of
 /// ours), only system libraries, and (Linux) no GLIBC symbol version above 2.17.
-pub fn check_binary(p: &Platform, label: &str, bin: &Path, linux: &Path, prefix: &str) -> Result<()> {
+pub fn check_binary(
+    p: &Platform,
+    label: &str,
+    bin: &Path,
+    linux: &Path,
+    prefix: &str,
+) -> Result<()> {
     let info = inspect(bin)?;
     let want_format = match p.runner {
         Runner::Wine => "PE DLL",
@@ -474,7 +483,10 @@ pub fn check_binary(p: &Platform, label: &str, bin: &Path, linux: &Path, prefix:
         );
     }
     let ours = |e: &Vec<String>| -> Vec<String> {
-        e.iter().filter(|s| s.starts_with(prefix)).cloned().collect()
+        e.iter()
+            .filter(|s| s.starts_with(prefix))
+            .cloned()
+            .collect()
     };
     let host = inspect(linux)?;
     let foreign: Vec<&String> = info
@@ -531,7 +543,9 @@ pub fn check_binary(p: &Platform, label: &str, bin: &Path, linux: &Path, prefix:
         .filter(|s| is_runtime_export(p, s))
         .count();
     let rust = if rust > 0 {
-        format!(" (and {rust} toolchain symbols: Rust-mangled, linker, compiler-rt; see is_runtime_export)")
+        format!(
+            " (and {rust} toolchain symbols: Rust-mangled, linker, compiler-rt; see is_runtime_export)"
+        )
     } else {
         String::new()
     };

@@ -96,7 +96,6 @@ pub fn find_cmake(venv: Option<&Path>) -> Option<PathBuf> {
     which("cmake").or_else(|| venv.map(|v| v.join("bin/cmake")).filter(|p| p.is_file()))
 }
 
-
 /// One prerequisite's state: found (with where/version) or missing (with what to do).
 pub struct Check {
     pub name: &'static str,

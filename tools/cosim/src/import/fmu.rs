@@ -419,7 +419,12 @@ pub(crate) fn file_uri(path: &Path) -> String {
     #[cfg(windows)]
     let bytes = {
         let s = abs.to_string_lossy().replace('\\', "/");
-        if s.starts_with('/') { s } else { format!("/{s}") }.into_bytes()
+        if s.starts_with('/') {
+            s
+        } else {
+            format!("/{s}")
+        }
+        .into_bytes()
     };
     for &b in &bytes {
         // The drive's `:` stays as it is on Windows (`file:///C:/...`).

@@ -152,12 +152,10 @@ impl<F: FunctionTable> Binary<F> {
         let lib = unsafe {
             Library::load_with_flags(so, libloading::os::windows::LOAD_WITH_ALTERED_SEARCH_PATH)
         };
-        let lib = lib.map_err(|source| {
-            ImportError::LoadLibrary {
-                fmu: fmu.to_path_buf(),
-                so: so.to_path_buf(),
-                source,
-            }
+        let lib = lib.map_err(|source| ImportError::LoadLibrary {
+            fmu: fmu.to_path_buf(),
+            so: so.to_path_buf(),
+            source,
         })?;
         // SAFETY: each table's signatures are transcribed from the standard's headers.
         let fns = unsafe { F::resolve_all(&lib, so, fmu) }?;
