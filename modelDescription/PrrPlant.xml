@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PrrPlant" guid="{cb0c6104-3faf-cf97-2342-1293f186ad62}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PrrPlant" guid="{afa61421-370d-be0a-5d12-ac15259ff283}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PrrPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -31,14 +31,6 @@
       <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="VelocityMode" description="how the measured joint velocity v_i is produced">
-      <Enumeration>
-        <Item name="true_velocity" value="0" description="the true joint velocity at the end of the step"/>
-        <Item name="differenced" value="1" description="differenced encoder positions over the communication step"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Events: initialization, parameter changes, steps"/>
     <Category name="logStatusWarning" description="Functions that return fmi2Warning"/>
@@ -224,13 +216,13 @@
       <Real unit="m" displayUnit="mm" min="0.0" max="0.001" start="1.5e-6"/>
     </ScalarVariable>
     <ScalarVariable name="vel_mode" valueReference="58" description="Measured velocity: 0 = true velocity, 1 = differenced encoder positions over the communication step" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="VelocityMode" start="1"/>
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="dist_axis" valueReference="59" description="Load disturbance axis (1..3, 0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="3" start="0"/>
+      <Integer min="0" max="3" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="dist_force" valueReference="60" description="Load disturbance force (positive pushes the slider towards negative q)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="-1000000.0" max="1000000.0" start="20.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="dist_start" valueReference="61" description="Load disturbance start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="-1000000000.0" max="1000000000.0" start="0.2"/>
@@ -248,7 +240,7 @@
       <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.773180858633488"/>
     </ScalarVariable>
     <ScalarVariable name="h_int" valueReference="66" description="Internal RK4 substep (communication steps are split into substeps)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-6" max="0.01" start="5e-5"/>
+      <Real unit="s" min="1e-6" max="0.01" start="8.333333333333333e-5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

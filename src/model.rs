@@ -2,7 +2,7 @@
 //! i = 1..3) and the mapping of values to the control laws in [`crate::laws`].
 //!
 //! The laws it offers are listed in one place, the registration line of [`registry`]: each
-//! brings its `controller` item, its parameter rows, the reading of its parameters and its
+//! brings its value of the selector `law`, its parameter rows, the reading of its parameters and its
 //! saved state; adding a law changes nothing else here (see [`registry`], "Adding a law").
 //!
 //! Bad input and what the FMU answers (besides the layer's guards, see `fmu_core::instance`): a
@@ -13,7 +13,7 @@
 
 use fmu_core::table;
 use fmu_core::{
-    Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Restored, Store, Variable,
+    Context, Model, ModelError, ModelInfo, Restored, Store, Variable,
 };
 
 use crate::laws::law::Output;
@@ -39,7 +39,7 @@ pub mod vr {
     pub const TAU: u32 = V::TAU.first;
     pub const EPS: u32 = V::EPS.first;
     pub const E: u32 = V::E.first;
-    pub const CONTROLLER: u32 = V::CONTROLLER;
+    pub const LAW: u32 = V::LAW;
     pub const COUPLING: u32 = V::COUPLING;
     pub const S: u32 = V::S.first;
     pub const Q_REF_MIN: u32 = V::Q_REF_MIN;
@@ -64,28 +64,37 @@ pub mod vr {
     pub const V_SMOOTH: u32 = V::V_SMOOTH;
 }
 
-/// Default parameter values: a starting point for a plant with effective axis masses of a few
-/// kg to tens of kg (see docs/fmus.md); the tuned sets of the demo live in `systems/`.
+/// Default parameter values, the start values of the modelDescription. Each law's gains are
+/// its tuned set of the demo (`systems/<law>.ssv`, tuned by `prr-study tune` on the P-R-R
+/// triangle at 1 ms, see docs/study.md), so that a tool that reads no SSP (Simulink's FMU
+/// block, Dymola, a master that applies one parameter set at most) gets the published loop.
+/// The test `the_start_values_are_the_shipped_sets` (tests/controller/ssv_portable.rs) fails
+/// when a set in `systems/` and these values differ.
 pub mod defaults {
     pub const S: f64 = 20.0; // 1/m, constant coupling: 1 / (50 mm)
     pub const Q_REF_MIN: f64 = 1e-3; // m
-    pub const BETA: f64 = 10.0; // 1/s
-    pub const LAMBDA: f64 = 50.0; // 1/s
-    pub const KH: f64 = 5.0; // kg
-    pub const KC: f64 = 20.0; // N s/m
-    pub const KR: f64 = 500.0; // N s/m
-    pub const KEPS: f64 = 10.0; // N m
-    pub const DELTA_H: f64 = 1.0; // kg
-    pub const DELTA_C: f64 = 5.0; // N s/m
-    pub const SAT_WIDTH: f64 = 0.005; // m/s
-    pub const KP: f64 = 25_000.0; // N/m
-    pub const KI: f64 = 250_000.0; // N/(m s)
-    pub const KD: f64 = 500.0; // N s/m
-    pub const LAMBDA_A: f64 = 50.0; // 1/s
-    pub const KA: f64 = 500.0; // N s/m
-    pub const GAMMA_M: f64 = 20.0; // kg s2/m2
-    pub const GAMMA_B: f64 = 200.0; // kg/m2
-    pub const GAMMA_C: f64 = 2000.0; // N/m
+    // synchronous.ssv (eq. 7-12)
+    pub const BETA: f64 = 1.6305003328814416; // 1/s
+    pub const LAMBDA: f64 = 211.6113972048803; // 1/s
+    pub const KH: f64 = 1.4205815362882441; // kg
+    pub const KC: f64 = 84.06857652515559; // N s/m
+    pub const KR: f64 = 3975.7440488401276; // N s/m
+    pub const KEPS: f64 = 1.058514573325383; // N m
+    pub const DELTA_H: f64 = 0.10692329308775778; // kg
+    pub const DELTA_C: f64 = 4.275223172027666; // N s/m
+    pub const SAT_WIDTH: f64 = 0.01; // m/s
+    /// Output saturation of every law, the actuators' limit in every shipped set.
+    pub const TAU_MAX: f64 = 1000.0; // N
+    // pid.ssv
+    pub const KP: f64 = 658171.610468682; // N/m
+    pub const KI: f64 = 700155.0368691139; // N/(m s)
+    pub const KD: f64 = 5077.213172229637; // N s/m
+    // adaptive.ssv (eq. 24-25)
+    pub const LAMBDA_A: f64 = 104.46607462529138; // 1/s
+    pub const KA: f64 = 5177.608149139993; // N s/m
+    pub const GAMMA_M: f64 = 5.813165395412363; // kg s2/m2
+    pub const GAMMA_B: f64 = 101.83776508899344; // kg/m2
+    pub const GAMMA_C: f64 = 7689.088317775203; // N/m
     pub const V_SMOOTH: f64 = 0.01; // m/s
     /// Start value of the position inputs (a nonzero reference, so that the inverse-reference
     /// coupling is defined before the master sets the inputs).
@@ -140,7 +149,7 @@ impl<const N: usize> SyncControllerN<N> {
     /// The selected law with its current parameters: the cached set if the values are the
     /// same, else the values validated.
     fn active_now(&self, v: &Store) -> Result<Active<N>, LawError> {
-        Active::select(v.int(Vr::<N>::CONTROLLER), self.active, v)
+        Active::select(v.int(Vr::<N>::LAW), self.active, v)
     }
 
     fn output_of(&self, a: &Active<N>, v: &Store) -> Result<Output<N>, LawError> {
@@ -170,7 +179,7 @@ impl<const N: usize> SyncControllerN<N> {
 
 /// Value references of every parameter (the knowns of initialization mode besides inputs).
 fn parameters<const N: usize>() -> std::ops::Range<u32> {
-    Vr::<N>::CONTROLLER..Vr::<N>::COUNT
+    Vr::<N>::LAW..Vr::<N>::COUNT
 }
 
 /// The inputs `tau_i` depends on directly: q_ref, v_ref, q, v of joint i and its ring
@@ -301,29 +310,7 @@ impl<const N: usize> Model for SyncControllerN<N> {
             stop_time: None,
             step_size: 1e-3,
             variables: variables::<N>(),
-            enum_types: vec![
-                EnumType {
-                    name: "ControllerType",
-                    description: "control law",
-                    items: registry::items(),
-                },
-                EnumType {
-                    name: "CouplingType",
-                    description: "coupling coefficients s_i",
-                    items: vec![
-                        EnumItem {
-                            name: "inverse_reference",
-                            value: 1,
-                            description: "s_i = 1/q_ref_i, eq. (23)",
-                        },
-                        EnumItem {
-                            name: "constant",
-                            value: 2,
-                            description: "constant s_i",
-                        },
-                    ],
-                },
-            ],
+            enum_types: vec![],
         }
     }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PrrPlant" instantiationToken="{1d29fcbc-f957-c8bf-cef0-a0b4c793f790}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi3 (Rust) 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PrrPlant" instantiationToken="{a32f717a-9016-a739-5d2e-64edcf74c4d6}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi3 (Rust) 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PrrPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -31,12 +31,6 @@
       <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <EnumerationType name="VelocityMode" description="how the measured joint velocity v_i is produced">
-      <Item name="true_velocity" value="0" description="the true joint velocity at the end of the step"/>
-      <Item name="differenced" value="1" description="differenced encoder positions over the communication step"/>
-    </EnumerationType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Events: initialization, parameter changes, steps"/>
     <Category name="logStatusWarning" description="Functions that return fmi3Warning"/>
@@ -105,15 +99,15 @@
     <Float64 name="b_3" valueReference="48" description="Viscous friction coefficient of axis 3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000" start="25"/>
     <Float64 name="v_s" valueReference="49" description="Coulomb smoothing speed in Fc tanh(v / v_s)" causality="parameter" variability="fixed" initial="exact" unit="m/s" displayUnit="mm/s" min="0.000001" max="1" start="0.001"/>
     <Float64 name="enc_res" valueReference="50" description="Encoder resolution per count (0 = exact measurement)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0" max="0.001" start="0.0000015"/>
-    <Enumeration name="vel_mode" valueReference="51" declaredType="VelocityMode" description="Measured velocity: 0 = true velocity, 1 = differenced encoder positions over the communication step" causality="parameter" variability="fixed" initial="exact" start="1"/>
-    <Int32 name="dist_axis" valueReference="52" description="Load disturbance axis (1..3, 0 = none)" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
-    <Float64 name="dist_force" valueReference="53" description="Load disturbance force (positive pushes the slider towards negative q)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-1000000" max="1000000" start="20"/>
+    <Int32 name="vel_mode" valueReference="51" description="Measured velocity: 0 = true velocity, 1 = differenced encoder positions over the communication step" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1"/>
+    <Int32 name="dist_axis" valueReference="52" description="Load disturbance axis (1..3, 0 = none)" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="2"/>
+    <Float64 name="dist_force" valueReference="53" description="Load disturbance force (positive pushes the slider towards negative q)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-1000000" max="1000000" start="50"/>
     <Float64 name="dist_start" valueReference="54" description="Load disturbance start time" causality="parameter" variability="fixed" initial="exact" unit="s" min="-1000000000" max="1000000000" start="0.2"/>
     <Float64 name="dist_duration" valueReference="55" description="Load disturbance duration (&lt;= 0: step, never ends)" causality="parameter" variability="fixed" initial="exact" unit="s" min="-1000000000" max="1000000000" start="0.05"/>
     <Float64 name="x0" valueReference="56" description="Initial platform x (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="-10" max="10" start="0.005"/>
     <Float64 name="y0" valueReference="57" description="Initial platform y (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="-10" max="10" start="0.005"/>
     <Float64 name="phi0" valueReference="58" description="Initial platform attitude phi (at rest)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.773180858633488"/>
-    <Float64 name="h_int" valueReference="59" description="Internal RK4 substep (communication steps are split into substeps)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.000001" max="0.01" start="0.00005"/>
+    <Float64 name="h_int" valueReference="59" description="Internal RK4 substep (communication steps are split into substeps)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.000001" max="0.01" start="0.00008333333333333333"/>
     <Float64 name="time" valueReference="60" description="simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>

@@ -3,7 +3,7 @@
 
 use fmu_core::time::Time;
 use fmu_core::{
-    Context, EnumItem, EnumType, Model, ModelError, ModelInfo, Restored, Store, Variability,
+    Context, Model, ModelError, ModelInfo, Restored, Store, Variability,
     Variable, real_parameter,
 };
 use nalgebra::Vector3;
@@ -52,12 +52,9 @@ pub mod vr {
     pub const PARAMS: u32 = family(ROWS, AXES, "params").first;
 }
 
-/// Parameters that are whole numbers, declared as Integer (`dist_axis`) or Enumeration
-/// (`vel_mode`, type [`VELOCITY_MODE`]).
+/// Parameters that are whole numbers, declared as Integer with min/max, their values named in
+/// the description (`vel_mode`: the Open Simulation Platform's masters drop Enumerations).
 const INTEGER_PARAMS: [PlantParam; 2] = [PlantParam::VelMode, PlantParam::DistAxis];
-
-/// The declared type of `vel_mode`.
-pub const VELOCITY_MODE: &str = "VelocityMode";
 
 /// The value references of the parameters the outputs depend on in initialization: the
 /// geometry and (with `also`) more parameters.
@@ -122,12 +119,13 @@ impl Model for PrrPlant {
                 .depends_on(none)
                 .initial_depends_on(initial(var.vr));
         }
-        for spec in PlantParams::specs() {
+        // The start values are the nominal plant of the paper's experiment (its h_int and load
+        // pulse), so that a tool that reads no SSP runs the published loop.
+        for spec in PlantParams::specs_at(&PlantParams::nominal()) {
             let p = PlantParam::from_name(spec.name).expect("spec names are PlantParam names");
             let vr = param_vr(p);
             let var = match p {
-                PlantParam::VelMode => Variable::enumeration(spec.name, vr, VELOCITY_MODE),
-                PlantParam::DistAxis => Variable::integer(spec.name, vr),
+                PlantParam::VelMode | PlantParam::DistAxis => Variable::integer(spec.name, vr),
                 _ => real_parameter(
                     spec.name,
                     vr,
@@ -137,21 +135,12 @@ impl Model for PrrPlant {
                     Variability::Fixed,
                 ),
             };
-            let var = var
-                .fixed(spec.default)
-                .describe(spec.description)
-                .min(spec.min)
-                .max(spec.max);
-            // An enumeration's range is its items.
-            v.push(if p == PlantParam::VelMode {
-                Variable {
-                    min: None,
-                    max: None,
-                    ..var
-                }
-            } else {
-                var
-            });
+            v.push(
+                var.fixed(spec.default)
+                    .describe(spec.description)
+                    .min(spec.min)
+                    .max(spec.max),
+            );
         }
         ModelInfo {
             model_name: "PrrPlant",
@@ -165,22 +154,7 @@ impl Model for PrrPlant {
             stop_time: Some(0.8),
             step_size: 1e-3,
             variables: v,
-            enum_types: vec![EnumType {
-                name: VELOCITY_MODE,
-                description: "how the measured joint velocity v_i is produced",
-                items: vec![
-                    EnumItem {
-                        name: "true_velocity",
-                        value: 0,
-                        description: "the true joint velocity at the end of the step",
-                    },
-                    EnumItem {
-                        name: "differenced",
-                        value: 1,
-                        description: "differenced encoder positions over the communication step",
-                    },
-                ],
-            }],
+            enum_types: vec![],
         }
     }
 

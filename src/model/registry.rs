@@ -5,13 +5,13 @@
 //! # Adding a law
 //! 1. The pure law: a type with `impl<const N: usize> ControlLaw<N>` (its parameters, state,
 //!    `validate`, `output`, `advance`), in `crate::laws`, knowing nothing of the table.
-//! 2. Its face in the table, here: `impl TableLaw` (its item of the `controller` enumeration
+//! 2. Its face in the table, here: `impl TableLaw` (its value of the Integer selector `law`
 //!    and its parameter rows, appended to the table in registration order) and
 //!    `impl<const N: usize> ModelLaw<N>` (its parameters read from the values, its state as
 //!    numbers for the FMU state).
 //! 3. One entry in the [`register_laws!`] line at the end of this file.
 //!
-//! Everything else (the enumeration `ControllerType`, the table's rows and value references,
+//! Everything else (the selector's range, the table's rows and value references,
 //! the selection and validation of the parameters, `calculate`, `doStep`, the saved state and
 //! its checks) follows from the list; the unit test `a_fourth_law_is_one_entry` registers a
 //! test-only P law this way and drives it through the model.
@@ -39,12 +39,19 @@ const COMMON_ROWS: &[Row] = {
         Row::real("tau").axes().output().unit("N", "").describe("actuator force of joint {i}, eq. (11) (or PID / adaptive)"),
         Row::real("eps").axes().output().describe("synchronization error eps_{i} = s_{i} dq_{i} - s_{next} dq_{next}, eq. (6)"),
         Row::real("e").axes().output().describe("coupled position error e_{i}, eq. (7)"),
-        Row::typed("controller", VarType::Enumeration("ControllerType")).fixed(1.0).describe("control law: synchronous (the paper, eq. 6-12), pid, adaptive (Slotine-Li, eq. 24-25)"),
-        Row::typed("coupling", VarType::Enumeration("CouplingType")).fixed(1.0).describe("coupling coefficients: inverse_reference s_i = 1/q_ref_i (eq. 23) or constant s_i"),
+        // The selectors are Integers with min/max, their values named in the description:
+        // the Open Simulation Platform's masters drop FMI Enumeration variables, and a selector
+        // named like its component (`controller.controller`) crashes OMSimulator (docs/interop.md).
+        Row::typed("law", VarType::Integer).fixed(1.0).range(1.0, ALLOWED.len() as f64).describe(LAW_DESCRIPTION),
+        Row::typed("coupling", VarType::Integer).fixed(1.0).range(1.0, 2.0).describe("coupling coefficients: 1 = inverse_reference (s_i = 1/q_ref_i, eq. 23), 2 = constant (s_i as set)"),
         gain("s",         d::S,         -1e6, 1e6, "1/m",      "",     "constant coupling coefficient s_i (coupling = constant), nonzero").axes(),
         gain("q_ref_min", d::Q_REF_MIN, 0.0, 1.0,  "m",        "mm",   "inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN"),
     ]
 };
+
+/// The description of `law`: every registered law's value and name (checked against the
+/// registration by the test `the_law_selector_names_every_law`).
+const LAW_DESCRIPTION: &str = "control law: 1 = synchronous (the paper, eq. 6-12), 2 = pid (independent joint PID), 3 = adaptive (Slotine-Li, eq. 24-25)";
 
 /// The table, one row per variable or per family over the joints (`{i}`: the joint): the
 /// common rows, then each registered law's parameters in registration order. Value
@@ -80,7 +87,7 @@ impl<const N: usize> Vr<N> {
     pub const TAU: Family = family(ROWS, N, "tau");
     pub const EPS: Family = family(ROWS, N, "eps");
     pub const E: Family = family(ROWS, N, "e");
-    pub const CONTROLLER: u32 = scalar(ROWS, N, "controller");
+    pub const LAW: u32 = scalar(ROWS, N, "law");
     pub const COUPLING: u32 = scalar(ROWS, N, "coupling");
     pub const S: Family = family(ROWS, N, "s");
     pub const Q_REF_MIN: u32 = scalar(ROWS, N, "q_ref_min");
@@ -109,7 +116,7 @@ impl<const N: usize> Vr<N> {
 
 /// A law's entries in the table, the same for every n.
 pub trait TableLaw {
-    /// Its item of the enumeration `ControllerType` (the value of the parameter `controller`).
+    /// Its value of the selector `law` (1, 2, ... in registration order), name and description.
     const ITEM: EnumItem;
     /// Its own parameters, appended to the table in registration order (value references
     /// follow from the position, see [`super::Vr`]).
@@ -165,7 +172,7 @@ impl TableLaw for Synchronous {
             gain("sat_width", d::SAT_WIDTH, 0.0, 10.0, "m/s",      "mm/s", "0: sign() in eq. (11); > 0: tanh(x / sat_width) against chattering"),
             // Read by every law; declared here, after the paper law's gains, where the table
             // of SyncController has always had it (its value reference).
-            gain("tau_max",   0.0,          0.0, 1e9,  "N",        "",     "output saturation |tau_i| <= tau_max for every law (0 = none)"),
+            gain("tau_max",   d::TAU_MAX,         0.0, 1e9,  "N",        "",     "output saturation |tau_i| <= tau_max for every law (0 = none)"),
         ]
     };
 }
@@ -293,7 +300,7 @@ fn keep_or_validate<const N: usize, L: ControlLaw<N>>(
 }
 
 /// Generates, from the list of laws: [`Active`] (the selected law with its validated
-/// parameters), [`States`] (every law's state), [`items`] (the enumeration `ControllerType`),
+/// parameters), [`States`] (every law's state),
 /// [`LAW_ROWS`] (their parameter rows, in order) and [`ALLOWED`] (the selector's values).
 /// An entry may carry attributes (`#[cfg(test)]`).
 macro_rules! register_laws {
@@ -312,13 +319,19 @@ macro_rules! register_laws {
             $( $(#[$attr])* $law: <$law as ControlLaw<N>>::State, )+
         }
 
-        /// The values of `controller` and the laws' names, in registration order.
+        /// The values of `law` and the laws' names, in registration order: 1, 2, ... (the
+        /// selector's range is [1, the number of laws]).
         pub(crate) const ALLOWED: &[(i32, &str)] = &{
             const LEN: usize = { let mut n = 0; $( $(#[$attr])* { n += 1; } )+ n };
             let mut a = [(0, ""); LEN];
             let mut k = 0;
             $( $(#[$attr])* { a[k] = (<$law as TableLaw>::ITEM.value, <$law as TableLaw>::ITEM.name); k += 1; } )+
             assert!(k == LEN);
+            let mut j = 0;
+            while j < LEN {
+                assert!(a[j].0 == j as i32 + 1, "the laws' values are 1, 2, ... in registration order");
+                j += 1;
+            }
             a
         };
 
@@ -340,16 +353,8 @@ macro_rules! register_laws {
             a
         };
 
-        /// The items of the enumeration `ControllerType`.
-        #[allow(clippy::vec_init_then_push)] // an entry may be cfg'd out: no vec![] literal
-        pub(crate) fn items() -> Vec<EnumItem> {
-            let mut v = Vec::new();
-            $( $(#[$attr])* v.push(<$law as TableLaw>::ITEM); )+
-            v
-        }
-
         impl<const N: usize> Active<N> {
-            /// The law `controller = value` with the parameters in `v`: `cached`'s set if it
+            /// The law `law = value` with the parameters in `v`: `cached`'s set if it
             /// is that law's and the values are the same, else the values validated.
             pub(crate) fn select(value: i32, cached: Option<Self>, v: &Store) -> Result<Self, LawError> {
                 $( $(#[$attr])* if value == <$law as TableLaw>::ITEM.value {
@@ -403,7 +408,7 @@ macro_rules! register_laws {
     };
 }
 
-// The one place that lists the laws: (the value of `controller`, the rows' order and the
+// The one place that lists the laws: (the value of `law`, the rows' order and the
 // saved state's layout follow this order).
 register_laws!(
     Synchronous,

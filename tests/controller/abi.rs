@@ -176,14 +176,14 @@ fn parameter_guards_by_causality_and_variability() {
     let sink = LogSink::default();
     let i = Inst::new(&sink);
     assert_eq!(
-        i.set_int(vr::CONTROLLER, 2),
+        i.set_int(vr::LAW, 2),
         fmi2OK,
         "fixed parameter before init"
     );
     assert_eq!(
-        i.set_int(vr::CONTROLLER, 4),
+        i.set_int(vr::LAW, 4),
         fmi2Error,
-        "not an item of ControllerType"
+        "outside law's declared range [1, 3]"
     );
     assert_eq!(
         i.set(&[vr::TAU], &[1.0]),
@@ -197,12 +197,12 @@ fn parameter_guards_by_causality_and_variability() {
     );
     i.init();
     assert_eq!(
-        i.set_int(vr::CONTROLLER, 1),
+        i.set_int(vr::LAW, 1),
         fmi2Error,
         "fixed parameter after init"
     );
     assert!(
-        sink.text().contains("'controller'")
+        sink.text().contains("'law'")
             && sink.text().contains("cannot be set in state StepComplete"),
         "{}",
         sink.text()
@@ -215,7 +215,7 @@ fn parameter_guards_by_causality_and_variability() {
     let mut v = 0;
     assert_eq!(
         // SAFETY: one element.
-        unsafe { fmi2GetInteger(i.c, &vr::CONTROLLER, 1, &mut v) },
+        unsafe { fmi2GetInteger(i.c, &vr::LAW, 1, &mut v) },
         fmi2OK
     );
     assert_eq!(v, 2, "the rejected set changed nothing");
@@ -326,7 +326,7 @@ fn reset_restores_start_values_and_gives_the_same_run() {
 fn a_diagnostic_never_blocks_the_control_output() {
     let sink = LogSink::default();
     let i = Inst::new(&sink);
-    assert_eq!(i.set_int(vr::CONTROLLER, 2), fmi2OK);
+    assert_eq!(i.set_int(vr::LAW, 2), fmi2OK);
     i.init();
     assert_eq!(i.set(&[vr::Q_REF + 1, vr::Q + 1], &[2e-4, 1.2e-3]), fmi2OK);
     for _ in 0..2 {
@@ -351,7 +351,7 @@ fn fmu_state_round_trip_continues_bit_identically() {
     for law in [1, 2, 3] {
         let sink = LogSink::default();
         let i = Inst::new(&sink);
-        assert_eq!(i.set_int(vr::CONTROLLER, law), fmi2OK);
+        assert_eq!(i.set_int(vr::LAW, law), fmi2OK);
         i.init();
         run(&i, 0, 40);
         let mut st: fmi2FMUstate = std::ptr::null_mut();

@@ -83,7 +83,7 @@ fn random_law<const N: usize>(law: i32, v: &mut Store, rng: &mut Rng) -> Pure<N>
     type R<const N: usize> = Vr<N>;
     let constant = rng.next() < 0.5;
     let s: [f64; N] = rng.axes(10.0, 30.0);
-    v.set_int(R::<N>::CONTROLLER, law);
+    v.set_int(R::<N>::LAW, law);
     v.set_int(R::<N>::COUPLING, if constant { 2 } else { 1 });
     v.set_reals_at(R::<N>::S.first, &s);
     let coupling = SyncCoupling {

@@ -1,7 +1,11 @@
-//! The shipped parameter sets (`systems/*.ssv`) are portable: enumeration parameters are
-//! written as `<ssv:Integer>` with the item's value, never as `<ssv:Enumeration>` (which
-//! OMSimulator ignores silently, so that `pid.ssv` ran the synchronous law, and which its
-//! newest version refuses to parse). `cosim` reads both forms.
+//! The shipped parameter sets (`systems/*.ssv`) are portable and are the FMU's start values:
+//! - every parameter names an Integer or Real variable of the controller (or the plant), in
+//!   its element type and within its min/max. The selectors `law` and `coupling` are Integers:
+//!   the Open Simulation Platform's masters drop Enumeration variables, and OMSimulator ignored
+//!   `<ssv:Enumeration>` (docs/interop.md);
+//! - each law's tuned gains in `synchronous.ssv`, `pid.ssv` and `adaptive.ssv` are the
+//!   controller's start values, so that a tool that reads no SSP, or applies one set at most,
+//!   runs the published gains (the plant's side: plant-fmu/tests/nominal_start.rs).
 use ::SyncController::SyncController as Controller;
 use fmi2::{Model, VarType};
 
@@ -28,39 +32,65 @@ fn parameters(xml: &str) -> Vec<(String, String, String)> {
     out
 }
 
+fn ssv(law: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("systems")
+        .join(format!("{law}.ssv"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
 #[test]
-fn shipped_parameter_sets_write_enumerations_as_integers() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("systems");
+fn shipped_parameter_sets_are_typed_and_in_range() {
     let info = Controller::info();
-    let mut enum_params = 0;
-    for e in std::fs::read_dir(&dir).unwrap().flatten() {
-        let path = e.path();
-        if path.extension().is_none_or(|x| x != "ssv") {
-            continue;
-        }
-        let xml = std::fs::read_to_string(&path).unwrap();
-        assert!(
-            !xml.contains("<ssv:Enumeration"),
-            "{}: write enumeration parameters as <ssv:Integer value=\"N\"/>",
-            path.display()
-        );
+    for law in ["synchronous", "pid", "adaptive"] {
+        let xml = ssv(law);
+        assert!(!xml.contains("<ssv:Enumeration"), "{law}.ssv: no Enumeration");
         for (name, elem, value) in parameters(&xml) {
-            let Some(v) = info.variables.iter().find(|v| v.name == name) else {
-                continue; // a plant parameter
+            let v = info
+                .variables
+                .iter()
+                .find(|v| v.name == name)
+                .unwrap_or_else(|| panic!("{law}.ssv: '{name}' is no variable of SyncController"));
+            let want = match v.ty {
+                VarType::Integer => "Integer",
+                VarType::Real => "Real",
+                t => panic!("{law}.ssv: '{name}' is a {t:?}, not Integer or Real"),
             };
-            if let VarType::Enumeration(t) = v.ty {
-                enum_params += 1;
-                assert_eq!(elem, "Integer", "{}: {name}", path.display());
-                let n: i32 = value.parse().unwrap();
-                let ty = info.enum_types.iter().find(|e| e.name == t).unwrap();
-                assert!(
-                    ty.contains(n),
-                    "{}: {name} = {n} is no item of {t}",
-                    path.display()
-                );
-            }
+            assert_eq!(elem, want, "{law}.ssv: {name}");
+            let x: f64 = value.parse().unwrap();
+            assert!(
+                v.min.is_none_or(|m| x >= m) && v.max.is_none_or(|m| x <= m),
+                "{law}.ssv: {name} = {x} outside [{:?}, {:?}]",
+                v.min,
+                v.max
+            );
         }
     }
-    // controller and coupling in each of synchronous.ssv, pid.ssv, adaptive.ssv.
-    assert_eq!(enum_params, 6);
+}
+
+#[test]
+fn the_start_values_are_the_shipped_sets() {
+    let info = Controller::info();
+    let law = info.variables.iter().find(|v| v.name == "law").unwrap();
+    for (k, set) in ["synchronous", "pid", "adaptive"].iter().enumerate() {
+        let params = parameters(&ssv(set));
+        let mut compared = 0;
+        for (name, _, value) in &params {
+            let x: f64 = value.parse().unwrap();
+            if name == "law" {
+                assert_eq!(x, (k + 1) as f64, "{set}.ssv selects its own law");
+                continue;
+            }
+            let v = info.variables.iter().find(|v| &v.name == name).unwrap();
+            assert_eq!(
+                v.start,
+                Some(x),
+                "{set}.ssv: {name} = {x}, the start value is {:?}: make src/model.rs's defaults the shipped set",
+                v.start
+            );
+            compared += 1;
+        }
+        assert!(compared >= 8, "{set}.ssv: only {compared} gains");
+    }
+    assert_eq!(law.start, Some(1.0), "the synchronous law is the default");
 }

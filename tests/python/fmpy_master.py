@@ -284,7 +284,10 @@ class System:
         exchange = self.jacobi if method == "jacobi" else self.propagate
         for c in comps:
             c.setup(start, stop)
-        exchange()
+        # jacobi: the exchange once per component in initialization mode, so that values reach
+        # the end of every feedthrough chain (as cosim, libcosim and Ecos do).
+        for _ in range(len(comps) if method == "jacobi" else 1):
+            exchange()
         for c in comps:
             c.fmu.exitInitializationMode()
         times = grid(start, stop, step)

@@ -66,7 +66,7 @@ class Reference:
 
 
 def params(rng, coupling, sat_width, n=N):
-    p = {"controller": 1, "coupling": coupling, "beta": 7.0, "Lambda": 35.0, "Keps": 12.0,
+    p = {"law": 1, "coupling": coupling, "beta": 7.0, "Lambda": 35.0, "Keps": 12.0,
          "DeltaH": 0.7, "DeltaC": 3.0, "sat_width": sat_width, "tau_max": 0.0}
     for i in range(1, n + 1):
         p[f"KH_{i}"] = rng.uniform(1, 10)

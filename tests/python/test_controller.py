@@ -64,7 +64,7 @@ def test_pid_matches_independent_formula():
     c = Slave("SyncController")
     try:
         c.fmu.setupExperiment(startTime=0.0)
-        c.set(controller=2, **{f"K{g}_{i}": v for g, v in (("p", kp), ("i", ki), ("d", kd)) for i in (1, 2, 3)})
+        c.set(law=2, **{f"K{g}_{i}": v for g, v in (("p", kp), ("i", ki), ("d", kd)) for i in (1, 2, 3)})
         c.fmu.enterInitializationMode()
         c.fmu.exitInitializationMode()
         integral, h, t = np.zeros(N), 1e-3, 0.0

@@ -103,7 +103,7 @@ def test_pid_tau_matches_independent_formula(n):
     c = Slave3(n)
     try:
         c.fmu.enterInitializationMode(startTime=0.0)
-        c.fmu.setInt64([c.vr("controller")], [2])
+        c.fmu.setInt64([c.vr("law")], [2])
         for g, v in (("Kp", kp), ("Ki", ki), ("Kd", kd)):
             c.fmu.setFloat64([c.vr(g)], [v] * n)
         c.fmu.exitInitializationMode()

@@ -70,14 +70,14 @@ def constant_coupling_parameter_set():
     from fmpy.ssp.ssd import Parameter, ParameterSet
     ps = ParameterSet(name="crosscheck")
     p = Parameter(name="controller.coupling")
-    p.type, p.value = "Enumeration", "2"
+    p.type, p.value = "Integer", "2"
     ps.parameters.append(p)
     return ps
 
 
 def test_fmpy_simulate_ssp_agrees_with_cosim_jacobi(tmp_path):
     from fmpy.ssp.simulation import simulate_ssp
-    ours = cosim_run(tmp_path / "jacobi.csv", "--method", "jacobi", "--ignore-bindings", "--set", "controller.coupling=constant")
+    ours = cosim_run(tmp_path / "jacobi.csv", "--method", "jacobi", "--ignore-bindings", "--set", "controller.coupling=2")
     theirs = simulate_ssp(str(SSP), stop_time=STOP, step_size=STEP, parameter_set=constant_coupling_parameter_set())
     # simulate_ssp's row k (time t_k) holds the values after the step, i.e. at t_{k+1}.
     n = len(theirs)

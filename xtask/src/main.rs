@@ -173,7 +173,8 @@ fn check_binaries(portable: bool, platforms: &[&platforms::Platform]) -> Result<
 /// parameter sets systems/*.ssv and the three FMI 2.0 FMUs under resources/) and
 /// target/ssp/PrrTriangle3.ssp (systems/PrrTriangle3.ssd with the FMI 3.0 FMUs of
 /// target/fmu/3.0 and the same parameter sets, each family element `X_i` named `X[i]`, see
-/// [`fmi3_names`]). Returns the path of PrrTriangle.ssp.
+/// [`fmi3_names`]), each also as `<name>_<law>.ssp` for the other laws of [`OTHER_LAWS`].
+/// Returns the path of PrrTriangle.ssp.
 fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
     let sys = root().join("systems");
     let mut ssvs: Vec<PathBuf> = std::fs::read_dir(&sys)?
@@ -198,7 +199,7 @@ fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
         .iter()
         .map(|p| Ok((file_name(p), std::fs::read(p)?)))
         .collect::<Result<Vec<_>>>()?;
-    pack_ssp(&out, &sys.join("PrrTriangle.ssd"), &ssv_files, &triangle)?;
+    pack_with_laws(&out, &sys.join("PrrTriangle.ssd"), &ssv_files, &triangle)?;
     // The FMI 3.0 system: the same parameter sets in the FMI 3.0 controller's names.
     let fmu3_dir = root().join("target/fmu/3.0");
     let fmus3: Vec<PathBuf> = ["PrrTrajectory", "SyncController", "PrrPlant"]
@@ -215,8 +216,32 @@ fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
         })
         .collect::<Result<Vec<_>>>()?;
     let out3 = root().join("target/ssp/PrrTriangle3.ssp");
-    pack_ssp(&out3, &sys.join("PrrTriangle3.ssd"), &ssv3_files, &fmus3)?;
+    pack_with_laws(&out3, &sys.join("PrrTriangle3.ssd"), &ssv3_files, &fmus3)?;
     Ok(out)
+}
+
+/// The laws besides the synchronous one (bound in the SSDs of `systems/`), each packed as a
+/// system of its own: the Open Simulation Platform's masters apply one parameter binding per
+/// component at most (libcosim the first, Ecos only a named set), so a law is chosen by file
+/// (docs/interop.md).
+const OTHER_LAWS: [&str; 2] = ["pid", "adaptive"];
+
+/// Pack `ssd` into `out` (binding `resources/synchronous.ssv` to the controller), and for each
+/// of [`OTHER_LAWS`] the same system with that law's set bound instead, into `<out>_<law>.ssp`.
+/// Every archive holds every parameter set (`cosim run --parameter-set` chooses among them).
+fn pack_with_laws(out: &Path, ssd: &Path, ssvs: &[(String, Vec<u8>)], fmus: &[PathBuf]) -> Result<()> {
+    let text = std::fs::read_to_string(ssd).with_context(|| format!("{}", ssd.display()))?;
+    let default = "source=\"resources/synchronous.ssv\"";
+    if text.matches(default).count() != 1 {
+        bail!("{}: the controller must bind resources/synchronous.ssv exactly once", ssd.display());
+    }
+    pack_ssp(out, &text, ssvs, fmus)?;
+    for law in OTHER_LAWS {
+        let stem = out.file_stem().unwrap().to_string_lossy();
+        let text = text.replace(default, &format!("source=\"resources/{law}.ssv\""));
+        pack_ssp(&out.with_file_name(format!("{stem}_{law}.ssp")), &text, ssvs, fmus)?;
+    }
+    Ok(())
 }
 
 fn file_name(p: &Path) -> String {
@@ -224,11 +249,8 @@ fn file_name(p: &Path) -> String {
 }
 
 /// Write an SSP: `ssd` as SystemStructure.ssd, the parameter sets and the FMUs under resources/.
-fn pack_ssp(out: &Path, ssd: &Path, ssvs: &[(String, Vec<u8>)], fmus: &[PathBuf]) -> Result<()> {
-    let mut entries = vec![Entry::file(
-        "SystemStructure.ssd",
-        std::fs::read(ssd).with_context(|| format!("{}", ssd.display()))?,
-    )];
+fn pack_ssp(out: &Path, ssd: &str, ssvs: &[(String, Vec<u8>)], fmus: &[PathBuf]) -> Result<()> {
+    let mut entries = vec![Entry::file("SystemStructure.ssd", ssd.as_bytes().to_vec())];
     for (name, bytes) in ssvs {
         entries.push(Entry::file(format!("resources/{name}"), bytes.clone()));
     }
@@ -296,16 +318,7 @@ fn venv() -> Result<PathBuf> {
     let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
     run(Command::new(&python).args(["-m", "venv", "--clear"]).arg(&dir))
         .context("could not create the Python venv: install python3 with the venv module (Debian: python3-venv)")?;
-    run(Command::new(&py)
-        .args([
-            "-m",
-            "pip",
-            "install",
-            "--quiet",
-            "--disable-pip-version-check",
-            "-r",
-        ])
-        .arg(&req))?;
+    run(pip_install(&py).arg("-r").arg(&req))?;
     std::fs::write(&stamp, wanted)?;
     Ok(dir)
 }
@@ -443,16 +456,22 @@ fn python_package(venv: &Path) -> Result<()> {
     }
     eprintln!("xtask: built the wheel {name}");
     fresh_venv_triangle(&wheel)?;
-    run(Command::new(venv.join("bin/python"))
-        .args([
-            "-m",
-            "pip",
-            "install",
-            "--quiet",
-            "--disable-pip-version-check",
-        ])
+    run(pip_install(&venv.join("bin/python"))
         .args(["--force-reinstall", "--no-deps"])
         .arg(&wheel))
+}
+
+/// `python -m pip install --quiet --disable-pip-version-check` (the arguments follow).
+fn pip_install(python: &Path) -> Command {
+    let mut c = Command::new(python);
+    c.args([
+        "-m",
+        "pip",
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+    ]);
+    c
 }
 
 /// The manylinux policy of the Python wheel (glibc 2.17, the FMU binaries' baseline).
@@ -473,16 +492,7 @@ fn fresh_venv_triangle(wheel: &Path) -> Result<()> {
         .find(|l| l.starts_with("numpy=="))
         .unwrap_or("numpy")
         .to_string();
-    run(Command::new(&py)
-        .args([
-            "-m",
-            "pip",
-            "install",
-            "--quiet",
-            "--disable-pip-version-check",
-        ])
-        .arg(wheel)
-        .arg(&numpy))?;
+    run(pip_install(&py).arg(wheel).arg(&numpy))?;
     let script = r#"
 import sys, cosim
 for ssp in sys.argv[1:]:

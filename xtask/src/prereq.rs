@@ -183,6 +183,22 @@ fn libclang() -> Check {
     }
 }
 
+/// libtbb.so.12, which the pinned `ecospy` (Ecos, one of the other masters of
+/// tests/python/test_interop_masters.py) loads.
+fn libtbb() -> Check {
+    let found = ["/usr/lib/x86_64-linux-gnu", "/usr/lib/aarch64-linux-gnu", "/usr/lib", "/usr/local/lib"]
+        .iter()
+        .map(|d| Path::new(d).join("libtbb.so.12"))
+        .find(|p| p.exists());
+    Check {
+        name: "libtbb12",
+        needed_for: "the Ecos interop tests (ecospy)",
+        result: found
+            .map(|p| p.display().to_string())
+            .ok_or_else(|| "install: sudo apt-get install libtbb12".into()),
+    }
+}
+
 /// Every prerequisite, in the order `cargo xtask test` meets them.
 pub fn checks() -> Vec<Check> {
     vec![
@@ -207,6 +223,7 @@ pub fn checks() -> Vec<Check> {
         python(),
         cmake(),
         libclang(),
+        libtbb(),
     ]
     .into_iter()
     .chain(cross())

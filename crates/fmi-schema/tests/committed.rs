@@ -84,11 +84,10 @@ fn the_controller_reads_as_written() {
     assert_eq!(q_ref.dimensions(), &[fmi3::Dimension::ValueReference(0)]);
     assert_eq!(q_ref.start_values(), ["0.02"]);
     assert_eq!(q_ref.variability(), "continuous");
-    let types = &md.type_definitions.as_ref().unwrap().types;
-    let fmi3::TypeDefinition::EnumerationType(e) = &types[0] else {
-        panic!("{types:?}")
-    };
-    assert_eq!((e.name.as_str(), e.items.len()), ("ControllerType", 3));
+    // The selectors are Int32 with min/max, no Enumeration (docs/interop.md).
+    assert!(md.type_definitions.as_ref().is_none_or(|t| t.types.is_empty()));
+    let law = md.variable_by_name("law").unwrap();
+    assert!(matches!(law, fmi3::Variable::Int32(_)), "{law:?}");
     let s = &md.model_structure;
     assert_eq!(s.outputs.len(), 3);
     assert_eq!(s.outputs[1].dependencies, Some(vec![1, 4]));

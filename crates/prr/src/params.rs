@@ -207,6 +207,30 @@ impl Default for PlantParams {
     }
 }
 
+/// The RK4 substep of the nominal plant, 1/12 ms (12 substeps per 1 ms communication step):
+/// halving it changes the triangle positions by less than 1e-6 m
+/// (tools/prr-study/tests/accuracy.rs), at 60 % of the cost of [`DEFAULT_H_INT`].
+pub const NOMINAL_H_INT: f64 = 1e-3 / 12.0;
+
+impl PlantParams {
+    /// The nominal plant of the paper's experiment, the start values of the PrrPlant FMU: the
+    /// defaults (unequal friction and actuator inertia) with the RK4 substep [`NOMINAL_H_INT`]
+    /// and a 50 N load pulse on axis 2 from 0.20 s to 0.25 s (`systems/plant.ssv` holds the
+    /// same values; the test `the_start_values_are_the_shipped_sets` compares them).
+    pub fn nominal() -> Self {
+        Self {
+            disturbance: Disturbance {
+                axis: 2,
+                force: 50.0,
+                start: 0.2,
+                duration: 0.05,
+            },
+            h_int: NOMINAL_H_INT,
+            ..Self::default()
+        }
+    }
+}
+
 /// The physically meaningful range `[min, max]` of each kind of parameter (SI units). The FMUs
 /// declare them as min/max in their modelDescription (importers see them, the FMU rejects a
 /// value outside with a message) and [`PlantParams::validate`] /
@@ -410,7 +434,10 @@ macro_rules! param_table {
             }
             /// The flat table: name, default, unit, description.
             pub fn specs() -> [ParamSpec; $Enum::COUNT] {
-                let d = <$Struct>::default();
+                Self::specs_at(&<$Struct>::default())
+            }
+            /// The flat table with the values of `d` as defaults.
+            pub fn specs_at(d: &Self) -> [ParamSpec; $Enum::COUNT] {
                 core::array::from_fn(|i| {
                     let id = $Enum::ALL[i];
                     let [min, max] = id.range();

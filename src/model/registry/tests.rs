@@ -3,9 +3,9 @@
 //! and `ModelLaw`), and driven through the model without any other change to it.
 
 use fmu_core::model::Log;
-use fmu_core::{Context, EnumItem, Model, Restored, Row, State, Store};
+use fmu_core::{Context, EnumItem, Model, Restored, Row, State, Store, VarType};
 
-use super::{ModelLaw, TableLaw, gain};
+use super::{ALLOWED, ModelLaw, TableLaw, gain};
 use crate::laws::law::{ControlLaw, Output, Valid};
 use crate::laws::{LawError, Signals, saturate};
 use crate::model::{SyncControllerN, Vr};
@@ -135,12 +135,10 @@ type R = Vr<3>;
 
 #[test]
 fn a_fourth_law_is_one_entry() {
-    // The enumeration and the table know it.
+    // The selector and the table know it.
     let info = C::info();
-    let items = &info.enum_types[0].items;
-    assert_eq!(info.enum_types[0].name, "ControllerType");
     assert_eq!(
-        items.iter().map(|i| (i.value, i.name)).collect::<Vec<_>>(),
+        ALLOWED,
         [
             (1, "synchronous"),
             (2, "pid"),
@@ -148,6 +146,8 @@ fn a_fourth_law_is_one_entry() {
             (4, "p_test")
         ]
     );
+    let law = info.variables.iter().find(|v| v.name == "law").unwrap();
+    assert_eq!((law.min, law.max), (Some(1.0), Some(4.0)));
     // Its rows come after every other row: no value reference of the other laws moved.
     assert_eq!(KQ.first, R::V_SMOOTH + 1);
     assert_eq!(R::COUNT, KQ.first + 3);
@@ -156,7 +156,7 @@ fn a_fourth_law_is_one_entry() {
 
     // Through the model: selected by its value, tau from its law, its state saved last.
     let mut values = Store::from_start_values(&info.variables);
-    values.set_int(R::CONTROLLER, 4);
+    values.set_int(R::LAW, 4);
     values.set_reals_at(KQ.first, &[100.0, 200.0, 300.0]);
     values.set_reals_at(R::Q_REF.first, &[0.05, 0.06, 0.07]);
     values.set_reals_at(R::Q.first, &[0.04, 0.065, 0.07]);
@@ -212,7 +212,7 @@ fn a_fourth_law_is_one_entry() {
 fn an_unknown_law_names_every_registered_one() {
     let info = C::info();
     let mut values = Store::from_start_values(&info.variables);
-    values.set_int(R::CONTROLLER, 5);
+    values.set_int(R::LAW, 5);
     let log = Quiet::default();
     let mut c = C::new(&values);
     let e = c
@@ -225,4 +225,22 @@ fn an_unknown_law_names_every_registered_one() {
         "{}",
         e.message
     );
+}
+
+#[test]
+fn the_law_selector_names_every_law() {
+    let info = C::info();
+    let law = info.variables.iter().find(|v| v.name == "law").unwrap();
+    assert_eq!(law.ty, VarType::Integer);
+    assert_eq!(law.start, Some(1.0));
+    for (value, name) in ALLOWED.iter().filter(|(_, n)| *n != "p_test") {
+        assert!(
+            law.description.contains(&format!("{value} = {name} ")),
+            "the description of law names no '{value} = {name}': {}",
+            law.description
+        );
+    }
+    let coupling = info.variables.iter().find(|v| v.name == "coupling").unwrap();
+    assert_eq!((coupling.ty, coupling.min, coupling.max), (VarType::Integer, Some(1.0), Some(2.0)));
+    assert!(info.enum_types.is_empty());
 }

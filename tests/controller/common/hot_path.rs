@@ -43,7 +43,7 @@ impl Hot {
             (api.instantiate)(c"hot".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0)
         };
         assert!(!c.is_null());
-        let vr = R::<N>::CONTROLLER;
+        let vr = R::<N>::LAW;
         // SAFETY: one element; a live instance.
         unsafe {
             (api.set_integer)(c, &vr, 1, &law);

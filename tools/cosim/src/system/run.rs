@@ -218,14 +218,22 @@ impl Simulation {
                 .map_err(SimError::fmi(t0))?;
         }
         self.apply_inputs(t0)?;
-        // Outputs propagated in initialization mode: in feedthrough order, or one pass in the
-        // Gauss-Seidel order where a feedthrough loop leaves no such order.
-        if self.opts.method == Method::GaussSeidel && self.plan.stages.is_empty() {
-            for i in 0..self.plan.order.len() {
-                self.feed(self.plan.order[i], t0)?;
+        // Outputs propagated in initialization mode: in feedthrough order; Jacobi (one stage)
+        // repeats its exchange once per component, so that every value reaches the end of
+        // each feedthrough chain (consistent initial values, as libcosim and Ecos make them);
+        // one pass in the Gauss-Seidel order where a feedthrough loop leaves no such order.
+        match self.opts.method {
+            Method::GaussSeidel if self.plan.stages.is_empty() => {
+                for i in 0..self.plan.order.len() {
+                    self.feed(self.plan.order[i], t0)?;
+                }
             }
-        } else {
-            self.propagate(t0)?;
+            Method::Jacobi => {
+                for _ in 0..self.comps.len() {
+                    self.propagate(t0)?;
+                }
+            }
+            _ => self.propagate(t0)?,
         }
         for c in &mut self.comps {
             c.inst

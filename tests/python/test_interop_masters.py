@@ -1,0 +1,108 @@
+"""Our SSPs, unchanged, in the Open Simulation Platform's masters (docs/interop.md):
+- Ecos (`ecospy`) and libcosim (`libcosimpy`) run PrrTriangle.ssp, PrrTriangle_pid.ssp and
+  PrrTriangle_adaptive.ssp (one law bound each, as `cargo xtask ssp` packs them);
+- the law selector read back from the running controller is the law of the file;
+- x, y, phi and the joint positions agree with `cosim run --method jacobi` (both masters step
+  Jacobi-style) on the common communication points, within TOL;
+- the FMI 3.0 triangle: what each master does with PrrTriangle3.ssp.
+A master whose package cannot be loaded is skipped with one line naming it."""
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+import osp_masters
+
+SSP_DIR = ROOT / "target" / "ssp"
+COSIM = ROOT / "target" / "release" / "cosim"
+STOP, STEP = 0.7, 1e-3
+LAWS = [("synchronous", 1, "PrrTriangle.ssp"), ("pid", 2, "PrrTriangle_pid.ssp"),
+        ("adaptive", 3, "PrrTriangle_adaptive.ssp")]
+# The masters run the same FMUs with the same parameters and the same stepping (Jacobi, the
+# initial exchange repeated once per component), so what is left is the communication times
+# they pass to fmi2DoStep: Ecos accumulates t += h (0.7 s after 700 steps is 5.6e-16 s late),
+# libcosim counts integer nanoseconds, cosim computes t0 + k h. The references are evaluated at
+# those times, and the delayed loop, at the force saturation in most steps, amplifies that
+# rounding: measured 8.3e-13 (phi, rad) and 1.8e-13 m at most. TOL keeps a factor 12 over that;
+# a difference in the semantics (one initial exchange instead of three, a parameter not applied)
+# moves x by 1.4e-4 m or more, 1e7 times TOL.
+TOL = 1e-11  # m, and rad for phi
+
+
+def cosim_jacobi(tmp_path, ssp_name):
+    out = tmp_path / f"{ssp_name}.csv"
+    r = subprocess.run([str(COSIM), "run", str(SSP_DIR / ssp_name), "--method", "jacobi", "--out", str(out),
+                        "--stop", str(STOP), "--step", str(STEP), "--output", "plant.*"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+
+
+def need(ssp_name):
+    p = SSP_DIR / ssp_name
+    if not p.exists():
+        pytest.fail(f"{p} not found: run `cargo xtask ssp`")
+    if not COSIM.exists():
+        pytest.fail(f"{COSIM} not found: build it with `cargo build --release -p cosim`")
+    return p
+
+
+def worst_difference(ours, times, cols):
+    """The largest |theirs - ours| over the outputs at the common communication points."""
+    t_ours = ours["time"]
+    worst = {}
+    for name, values in cols.items():
+        at = np.searchsorted(t_ours, times - 1e-9)
+        common = np.abs(t_ours[np.minimum(at, len(t_ours) - 1)] - times) < 1e-9
+        assert common.sum() >= len(times) - 1, f"{common.sum()} common points of {len(times)}"
+        worst[name] = float(np.abs(values[common] - ours[name][at[common]]).max())
+    return worst
+
+
+@pytest.mark.parametrize("law,value,ssp_name", LAWS, ids=[l[0] for l in LAWS])
+def test_ecos_runs_each_law_unchanged(tmp_path, law, value, ssp_name):
+    why = osp_masters.ecos_available()
+    if why:
+        pytest.skip(f"Ecos (ecospy) not available: {why}")
+    ssp = need(ssp_name)
+    times, cols, got_law = osp_masters.run_ecos(ssp, law, STOP, STEP)
+    assert got_law == value, f"Ecos ran law {got_law}, the file binds {value} ({law})"
+    worst = worst_difference(cosim_jacobi(tmp_path, ssp_name), times, cols)
+    print(f"Ecos, {law}: largest difference from cosim --method jacobi: {max(worst.values()):.3e} ({worst})")
+    assert max(worst.values()) <= TOL, worst
+
+
+@pytest.mark.parametrize("law,value,ssp_name", LAWS, ids=[l[0] for l in LAWS])
+def test_libcosim_runs_each_law_unchanged(tmp_path, law, value, ssp_name):
+    why = osp_masters.libcosim_available()
+    if why:
+        pytest.skip(f"libcosim (libcosimpy) not available: {why}")
+    ssp = need(ssp_name)
+    times, cols, got_law = osp_masters.run_libcosim(ssp, STOP, STEP)
+    assert got_law == value, f"libcosim ran law {got_law}, the file binds {value} ({law})"
+    worst = worst_difference(cosim_jacobi(tmp_path, ssp_name), times, cols)
+    print(f"libcosim, {law}: largest difference from cosim --method jacobi: {max(worst.values()):.3e} ({worst})")
+    assert max(worst.values()) <= TOL, worst
+
+
+@pytest.mark.xfail(strict=True, reason="Ecos 0.7.2 reads an FMI 3.0 array as one scalar: controller::tau reads 0.0 "
+                   "and tau[1] does not exist, so the plant never receives the force (docs/interop.md)")
+def test_ecos_runs_the_fmi3_triangle(tmp_path):
+    why = osp_masters.ecos_available()
+    if why:
+        pytest.skip(f"Ecos (ecospy) not available: {why}")
+    ssp = need("PrrTriangle3.ssp")
+    times, cols, _ = osp_masters.run_ecos(ssp, "synchronous", STOP, STEP, outputs=["x", "y", "phi"])
+    worst = worst_difference(cosim_jacobi(tmp_path, "PrrTriangle3.ssp"), times, cols)
+    assert max(worst.values()) <= TOL, worst
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="libcosim 0.0.6 does not load an SSP of FMI 3.0 FMUs (docs/interop.md)")
+def test_libcosim_loads_the_fmi3_triangle():
+    why = osp_masters.libcosim_available()
+    if why:
+        pytest.skip(f"libcosim (libcosimpy) not available: {why}")
+    from libcosimpy.CosimExecution import CosimExecution
+    CosimExecution.from_ssp_file(str(need("PrrTriangle3.ssp")), step_size=int(STEP * 1e9))
