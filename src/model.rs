@@ -12,9 +12,7 @@
 //! with non-finite controller states is rejected.
 
 use fmu_core::table;
-use fmu_core::{
-    Context, Model, ModelError, ModelInfo, Restored, Store, Variable,
-};
+use fmu_core::{Context, Model, ModelError, ModelInfo, Restored, Store, Variable};
 
 use crate::laws::law::Output;
 use crate::laws::{LawError, LawOutput, Signals};

@@ -3,8 +3,7 @@
 
 use fmu_core::time::Time;
 use fmu_core::{
-    Context, Model, ModelError, ModelInfo, Restored, Store, Variability,
-    Variable, real_parameter,
+    Context, Model, ModelError, ModelInfo, Restored, Store, Variability, Variable, real_parameter,
 };
 use nalgebra::Vector3;
 use prr::params::GEOMETRY_PARAM_COUNT;

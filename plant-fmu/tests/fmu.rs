@@ -92,7 +92,7 @@ fn constant_force_matches_the_core_bit_for_bit() {
     i.init();
     let tau = [40.0, -25.0, 10.0];
     i.set_tau(tau);
-    let mut core = prr::Plant::new(prr::PlantParams::default()).unwrap();
+    let mut core = prr::Plant::new(prr::PlantParams::nominal()).unwrap(); // the FMU's start values
     let (mut t, h) = (0.0, 1e-3);
     for _ in 0..100 {
         assert_eq!(i.outputs(), core_outputs(&core), "t = {t}");

@@ -44,6 +44,10 @@ fn no_enumerations_the_selectors_are_integers() {
         assert_eq!(v.ty, VarType::Integer, "{name}");
         assert!(v.min.is_some() && v.max.is_some(), "{name}");
     }
-    let vel = info.variables.iter().find(|v| v.name == "vel_mode").unwrap();
+    let vel = info
+        .variables
+        .iter()
+        .find(|v| v.name == "vel_mode")
+        .unwrap();
     assert!(vel.description.contains("0 = ") && vel.description.contains("1 = "));
 }

@@ -175,11 +175,7 @@ fn illegal_call_sequences_return_error() {
 fn parameter_guards_by_causality_and_variability() {
     let sink = LogSink::default();
     let i = Inst::new(&sink);
-    assert_eq!(
-        i.set_int(vr::LAW, 2),
-        fmi2OK,
-        "fixed parameter before init"
-    );
+    assert_eq!(i.set_int(vr::LAW, 2), fmi2OK, "fixed parameter before init");
     assert_eq!(
         i.set_int(vr::LAW, 4),
         fmi2Error,
@@ -471,9 +467,7 @@ fn initial_unknowns_declare_the_true_dependencies() {
         assert!(inputs.len() < 15, "{}", name(u.index));
     }
     let tau1 = initial[0].dependency_indices().unwrap().unwrap();
-    assert!(
-        tau1.iter().any(|&i| name(i) == "controller") && tau1.iter().any(|&i| name(i) == "Kp_1")
-    );
+    assert!(tau1.iter().any(|&i| name(i) == "law") && tau1.iter().any(|&i| name(i) == "Kp_1"));
     let e1 = initial[6].dependency_indices().unwrap().unwrap();
     let e1: Vec<&str> = e1.iter().map(|&i| name(i)).collect();
     assert_eq!(e1, ["q_ref_1", "q_1", "coupling", "s_1", "beta"]);

@@ -13,7 +13,7 @@ fn fmi3_n3_outputs_equal_fmi2_bit_for_bit() {
             fmi2::testing::LogSink::default(),
             fmi3::testing::LogSink::default(),
         );
-        let mut a = common::hot_path::Hot::new::<3>(&fmi2::fuzz_api!(), &s2, law as i32);
+        let mut a = common::hot_path::Hot::new::<3>(&fmi2::fuzz_api!(), &s2, law);
         let mut b = common::hot3::Hot3::new(&s3, law, 3);
         for k in 0..2000 {
             // Inputs that change every period (flat order = array order: q_ref_1..v_3).

@@ -44,7 +44,10 @@ fn shipped_parameter_sets_are_typed_and_in_range() {
     let info = Controller::info();
     for law in ["synchronous", "pid", "adaptive"] {
         let xml = ssv(law);
-        assert!(!xml.contains("<ssv:Enumeration"), "{law}.ssv: no Enumeration");
+        assert!(
+            !xml.contains("<ssv:Enumeration"),
+            "{law}.ssv: no Enumeration"
+        );
         for (name, elem, value) in parameters(&xml) {
             let v = info
                 .variables

@@ -40,8 +40,8 @@ class Slave3:
             base, _, i = key.rpartition("_")
             if base in self.vars and i.isdigit() and self.vars[base].dimensions:
                 arrays.setdefault(base, [0.0] * self.n)[int(i) - 1] = value
-            elif self.vars[key].type == "Enumeration":
-                self.fmu.setInt64([self.vr(key)], [int(value)])
+            elif self.vars[key].type == "Int32":  # the selectors law and coupling
+                self.fmu.setInt32([self.vr(key)], [int(value)])
             else:
                 self.fmu.setFloat64([self.vr(key)], [float(value)])
         for base, values in arrays.items():
@@ -103,7 +103,7 @@ def test_pid_tau_matches_independent_formula(n):
     c = Slave3(n)
     try:
         c.fmu.enterInitializationMode(startTime=0.0)
-        c.fmu.setInt64([c.vr("law")], [2])
+        c.fmu.setInt32([c.vr("law")], [2])
         for g, v in (("Kp", kp), ("Ki", ki), ("Kd", kd)):
             c.fmu.setFloat64([c.vr(g)], [v] * n)
         c.fmu.exitInitializationMode()

@@ -64,21 +64,33 @@ def test_fmpy_loop_reproduces_cosim_run(tmp_path, pset, method):
     assert worst <= 1e-9
 
 
-def constant_coupling_parameter_set():
-    # fmpy's simulate_ssp sets every connected input to 0.0 before the first step, so the
-    # inverse-reference coupling s_i = 1/q_ref_i would (rightly) refuse q_ref = 0.
+# fmpy's simulate_ssp sets every connected input to 0.0 before the first step, so the
+# inverse-reference coupling s_i = 1/q_ref_i would (rightly) refuse q_ref = 0: constant coupling.
+# That first step differs from cosim's (the outputs propagated at t0). Under the one-step delay
+# of Jacobi the shipped gains keep the force at its saturation in most steps and amplify that
+# difference to 6e-5 m (x) .. 5.6e-4 m (joints) (issue 19); gains that keep the delayed loop
+# away from the saturation, and no load pulse, let the comparison see the algorithms.
+CROSSCHECK = {"plant.dist_axis": 0, "coupling": 2, "Lambda": 50.0, "beta": 10.0, "Keps": 10.0, "DeltaH": 1.0, "DeltaC": 5.0,
+              "sat_width": 0.005, "tau_max": 0.0,
+              **{f"{g}_{i}": v for g, v in (("KH", 5.0), ("KC", 20.0), ("Kr", 500.0)) for i in (1, 2, 3)}}
+
+
+def crosscheck_parameter_set():
     from fmpy.ssp.ssd import Parameter, ParameterSet
     ps = ParameterSet(name="crosscheck")
-    p = Parameter(name="controller.coupling")
-    p.type, p.value = "Integer", "2"
-    ps.parameters.append(p)
+    for name, value in CROSSCHECK.items():
+        p = Parameter(name=name if "." in name else f"controller.{name}")
+        p.type, p.value = ("Integer", str(value)) if isinstance(value, int) else ("Real", repr(value))
+        ps.parameters.append(p)
     return ps
 
 
 def test_fmpy_simulate_ssp_agrees_with_cosim_jacobi(tmp_path):
     from fmpy.ssp.simulation import simulate_ssp
-    ours = cosim_run(tmp_path / "jacobi.csv", "--method", "jacobi", "--ignore-bindings", "--set", "controller.coupling=2")
-    theirs = simulate_ssp(str(SSP), stop_time=STOP, step_size=STEP, parameter_set=constant_coupling_parameter_set())
+    sets = [a for name, value in CROSSCHECK.items()
+            for a in ("--set", f"{name}={value}" if "." in name else f"controller.{name}={value}")]
+    ours = cosim_run(tmp_path / "jacobi.csv", "--method", "jacobi", "--ignore-bindings", *sets)
+    theirs = simulate_ssp(str(SSP), stop_time=STOP, step_size=STEP, parameter_set=crosscheck_parameter_set())
     # simulate_ssp's row k (time t_k) holds the values after the step, i.e. at t_{k+1}.
     n = len(theirs)
     assert n == len(ours) - 1
@@ -87,19 +99,55 @@ def test_fmpy_simulate_ssp_agrees_with_cosim_jacobi(tmp_path):
         worst[name] = float(np.abs(theirs[name] - ours[name][1:n + 1]).max())
     print("max |simulate_ssp - cosim --jacobi|:", worst)
     # The only difference in the algorithms is the first step: simulate_ssp gives every input
-    # 0.0 there, cosim the outputs propagated at t0. That changes the first torque by 7e-3 N;
-    # through the switching term of eq. (11) and the 1.5 um encoder counts it grows to a few
-    # encoder counts (measured: x 5.7e-7 m, y 1.4e-6 m, joints <= 2.5e-6 m, phi 1.2e-5 rad).
+    # 0.0 there, cosim the outputs propagated at t0. Through the switching term of eq. (11) and
+    # the 1.5 um encoder counts that grows to a few encoder counts (measured: x 5.3e-7 m,
+    # y 8.6e-7 m, joints <= 2.0e-6 m, phi 1.5e-5 rad).
     for k in ["plant.x", "plant.y", "plant.q_true_1", "plant.q_true_2", "plant.q_true_3"]:
         assert worst[k] < 5e-6, (k, worst[k])
     assert worst["plant.phi"] < 5e-5
 
 
+# The outputs the container exposes: fmucontainer makes an SSD's system connectors the container
+# FMU's outputs, and PrrTriangle.ssd has none (Ecos and libcosim refuse connections to them,
+# docs/interop.md), so the fixture adds them as they were before.
+EXPOSED = [("plant", "x"), ("plant", "y"), ("plant", "phi"), ("plant", "q_true_1"), ("plant", "q_true_2"),
+           ("plant", "q_true_3"), ("controller", "eps_1")]
+
+
+def with_system_connectors(src, dst):
+    """`src` with output connectors of the system for EXPOSED, connected from the components."""
+    import zipfile
+    with zipfile.ZipFile(src) as z:
+        entries = {n: z.read(n) for n in z.namelist()}
+    ssd = entries["SystemStructure.ssd"].decode()
+    head, sep, rest = ssd.partition("<ssd:Elements>")
+    connectors = "".join(f'<ssd:Connector name="{c}_{v}" kind="output"><ssc:Real/></ssd:Connector>' for c, v in EXPOSED)
+    links = "".join(f'<ssd:Connection startElement="{c}" startConnector="{v}" endConnector="{c}_{v}"/>'
+                    for c, v in EXPOSED)
+    ssd = head + f"<ssd:Connectors>{connectors}</ssd:Connectors>" + sep + rest
+    ssd = ssd.replace("</ssd:Connections>", links + "</ssd:Connections>")
+    with zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as z:
+        for n, data in entries.items():
+            z.writestr(n, ssd.encode() if n == "SystemStructure.ssd" else data)
+
+
+def test_cosim_still_runs_connections_to_system_connectors(tmp_path):
+    """The SSD form with system connectors (valid SSP 1.0) still runs in cosim, with the same
+    results as the shipped form."""
+    variant = tmp_path / "with_connectors.ssp"
+    with_system_connectors(SSP, variant)
+    a = cosim_run(tmp_path / "a.csv")
+    b = cosim_run(tmp_path / "b.csv", ssp=variant)
+    assert a.dtype.names == b.dtype.names
+    for n in a.dtype.names:
+        assert np.array_equal(a[n], b[n]), n
+
+
 @pytest.fixture(scope="module")
 def container(tmp_path_factory):
-    """The container FMU that fmucontainer builds from PrrTriangle.ssp."""
+    """The container FMU that fmucontainer builds from PrrTriangle.ssp (with system connectors)."""
     work = tmp_path_factory.mktemp("container")
-    shutil.copy(SSP, work / "PrrTriangle.ssp")
+    with_system_connectors(SSP, work / "PrrTriangle.ssp")
     tool = os.path.join(os.path.dirname(sys.executable), "fmucontainer")
     r = subprocess.run([tool, "-container", "PrrTriangle.ssp:0.001"], cwd=work, capture_output=True, text=True)
     assert r.returncode == 0 and (work / "PrrTriangle.fmu").exists(), r.stdout + r.stderr
@@ -115,13 +163,11 @@ def test_fmucontainer_fmu_agrees_with_cosim_jacobi(tmp_path, container):
     for name in ["plant.x", "plant.y", "plant.phi", "plant.q_true_1", "plant.q_true_2", "plant.q_true_3", "controller.eps_1"]:
         worst[name] = float(np.abs(theirs[name.replace(".", "_")] - ours[name]).max())
     print("max |container - cosim --jacobi|:", worst)
-    # The container's master is Jacobi-like (its PARALLEL mode) and initializes the controller
-    # without the values its inputs get from the loop (its own warning): measured 1.2e-6 m (x),
-    # 4.6e-6 m (joints), 6.2e-5 rad, eps 1.9e-4 on a path of 60 mm.
-    for k in ["plant.x", "plant.y", "plant.q_true_1", "plant.q_true_2", "plant.q_true_3"]:
-        assert worst[k] < 1e-5, (k, worst[k])
-    assert worst["plant.phi"] < 2e-4
-    assert worst["controller.eps_1"] < 1e-3
+    # The container's master is Jacobi (its PARALLEL mode) with consistent initial values, as
+    # cosim's: the same arithmetic but for the order of its own sums of times (measured
+    # 2.1e-14 rad, 6e-15 m).
+    for k, v in worst.items():
+        assert v < 1e-12, (k, v)
 
 
 def test_cosim_imports_the_foreign_container_fmu(tmp_path, container):

@@ -229,17 +229,30 @@ const OTHER_LAWS: [&str; 2] = ["pid", "adaptive"];
 /// Pack `ssd` into `out` (binding `resources/synchronous.ssv` to the controller), and for each
 /// of [`OTHER_LAWS`] the same system with that law's set bound instead, into `<out>_<law>.ssp`.
 /// Every archive holds every parameter set (`cosim run --parameter-set` chooses among them).
-fn pack_with_laws(out: &Path, ssd: &Path, ssvs: &[(String, Vec<u8>)], fmus: &[PathBuf]) -> Result<()> {
+fn pack_with_laws(
+    out: &Path,
+    ssd: &Path,
+    ssvs: &[(String, Vec<u8>)],
+    fmus: &[PathBuf],
+) -> Result<()> {
     let text = std::fs::read_to_string(ssd).with_context(|| format!("{}", ssd.display()))?;
     let default = "source=\"resources/synchronous.ssv\"";
     if text.matches(default).count() != 1 {
-        bail!("{}: the controller must bind resources/synchronous.ssv exactly once", ssd.display());
+        bail!(
+            "{}: the controller must bind resources/synchronous.ssv exactly once",
+            ssd.display()
+        );
     }
     pack_ssp(out, &text, ssvs, fmus)?;
     for law in OTHER_LAWS {
         let stem = out.file_stem().unwrap().to_string_lossy();
         let text = text.replace(default, &format!("source=\"resources/{law}.ssv\""));
-        pack_ssp(&out.with_file_name(format!("{stem}_{law}.ssp")), &text, ssvs, fmus)?;
+        pack_ssp(
+            &out.with_file_name(format!("{stem}_{law}.ssp")),
+            &text,
+            ssvs,
+            fmus,
+        )?;
     }
     Ok(())
 }

@@ -186,10 +186,15 @@ fn libclang() -> Check {
 /// libtbb.so.12, which the pinned `ecospy` (Ecos, one of the other masters of
 /// tests/python/test_interop_masters.py) loads.
 fn libtbb() -> Check {
-    let found = ["/usr/lib/x86_64-linux-gnu", "/usr/lib/aarch64-linux-gnu", "/usr/lib", "/usr/local/lib"]
-        .iter()
-        .map(|d| Path::new(d).join("libtbb.so.12"))
-        .find(|p| p.exists());
+    let found = [
+        "/usr/lib/x86_64-linux-gnu",
+        "/usr/lib/aarch64-linux-gnu",
+        "/usr/lib",
+        "/usr/local/lib",
+    ]
+    .iter()
+    .map(|d| Path::new(d).join("libtbb.so.12"))
+    .find(|p| p.exists());
     Check {
         name: "libtbb12",
         needed_for: "the Ecos interop tests (ecospy)",

@@ -85,7 +85,11 @@ fn the_controller_reads_as_written() {
     assert_eq!(q_ref.start_values(), ["0.02"]);
     assert_eq!(q_ref.variability(), "continuous");
     // The selectors are Int32 with min/max, no Enumeration (docs/interop.md).
-    assert!(md.type_definitions.as_ref().is_none_or(|t| t.types.is_empty()));
+    assert!(
+        md.type_definitions
+            .as_ref()
+            .is_none_or(|t| t.types.is_empty())
+    );
     let law = md.variable_by_name("law").unwrap();
     assert!(matches!(law, fmi3::Variable::Int32(_)), "{law:?}");
     let s = &md.model_structure;

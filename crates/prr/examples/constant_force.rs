@@ -1,5 +1,5 @@
-//! The plant core with a constant force, default parameters, as CSV on stdout (used by the
-//! fmpy test that compares PrrPlant.fmu with the core).
+//! The plant core with a constant force, the nominal parameters (the PrrPlant FMU's start
+//! values), as CSV on stdout (used by the fmpy test that compares PrrPlant.fmu with the core).
 //!
 //! usage: constant_force TAU1 TAU2 TAU3 STOP_TIME STEP
 fn main() {
@@ -11,7 +11,8 @@ fn main() {
         eprintln!("usage: constant_force TAU1 TAU2 TAU3 STOP_TIME STEP");
         std::process::exit(2);
     };
-    let mut p = prr::Plant::new(prr::PlantParams::default()).expect("default parameters are valid");
+    let mut p =
+        prr::Plant::new(prr::PlantParams::nominal()).expect("the nominal parameters are valid");
     println!("time,q_1,q_2,q_3,v_1,v_2,v_3,x,y,phi");
     let mut t = 0.0;
     let n = (stop / h).round() as usize;

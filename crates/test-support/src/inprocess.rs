@@ -34,11 +34,12 @@ impl InProcess {
                 (VarType::Enumeration(_), ParameterValue::Integer(i)) => {
                     store.set_int(v.vr, *i as i32)
                 }
+                (VarType::Integer, ParameterValue::Integer(i)) => store.set_int(v.vr, *i as i32),
                 (VarType::Real, ParameterValue::Real(x)) => store.set_real(v.vr, *x),
                 other => panic!("unexpected {name} {other:?}"),
             }
         }
-        let mut pp = prr::PlantParams::default();
+        let mut pp = prr::PlantParams::nominal(); // the plant FMU's start values
         for (name, value) in &plant.parameters {
             let x = match value {
                 ParameterValue::Real(x) => *x,

@@ -240,7 +240,14 @@ fn the_law_selector_names_every_law() {
             law.description
         );
     }
-    let coupling = info.variables.iter().find(|v| v.name == "coupling").unwrap();
-    assert_eq!((coupling.ty, coupling.min, coupling.max), (VarType::Integer, Some(1.0), Some(2.0)));
+    let coupling = info
+        .variables
+        .iter()
+        .find(|v| v.name == "coupling")
+        .unwrap();
+    assert_eq!(
+        (coupling.ty, coupling.min, coupling.max),
+        (VarType::Integer, Some(1.0), Some(2.0))
+    );
     assert!(info.enum_types.is_empty());
 }

@@ -5,7 +5,7 @@
 use ::SyncController::{
     fmi3DoStep, fmi3EnterConfigurationMode, fmi3EnterInitializationMode, fmi3ExitConfigurationMode,
     fmi3ExitInitializationMode, fmi3FreeInstance, fmi3GetFloat64, fmi3InstantiateCoSimulation,
-    fmi3SetFloat64, fmi3SetInt64, fmi3SetUInt64,
+    fmi3SetFloat64, fmi3SetInt32, fmi3SetUInt64,
 };
 use fmi3::testing::{LogSink, capture};
 use fmi3::types::fmi3Status::{self, fmi3OK};
@@ -13,10 +13,10 @@ use fmi3::types::*;
 use std::ffi::CString;
 
 /// The FMI 3.0 value references of the rows (VR 0 is n): q_ref .. v, then tau, eps, e, and
-/// the law (`controller`).
+/// the law selector (`law`, Int32).
 const INPUTS: [u32; 5] = [1, 2, 3, 4, 5];
 const OUTPUTS: [u32; 3] = [6, 7, 8];
-const CONTROLLER: u32 = 9;
+const LAW: u32 = 9;
 
 pub struct Hot3 {
     pub c: fmi3Instance,
@@ -27,7 +27,7 @@ pub struct Hot3 {
 }
 
 impl Hot3 {
-    pub fn new(sink: &LogSink, law: i64, n: u64) -> Self {
+    pub fn new(sink: &LogSink, law: i32, n: u64) -> Self {
         let token = CString::new(fmi3::description::token::<
             ::SyncController::fmu3::SyncController3,
         >())
@@ -61,7 +61,7 @@ impl Hot3 {
             fmi3OK
         );
         // SAFETY: as above.
-        unsafe { assert_eq!(fmi3SetInt64(c, &CONTROLLER, 1, &law, 1), fmi3OK) };
+        unsafe { assert_eq!(fmi3SetInt32(c, &LAW, 1, &law, 1), fmi3OK) };
         assert_eq!(fmi3ExitInitializationMode(c), fmi3OK, "{}", sink.text());
         let n = n as usize;
         let mut x = vec![0.0; 5 * n];

@@ -62,7 +62,7 @@ fn pid_step_through_fmi_crate() {
     assert_eq!(md.model_variable_by_name("q_ref_1").unwrap().causality, Causality::Input);
     assert_eq!(md.model_variable_by_name("tau_1").unwrap().causality, Causality::Output);
 
-    let vr_controller = vr(md, "controller", false);
+    let vr_law = vr(md, "law", false);
     let vr_gains: Vec<u32> = ["Kp_1", "Ki_1", "Kd_1"].iter().map(|n| vr(md, n, true)).collect();
     let vr_tau_1 = vr(md, "tau_1", true);
     let mut vr_in = Vec::new();
@@ -86,7 +86,7 @@ fn pid_step_through_fmi_crate() {
 
     let h = 1e-3;
     inst.setup_experiment(None, 0.0, None).expect("fmi2SetupExperiment");
-    inst.set_integer(&[vr_controller], &[2]).expect("set controller = pid");
+    inst.set_integer(&[vr_law], &[2]).expect("set law = pid");
     inst.set_real(&vr_gains, &[1000.0, 0.0, 0.0]).expect("set Kp_1/Ki_1/Kd_1");
     // Common::enter_initialization_mode is the bare fmi2EnterInitializationMode (the
     // FmiInstance trait's version would call fmi2SetupExperiment a second time).

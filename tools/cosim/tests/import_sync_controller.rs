@@ -25,7 +25,7 @@ const OUTPUTS: [&str; 9] = [
 /// PID with Kp_1 = 1000, Ki_1 = Kd_1 = 0 (the other joints keep their default gains), initialized.
 fn pid_instance(fmu: &Fmu, name: &str) -> Fmi2Slave {
     let mut inst = Fmi2Slave::instantiate(fmu, name, false).unwrap();
-    inst.set_integer(&[vr(fmu, "controller")], &[2]).unwrap();
+    inst.set_integer(&[vr(fmu, "law")], &[2]).unwrap();
     inst.set_real(&vrs(fmu, &["Kp_1", "Ki_1", "Kd_1"]), &[1000.0, 0.0, 0.0])
         .unwrap();
     inst.setup_experiment(0.0, None).unwrap();

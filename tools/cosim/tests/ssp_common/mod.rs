@@ -18,10 +18,10 @@ fn read_md(path: &Path) -> ModelDescription {
 }
 
 /// The real, checked-in modelDescription of the controller FMU.
+/// A SyncController description with its law selector `controller` as an Enumeration (the
+/// shipped FMU has an Integer `law`, docs/interop.md): cosim still resolves enumeration items.
 pub fn controller_md() -> ModelDescription {
-    read_md(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/SyncController.xml"),
-    )
+    read_md(&data_dir().join("SyncController.xml"))
 }
 
 pub fn plant_md() -> ModelDescription {
