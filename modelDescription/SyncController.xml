@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SyncController" guid="{9793e664-a10e-00bf-0201-6bec5516ddd2}" description="Synchronized (cross-coupled) control of a 3-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SyncController" guid="{65d5466e-17f1-cf7a-1660-f4c201071a53}" description="Synchronized (cross-coupled) control of a 3-actuator parallel manipulator (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), with PID and adaptive (Slotine-Li) laws for comparison" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SyncController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -147,46 +147,46 @@
       <Real unit="m" displayUnit="mm" min="0.0" max="1.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="beta" valueReference="30" description="weight of the synchronization integral, eq. (7)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.0" max="100000.0" start="1.6305003328814416"/>
+      <Real unit="1/s" min="0.0" max="100000.0" start="1.1626935504912155"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda" valueReference="31" description="command vector gain, eq. (9)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.0" max="1000000.0" start="211.6113972048803"/>
+      <Real unit="1/s" min="0.0" max="1000000.0" start="126.27558863498054"/>
     </ScalarVariable>
     <ScalarVariable name="KH_1" valueReference="32" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" min="0.0" max="100000.0" start="1.4205815362882441"/>
+      <Real unit="kg" min="0.0" max="100000.0" start="2.4977881685011143"/>
     </ScalarVariable>
     <ScalarVariable name="KH_2" valueReference="33" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" min="0.0" max="100000.0" start="1.4205815362882441"/>
+      <Real unit="kg" min="0.0" max="100000.0" start="2.4977881685011143"/>
     </ScalarVariable>
     <ScalarVariable name="KH_3" valueReference="34" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" min="0.0" max="100000.0" start="1.4205815362882441"/>
+      <Real unit="kg" min="0.0" max="100000.0" start="2.4977881685011143"/>
     </ScalarVariable>
     <ScalarVariable name="KC_1" valueReference="35" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="84.06857652515559"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="68.78519093963767"/>
     </ScalarVariable>
     <ScalarVariable name="KC_2" valueReference="36" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="84.06857652515559"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="68.78519093963767"/>
     </ScalarVariable>
     <ScalarVariable name="KC_3" valueReference="37" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="84.06857652515559"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="68.78519093963767"/>
     </ScalarVariable>
     <ScalarVariable name="Kr_1" valueReference="38" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="3975.7440488401276"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="1248.5801012653878"/>
     </ScalarVariable>
     <ScalarVariable name="Kr_2" valueReference="39" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="3975.7440488401276"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="1248.5801012653878"/>
     </ScalarVariable>
     <ScalarVariable name="Kr_3" valueReference="40" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="3975.7440488401276"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="1248.5801012653878"/>
     </ScalarVariable>
     <ScalarVariable name="Keps" valueReference="41" description="synchronization feedback gain K_eps, eq. (11)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" min="0.0" max="100000000.0" start="1.058514573325383"/>
+      <Real unit="N.m" min="0.0" max="100000000.0" start="1.1393652871602522"/>
     </ScalarVariable>
     <ScalarVariable name="DeltaH" valueReference="42" description="robust gain Delta^H, eq. (12)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg" min="0.0" max="100000.0" start="0.10692329308775778"/>
+      <Real unit="kg" min="0.0" max="100000.0" start="0.22079532606263186"/>
     </ScalarVariable>
     <ScalarVariable name="DeltaC" valueReference="43" description="robust gain Delta^C, eq. (12)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="1000000.0" start="4.275223172027666"/>
+      <Real unit="N.s/m" min="0.0" max="1000000.0" start="5.846478004265081"/>
     </ScalarVariable>
     <ScalarVariable name="sat_width" valueReference="44" description="0: sign() in eq. (11); &gt; 0: tanh(x / sat_width) against chattering" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" displayUnit="mm/s" min="0.0" max="10.0" start="0.01"/>
@@ -195,52 +195,52 @@
       <Real unit="N" min="0.0" max="1000000000.0" start="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kp_1" valueReference="46" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" min="0.0" max="10000000000.0" start="658171.610468682"/>
+      <Real unit="N/m" min="0.0" max="10000000000.0" start="162561.60938894527"/>
     </ScalarVariable>
     <ScalarVariable name="Kp_2" valueReference="47" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" min="0.0" max="10000000000.0" start="658171.610468682"/>
+      <Real unit="N/m" min="0.0" max="10000000000.0" start="162561.60938894527"/>
     </ScalarVariable>
     <ScalarVariable name="Kp_3" valueReference="48" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" min="0.0" max="10000000000.0" start="658171.610468682"/>
+      <Real unit="N/m" min="0.0" max="10000000000.0" start="162561.60938894527"/>
     </ScalarVariable>
     <ScalarVariable name="Ki_1" valueReference="49" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/(m.s)" min="0.0" max="1000000000000.0" start="700155.0368691139"/>
+      <Real unit="N/(m.s)" min="0.0" max="1000000000000.0" start="4810523.336950293"/>
     </ScalarVariable>
     <ScalarVariable name="Ki_2" valueReference="50" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/(m.s)" min="0.0" max="1000000000000.0" start="700155.0368691139"/>
+      <Real unit="N/(m.s)" min="0.0" max="1000000000000.0" start="4810523.336950293"/>
     </ScalarVariable>
     <ScalarVariable name="Ki_3" valueReference="51" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/(m.s)" min="0.0" max="1000000000000.0" start="700155.0368691139"/>
+      <Real unit="N/(m.s)" min="0.0" max="1000000000000.0" start="4810523.336950293"/>
     </ScalarVariable>
     <ScalarVariable name="Kd_1" valueReference="52" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="5077.213172229637"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="2202.3722863135567"/>
     </ScalarVariable>
     <ScalarVariable name="Kd_2" valueReference="53" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="5077.213172229637"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="2202.3722863135567"/>
     </ScalarVariable>
     <ScalarVariable name="Kd_3" valueReference="54" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="5077.213172229637"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="2202.3722863135567"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_a" valueReference="55" description="adaptive: sliding surface gain, s = dq' + Lambda_a dq" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.0" max="1000000.0" start="104.46607462529138"/>
+      <Real unit="1/s" min="0.0" max="1000000.0" start="43.755408263248945"/>
     </ScalarVariable>
     <ScalarVariable name="Ka_1" valueReference="56" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="5177.608149139993"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="927.1888842590524"/>
     </ScalarVariable>
     <ScalarVariable name="Ka_2" valueReference="57" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="5177.608149139993"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="927.1888842590524"/>
     </ScalarVariable>
     <ScalarVariable name="Ka_3" valueReference="58" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" min="0.0" max="100000000.0" start="5177.608149139993"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="927.1888842590524"/>
     </ScalarVariable>
     <ScalarVariable name="Gamma_m" valueReference="59" description="adaptive: adaptation gain of the mass estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg.s2/m2" min="0.0" max="100000000.0" start="5.813165395412363"/>
+      <Real unit="kg.s2/m2" min="0.0" max="100000000.0" start="10.874454703970844"/>
     </ScalarVariable>
     <ScalarVariable name="Gamma_b" valueReference="60" description="adaptive: adaptation gain of the viscous-friction estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="kg/m2" min="0.0" max="10000000000.0" start="101.83776508899344"/>
+      <Real unit="kg/m2" min="0.0" max="10000000000.0" start="297.13278503479813"/>
     </ScalarVariable>
     <ScalarVariable name="Gamma_c" valueReference="61" description="adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" min="0.0" max="10000000000.0" start="7689.088317775203"/>
+      <Real unit="N/m" min="0.0" max="10000000000.0" start="5018.689985378539"/>
     </ScalarVariable>
     <ScalarVariable name="v_smooth" valueReference="62" description="adaptive: velocity scale of the Coulomb regressor tanh(q_r'/v_smooth)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" displayUnit="mm/s" min="0.0" max="10.0" start="0.01"/>

@@ -64,7 +64,7 @@ pub mod vr {
 
 /// Default parameter values, the start values of the modelDescription. Each law's gains are
 /// its tuned set of the demo (`systems/<law>.ssv`, tuned by `prr-study tune` on the P-R-R
-/// triangle at 1 ms, see docs/study.md), so that a tool that reads no SSP (Simulink's FMU
+/// triangle at 1 ms for the worst of no delay and a one-step delay, see docs/study.md), so that a tool that reads no SSP (Simulink's FMU
 /// block, Dymola, a master that applies one parameter set at most) gets the published loop.
 /// The test `the_start_values_are_the_shipped_sets` (tests/controller/ssv_portable.rs) fails
 /// when a set in `systems/` and these values differ.
@@ -72,27 +72,27 @@ pub mod defaults {
     pub const S: f64 = 20.0; // 1/m, constant coupling: 1 / (50 mm)
     pub const Q_REF_MIN: f64 = 1e-3; // m
     // synchronous.ssv (eq. 7-12)
-    pub const BETA: f64 = 1.6305003328814416; // 1/s
-    pub const LAMBDA: f64 = 211.6113972048803; // 1/s
-    pub const KH: f64 = 1.4205815362882441; // kg
-    pub const KC: f64 = 84.06857652515559; // N s/m
-    pub const KR: f64 = 3975.7440488401276; // N s/m
-    pub const KEPS: f64 = 1.058514573325383; // N m
-    pub const DELTA_H: f64 = 0.10692329308775778; // kg
-    pub const DELTA_C: f64 = 4.275223172027666; // N s/m
+    pub const BETA: f64 = 1.1626935504912155; // 1/s
+    pub const LAMBDA: f64 = 126.27558863498054; // 1/s
+    pub const KH: f64 = 2.4977881685011143; // kg
+    pub const KC: f64 = 68.78519093963767; // N s/m
+    pub const KR: f64 = 1248.5801012653878; // N s/m
+    pub const KEPS: f64 = 1.1393652871602522; // N m
+    pub const DELTA_H: f64 = 0.22079532606263186; // kg
+    pub const DELTA_C: f64 = 5.846478004265081; // N s/m
     pub const SAT_WIDTH: f64 = 0.01; // m/s
     /// Output saturation of every law, the actuators' limit in every shipped set.
     pub const TAU_MAX: f64 = 1000.0; // N
     // pid.ssv
-    pub const KP: f64 = 658171.610468682; // N/m
-    pub const KI: f64 = 700155.0368691139; // N/(m s)
-    pub const KD: f64 = 5077.213172229637; // N s/m
+    pub const KP: f64 = 162561.60938894527; // N/m
+    pub const KI: f64 = 4810523.336950293; // N/(m s)
+    pub const KD: f64 = 2202.3722863135567; // N s/m
     // adaptive.ssv (eq. 24-25)
-    pub const LAMBDA_A: f64 = 104.46607462529138; // 1/s
-    pub const KA: f64 = 5177.608149139993; // N s/m
-    pub const GAMMA_M: f64 = 5.813165395412363; // kg s2/m2
-    pub const GAMMA_B: f64 = 101.83776508899344; // kg/m2
-    pub const GAMMA_C: f64 = 7689.088317775203; // N/m
+    pub const LAMBDA_A: f64 = 43.755408263248945; // 1/s
+    pub const KA: f64 = 927.1888842590524; // N s/m
+    pub const GAMMA_M: f64 = 10.874454703970844; // kg s2/m2
+    pub const GAMMA_B: f64 = 297.13278503479813; // kg/m2
+    pub const GAMMA_C: f64 = 5018.689985378539; // N/m
     pub const V_SMOOTH: f64 = 0.01; // m/s
     /// Start value of the position inputs (a nonzero reference, so that the inverse-reference
     /// coupling is defined before the master sets the inputs).

@@ -18,6 +18,11 @@
 //!   xtask ssp`) with `--stop 200` against `--stop 1` (target <= 2; each measured with
 //!   getrusage(RUSAGE_CHILDREN) in its own child process, tests/common_rss.rs).
 //!
+//! - cosim, Ecos and libcosim side by side on the Passthrough chain and on the triangle (each
+//!   synchronous, pid and adaptive), microseconds per macro step with no result files
+//!   (`benches/side_by_side.py` in the test venv; a master that cannot be loaded is skipped
+//!   with one line).
+//!
 //! Run: `cargo bench -p cosim --bench master`. The test `master/tests/memory.rs` checks the
 //! peak RSS of 20 s against 1 s in the suite.
 use std::io::Write;
@@ -371,4 +376,40 @@ fn main() {
     dispatch(reps);
     triangles(dir.path(), reps);
     peak_rss(dir.path());
+    side_by_side(&chain);
+}
+
+/// cosim, Ecos and libcosim on the chain and the triangle (benches/side_by_side.py).
+fn side_by_side(chain: &Path) {
+    let py = root().join("target/venv/bin/python");
+    if !py.exists() {
+        println!(
+            "(cosim vs Ecos and libcosim skipped: {} missing; `cargo xtask test` creates it)",
+            py.display()
+        );
+        return;
+    }
+    let ssp = root().join("target/ssp");
+    println!("cosim vs Ecos and libcosim, each without result files (700 - 100 macro steps):");
+    let status = Command::new(py)
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/side_by_side.py"))
+        .arg("--cosim")
+        .arg(env!("CARGO_BIN_EXE_cosim"))
+        .args(["--short", "100", "--long", "700"])
+        .arg(format!("{}:0.001", chain.display()))
+        .arg(format!(
+            "{}:0.001:synchronous",
+            ssp.join("PrrTriangle.ssp").display()
+        ))
+        .arg(format!(
+            "{}:0.001:pid",
+            ssp.join("PrrTriangle_pid.ssp").display()
+        ))
+        .arg(format!(
+            "{}:0.001:adaptive",
+            ssp.join("PrrTriangle_adaptive.ssp").display()
+        ))
+        .status()
+        .expect("python runs");
+    assert!(status.success(), "benches/side_by_side.py failed");
 }

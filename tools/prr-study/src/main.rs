@@ -43,9 +43,15 @@ enum Cmd {
         /// Controllers (parameter sets) to tune; repeatable (default: all).
         #[arg(long = "controller")]
         controllers: Vec<String>,
-        /// Co-simulations per controller.
+        /// Objective evaluations per controller (each is one co-simulation per ordering of
+        /// --delay).
         #[arg(long, default_value_t = 240)]
         budget: usize,
+        /// The loop orderings J covers (the worst counts): none (cosim's default, the force
+        /// acts in the step of its measurement), one-step (Jacobi: a one-step delay, as the
+        /// Open Simulation Platform's masters), or both.
+        #[arg(long, default_value = "both")]
+        delay: String,
         /// Actuator force limit for the objective's penalty [N] (the plant's tau_max).
         #[arg(long, default_value_t = 1000.0)]
         tau_limit: f64,
@@ -139,12 +145,16 @@ fn real_main(cli: Cli) -> Result<ExitCode> {
             stop,
             step,
             threads,
+            delay,
         } => {
             pool(threads)?;
+            let delays = prr_study::tune::Delay::parse_list(&delay)
+                .with_context(|| format!("--delay {delay}: expected none, one-step or both"))?;
             let obj = prr_study::tune::Objective {
                 tau_limit,
                 stop,
                 step,
+                delays,
             };
             let list = if controllers.is_empty() {
                 demo_order().map(String::from).to_vec()
@@ -342,7 +352,7 @@ fn tune(
             })
             .collect();
         println!(
-            "{c}: J = {:.4} mm after {} co-simulations ({:.1} s){}",
+            "{c}: J = {:.4} mm after {} evaluations ({:.1} s){}",
             t.objective,
             t.evaluations,
             t0.elapsed().as_secs_f64(),
@@ -352,11 +362,23 @@ fn tune(
         );
         println!("  {}", list.join(", "));
         if let Some(dir) = write_dir {
-            let path = write_tuned(&p, &roles, c, &t, &command, dir)?;
+            let path = write_tuned(&p, &roles, c, &t, (&command, obj), dir)?;
             println!("  wrote {}", path.display());
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The orderings of an objective, in words.
+fn delays_text(delays: &[prr_study::tune::Delay]) -> String {
+    delays
+        .iter()
+        .map(|d| match d {
+            prr_study::tune::Delay::None => "no delay (ordered)",
+            prr_study::tune::Delay::OneStep => "a one-step delay (Jacobi)",
+        })
+        .collect::<Vec<_>>()
+        .join(" and ")
 }
 
 /// The parameter set `c` with the tuned gains, written as `<dir>/<c>.ssv`.
@@ -365,7 +387,7 @@ fn write_tuned(
     roles: &Roles,
     c: &str,
     t: &prr_study::tune::Tuned,
-    command: &str,
+    (command, obj): (&str, &prr_study::tune::Objective),
     dir: &Path,
 ) -> Result<PathBuf> {
     let mut set = p.archive.parameter_set(c)?;
@@ -379,8 +401,10 @@ fn write_tuned(
         }
     }
     set.description = Some(format!(
-        "Tuned by `{command}` (objective J = max platform position error + force penalty, Nelder-Mead, {} co-simulations): J = {:.4} mm",
-        t.evaluations, t.objective
+        "Tuned by `{command}` (objective J = max platform position error + force penalty, the worst over {}, Nelder-Mead, {} evaluations): J = {:.4} mm",
+        delays_text(&obj.delays),
+        t.evaluations,
+        t.objective
     ));
     let path = dir.join(format!("{c}.ssv"));
     std::fs::write(&path, set.to_ssv_xml()?)

@@ -10,7 +10,7 @@
 
 use crate::metrics::Metrics;
 use crate::triangle::{CONTROLLERS, Roles};
-use cosim::system::{Options, Outcome, Prepared, SimError};
+use cosim::system::{Method, Options, Outcome, Prepared, SimError};
 use rayon::prelude::*;
 
 /// A tuned gain: a controller parameter, or a family `name_1..name_n` (one per axis) set to
@@ -95,15 +95,51 @@ pub fn overrides(
     o
 }
 
-/// How one co-simulation is scored.
+/// How a candidate is scored: one co-simulation per loop ordering of `delays`, each scored by
+/// [`Objective::score`], J the worst of them.
 #[derive(Clone, Debug)]
 pub struct Objective {
     pub tau_limit: f64,
     pub stop: f64,
     pub step: f64,
+    /// The loop orderings a candidate must work in: [`Delay::None`] (`cosim`'s default, the
+    /// force acts in the step of its measurement) and/or [`Delay::OneStep`] (Jacobi, as the
+    /// Open Simulation Platform's masters and a controller with computation delay).
+    pub delays: Vec<Delay>,
+}
+
+/// The delay between the measurement and the force it produces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Delay {
+    /// `cosim run`'s default ordering: plant -> controller -> plant in the same step.
+    None,
+    /// `--method jacobi`: every connection delayed one communication step.
+    OneStep,
+}
+
+impl Delay {
+    /// The master's stepping that gives this delay.
+    pub fn method(self) -> Method {
+        match self {
+            Delay::None => Method::Ordered,
+            Delay::OneStep => Method::Jacobi,
+        }
+    }
+
+    /// The CLI's `--delay` values: `none`, `one-step`, `both`.
+    pub fn parse_list(s: &str) -> Option<Vec<Delay>> {
+        match s {
+            "none" => Some(vec![Delay::None]),
+            "one-step" => Some(vec![Delay::OneStep]),
+            "both" => Some(vec![Delay::None, Delay::OneStep]),
+            _ => None,
+        }
+    }
 }
 
 impl Objective {
+    /// J of one co-simulation: the larger of the platform's X and Y errors (mm), plus a
+    /// penalty of 1 mm per percent of peak force above 95 % of the limit.
     pub fn score(&self, m: &Metrics) -> f64 {
         let peak = m.peak_tau.iter().cloned().fold(0.0, f64::max);
         let over = ((peak / self.tau_limit - 0.95) * 100.0).max(0.0);
@@ -114,7 +150,8 @@ impl Objective {
 /// Penalty of a run that does not finish.
 pub const FAILED: f64 = 1000.0;
 
-/// Co-simulate the triangle with parameter set `set` and these overrides; J and the metrics.
+/// Co-simulate the triangle with parameter set `set` and these overrides, once per ordering of
+/// `obj.delays`; J (the worst) and the metrics of the first ordering.
 pub fn evaluate(
     p: &Prepared,
     roles: &Roles,
@@ -123,19 +160,25 @@ pub fn evaluate(
     obj: &Objective,
 ) -> Result<(f64, Option<Metrics>), SimError> {
     let system = p.system(Some(set))?;
-    let opts = Options {
-        stop: obj.stop,
-        step: obj.step,
-        overrides: extra.to_vec(),
-        ..Options::default()
-    };
-    let mut sim = p.simulation(&system, opts)?;
-    let (r, outcome) = sim.run_to_results();
-    if !matches!(outcome, Ok(Outcome::Completed)) {
-        return Ok((FAILED, None));
+    let (mut j, mut first) = (f64::NEG_INFINITY, None);
+    for d in &obj.delays {
+        let opts = Options {
+            stop: obj.stop,
+            step: obj.step,
+            method: d.method(),
+            overrides: extra.to_vec(),
+            ..Options::default()
+        };
+        let mut sim = p.simulation(&system, opts)?;
+        let (r, outcome) = sim.run_to_results();
+        if !matches!(outcome, Ok(Outcome::Completed)) {
+            return Ok((FAILED, None));
+        }
+        let m = Metrics::from_results(&r, roles).map_err(|e| SimError::Setup(e.to_string()))?;
+        j = j.max(obj.score(&m));
+        first.get_or_insert(m);
     }
-    let m = Metrics::from_results(&r, roles).map_err(|e| SimError::Setup(e.to_string()))?;
-    Ok((obj.score(&m), Some(m)))
+    Ok((j, first))
 }
 
 /// Nelder-Mead on `f` over `x0` (in the logarithm of every coordinate), with batches of
@@ -374,6 +417,7 @@ mod tests {
             tau_limit: 1000.0,
             stop: 0.7,
             step: 1e-3,
+            delays: vec![Delay::None],
         };
         let mut m = Metrics {
             max_x: 3e-4,
