@@ -21,12 +21,11 @@ LAWS = [("synchronous", 1, "PrrTriangle.ssp"), ("pid", 2, "PrrTriangle_pid.ssp")
         ("adaptive", 3, "PrrTriangle_adaptive.ssp")]
 # The masters run the same FMUs with the same parameters and the same stepping (Jacobi, the
 # initial exchange repeated once per component), so what is left is the communication times
-# they pass to fmi2DoStep: Ecos accumulates t += h (0.7 s after 700 steps is 5.6e-16 s late),
-# libcosim counts integer nanoseconds, cosim computes t0 + k h. The references are evaluated at
-# those times, and the delayed loop, at the force saturation in most steps, amplifies that
-# rounding: measured 8.3e-13 (phi, rad) and 1.8e-13 m at most. TOL keeps a factor 12 over that;
-# a difference in the semantics (one initial exchange instead of three, a parameter not applied)
-# moves x by 1.4e-4 m or more, 1e7 times TOL.
+# they pass to fmi2DoStep (Ecos accumulates t += h, 5.6e-16 s late at 0.7 s; libcosim counts
+# integer nanoseconds; cosim computes t0 + k h) and the order of their own arithmetic, which the
+# closed loop carries on: measured 3.2e-13 (phi, rad) and 1.8e-13 m at most. TOL keeps a factor
+# 30 over that; a difference in the semantics (one initial exchange instead of three) moves x
+# by 1.4e-6 m, 1e5 times TOL, and a parameter set not applied by far more.
 TOL = 1e-11  # m, and rad for phi
 
 

@@ -403,6 +403,19 @@ mod tests {
     }
 
     #[test]
+    fn delays_name_the_orderings() {
+        assert_eq!(Delay::parse_list("none"), Some(vec![Delay::None]));
+        assert_eq!(Delay::parse_list("one-step"), Some(vec![Delay::OneStep]));
+        assert_eq!(
+            Delay::parse_list("both"),
+            Some(vec![Delay::None, Delay::OneStep])
+        );
+        assert_eq!(Delay::parse_list("jacobi"), None);
+        assert_eq!(Delay::OneStep.method(), Method::Jacobi);
+        assert_eq!(Delay::None.method(), Method::Ordered);
+    }
+
+    #[test]
     fn overrides_expand_families() {
         let g = gains("pid").unwrap();
         let o = overrides("controller", 3, &g, &[1.0, 2.0, 3.0]);

@@ -91,7 +91,7 @@ fn tune_with_a_small_budget_writes_a_parameter_set_that_runs() {
     assert!(o.status.success(), "{}", text(&o));
     let t = text(&o);
     assert!(
-        t.contains("pid: J = ") && t.contains("after 12 co-simulations"),
+        t.contains("pid: J = ") && t.contains("after 12 evaluations"),
         "{t}"
     );
     let ssv = std::fs::read_to_string(d.path().join("pid.ssv")).unwrap();
@@ -101,6 +101,14 @@ fn tune_with_a_small_budget_writes_a_parameter_set_that_runs() {
             .as_deref()
             .unwrap_or("")
             .contains("Tuned by `prr-study tune"),
+        "{:?}",
+        set.description
+    );
+    // The default objective covers both orderings, and says so.
+    assert!(
+        set.description.as_deref().unwrap_or("").contains(
+            "the worst over no delay (ordered) and a one-step delay (Jacobi), Nelder-Mead, 12 evaluations"
+        ),
         "{:?}",
         set.description
     );
@@ -124,6 +132,20 @@ fn tune_with_a_small_budget_writes_a_parameter_set_that_runs() {
     assert!(o.status.success(), "{}", text(&o));
     assert!(
         text(&o).contains("uncoupled stage (beta = Keps = 0)"),
+        "{}",
+        text(&o)
+    );
+    let o = study(&[
+        "tune",
+        ssp().to_str().unwrap(),
+        "--controller",
+        "pid",
+        "--delay",
+        "two-steps",
+    ]);
+    assert!(
+        !o.status.success()
+            && text(&o).contains("--delay two-steps: expected none, one-step or both"),
         "{}",
         text(&o)
     );
