@@ -390,12 +390,12 @@ fn side_by_side(chain: &Path) {
         return;
     }
     let ssp = root().join("target/ssp");
-    println!("cosim vs Ecos and libcosim, each without result files (700 - 100 macro steps):");
+    println!("cosim vs Ecos and libcosim, each without result files (10 000 - 1 000 macro steps):");
     let status = Command::new(py)
         .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/side_by_side.py"))
         .arg("--cosim")
         .arg(env!("CARGO_BIN_EXE_cosim"))
-        .args(["--short", "100", "--long", "700"])
+        .args(["--short", "1000", "--long", "10000"])
         .arg(format!("{}:0.001", chain.display()))
         .arg(format!(
             "{}:0.001:synchronous",

@@ -77,7 +77,7 @@ def main():
             print(f"  ({name} skipped: its package cannot be loaded: {why})")
     print(f"  median of {a.rounds} interleaved rounds, us per macro step, no result files; load average "
           f"{os.getloadavg()[0]:.1f}:")
-    print(f"  {'system':<28} {'cosim':>9} {'Ecos':>9} {'libcosim':>9} {'Ecos/cosim':>11} {'libcosim/cosim':>15}")
+    print(f"  {'system':<36} {'cosim':>9} {'Ecos':>9} {'libcosim':>9} {'Ecos/cosim':>11} {'libcosim/cosim':>15}")
     for spec in a.systems:
         parts = spec.split(":")
         ssp, step, pset = parts[0], float(parts[1]) if len(parts) > 1 else 1e-3, parts[2] if len(parts) > 2 else ""
@@ -94,7 +94,7 @@ def main():
         cell = lambda m: f"{med[m]:9.2f}" if m in med else f"{'-':>9}"
         ratio = lambda m: f"{med[m] / med['cosim']:.1f}" if m in med else "-"
         label = os.path.basename(ssp) + (f" ({pset})" if pset else "")
-        print(f"  {label:<28} {cell('cosim')} {cell('Ecos')} {cell('libcosim')} {ratio('Ecos'):>11} {ratio('libcosim'):>15}")
+        print(f"  {label:<36} {cell('cosim')} {cell('Ecos')} {cell('libcosim')} {ratio('Ecos'):>11} {ratio('libcosim'):>15}")
         sys.stdout.flush()
 
 
