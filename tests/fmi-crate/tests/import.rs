@@ -30,13 +30,13 @@ fn fmu_path() -> PathBuf {
     path
 }
 
-/// Value reference of `name`, checked to be of the expected kind.
+/// Value reference of `name`, checked to be of the expected kind (Real, else Integer).
 fn vr(md: &Fmi2ModelDescription, name: &str, want_real: bool) -> u32 {
     let sv = md
         .model_variable_by_name(name)
         .unwrap_or_else(|e| panic!("model description: {e}"));
     match (&sv.elem, want_real) {
-        (ScalarVariableElement::Real(_), true) | (ScalarVariableElement::Enumeration, false) => {}
+        (ScalarVariableElement::Real(_), true) | (ScalarVariableElement::Integer(_), false) => {}
         (elem, _) => panic!("{name}: unexpected type {elem:?}"),
     }
     sv.value_reference
