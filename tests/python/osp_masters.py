@@ -12,22 +12,23 @@ import numpy as np
 OUTPUTS = ["x", "y", "phi", "q_true_1", "q_true_2", "q_true_3"]
 
 
-def _import(name):
-    """The module, or the reason it cannot be imported (one line)."""
+def _why_not(name):
+    """None if module `name` imports, else the reason (one line)."""
     try:
-        return __import__(name), None
+        __import__(name)
+        return None
     except Exception as e:  # noqa: BLE001 - an OSError for a missing libtbb, an ImportError ...
-        return None, f"{type(e).__name__}: {str(e).splitlines()[0]}"
+        return f"{type(e).__name__}: {str(e).splitlines()[0]}"
 
 
 def ecos_available():
-    m, why = _import("ecospy")
-    return why
+    """None if Ecos loads, else why not."""
+    return _why_not("ecospy")
 
 
 def libcosim_available():
-    m, why = _import("libcosimpy.CosimExecution")
-    return why
+    """None if libcosim loads, else why not."""
+    return _why_not("libcosimpy.CosimExecution")
 
 
 def run_ecos(ssp, parameter_set, stop, step, outputs=OUTPUTS):

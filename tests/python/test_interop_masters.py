@@ -59,29 +59,25 @@ def worst_difference(ours, times, cols):
     return worst
 
 
-@pytest.mark.parametrize("law,value,ssp_name", LAWS, ids=[l[0] for l in LAWS])
-def test_ecos_runs_each_law_unchanged(tmp_path, law, value, ssp_name):
-    why = osp_masters.ecos_available()
-    if why:
-        pytest.skip(f"Ecos (ecospy) not available: {why}")
-    ssp = need(ssp_name)
-    times, cols, got_law = osp_masters.run_ecos(ssp, law, STOP, STEP)
-    assert got_law == value, f"Ecos ran law {got_law}, the file binds {value} ({law})"
-    worst = worst_difference(cosim_jacobi(tmp_path, ssp_name), times, cols)
-    print(f"Ecos, {law}: largest difference from cosim --method jacobi: {max(worst.values()):.3e} ({worst})")
-    assert max(worst.values()) <= TOL, worst
+# Each master: (its name and package, whether it loads, how it runs a system file).
+MASTERS = {
+    "Ecos": ("ecospy", osp_masters.ecos_available, lambda ssp, law: osp_masters.run_ecos(ssp, law, STOP, STEP)),
+    "libcosim": ("libcosimpy", osp_masters.libcosim_available, lambda ssp, law: osp_masters.run_libcosim(ssp, STOP, STEP)),
+}
 
 
+@pytest.mark.parametrize("master", list(MASTERS))
 @pytest.mark.parametrize("law,value,ssp_name", LAWS, ids=[l[0] for l in LAWS])
-def test_libcosim_runs_each_law_unchanged(tmp_path, law, value, ssp_name):
-    why = osp_masters.libcosim_available()
+def test_master_runs_each_law_unchanged(tmp_path, master, law, value, ssp_name):
+    package, available, run = MASTERS[master]
+    why = available()
     if why:
-        pytest.skip(f"libcosim (libcosimpy) not available: {why}")
+        pytest.skip(f"{master} ({package}) not available: {why}")
     ssp = need(ssp_name)
-    times, cols, got_law = osp_masters.run_libcosim(ssp, STOP, STEP)
-    assert got_law == value, f"libcosim ran law {got_law}, the file binds {value} ({law})"
+    times, cols, got_law = run(ssp, law)
+    assert got_law == value, f"{master} ran law {got_law}, the file binds {value} ({law})"
     worst = worst_difference(cosim_jacobi(tmp_path, ssp_name), times, cols)
-    print(f"libcosim, {law}: largest difference from cosim --method jacobi: {max(worst.values()):.3e} ({worst})")
+    print(f"{master}, {law}: largest difference from cosim --method jacobi: {max(worst.values()):.3e} ({worst})")
     assert max(worst.values()) <= TOL, worst
 
 
