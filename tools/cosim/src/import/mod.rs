@@ -55,7 +55,7 @@ pub use functions::fmi3::SYMBOLS3;
 pub use instance::flat_view::FlatView;
 pub use instance::fmi2::{Fmi2Slave, FmuState};
 pub use instance::fmi3::Fmi3Slave;
-pub use instance::{FmiInstance, Scalar, Slave, StepOutcome};
+pub use instance::{CallCounts, FmiInstance, Scalar, Slave, StepOutcome};
 pub use logger::{LOG_CAPACITY, LogMessage};
 pub use model::{
     Causality, CoSimulation, Experiment, Initial, Item, ModelDescription, Output, Type,

@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use super::plan::{Kind, Plan, Probe, Scratch, Transfer, kind_of};
+use super::plan::{Kind, Plan, Probe, Transfer, kind_of};
 use super::schedule::{self, Link};
 use super::simulation::{Comp, Structure};
 use super::{Method, Options, SimError, Simulation};
@@ -44,7 +44,7 @@ impl Simulation {
             warnings.push(w);
         }
         let names = column_names(&plan.probes);
-        let width = names.len().max(edges.len()) + 1;
+        let width = names.len();
         let mut sim = Simulation {
             comps,
             plan,
@@ -52,16 +52,23 @@ impl Simulation {
             grid,
             opts,
             warnings,
-            scratch: Scratch {
-                real: vec![0.0; width],
-                integer: vec![0; width],
-                boolean: vec![false; width],
-                row: vec![0.0; width],
-            },
+            exchange: Default::default(),
+            row: vec![0.0; width],
             structure,
         };
         sim.apply_parameters(system)?;
         sim.bind_inputs()?;
+        let Simulation {
+            comps, plan, opts, ..
+        } = &sim;
+        sim.exchange = super::exchange::compile(
+            opts.method,
+            &plan.stages,
+            &plan.into,
+            &plan.probes,
+            &plan.inputs,
+            comps,
+        );
         Ok(sim)
     }
 

@@ -25,6 +25,7 @@
 mod arrays;
 mod build;
 mod error;
+mod exchange;
 mod grid;
 mod load;
 mod options;

@@ -4,7 +4,7 @@
 use crate::import::{Type, Variable};
 
 /// The FMI type a value travels as.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(super) enum Kind {
     Real,
     /// Integer and Enumeration.
@@ -56,14 +56,6 @@ pub(super) struct Plan {
     pub probes: Vec<Probe>,
     /// Input signals from a table, set at every communication point.
     pub inputs: Vec<BoundInput>,
-}
-
-/// Buffers of the hot loop (sized once: no allocation per step).
-pub(super) struct Scratch {
-    pub real: Vec<f64>,
-    pub integer: Vec<i32>,
-    pub boolean: Vec<bool>,
-    pub row: Vec<f64>,
 }
 
 /// An input signal bound to a variable: column `col` of the input table.

@@ -3,8 +3,8 @@
 
 use std::sync::atomic::Ordering;
 
-use super::plan::{Kind, Scratch, Transfer};
-use super::simulation::Comp;
+use super::exchange::Gets;
+use super::plan::Kind;
 use super::{Method, SimError, Simulation};
 use crate::import::LogMessage;
 use crate::import::StepOutcome;
@@ -49,101 +49,16 @@ impl std::fmt::Display for Outcome {
     }
 }
 
-/// The transfers of one stage of `Jacobi`/`Ordered`, or of one component's inputs.
-fn transfer(comps: &mut [Comp], t: &Transfer, s: &mut Scratch, time: f64) -> Result<(), SimError> {
-    let n = t.src_vrs.len();
-    let fmi = SimError::fmi;
-    match t.kind {
-        Kind::Real => {
-            comps[t.src]
-                .inst
-                .get_real(&t.src_vrs, &mut s.real[..n])
-                .map_err(fmi(time))?;
-            comps[t.dst]
-                .inst
-                .set_real(&t.dst_vrs, &s.real[..n])
-                .map_err(fmi(time))
-        }
-        Kind::Integer => {
-            comps[t.src]
-                .inst
-                .get_integer(&t.src_vrs, &mut s.integer[..n])
-                .map_err(fmi(time))?;
-            comps[t.dst]
-                .inst
-                .set_integer(&t.dst_vrs, &s.integer[..n])
-                .map_err(fmi(time))
-        }
-        Kind::Boolean => {
-            comps[t.src]
-                .inst
-                .get_boolean(&t.src_vrs, &mut s.boolean[..n])
-                .map_err(fmi(time))?;
-            comps[t.dst]
-                .inst
-                .set_boolean(&t.dst_vrs, &s.boolean[..n])
-                .map_err(fmi(time))
-        }
-    }
-}
-
 impl Simulation {
-    /// Evaluate the connections at `time`: in stages (Ordered), or all read then all set
-    /// (Jacobi).
-    fn propagate(&mut self, time: f64) -> Result<(), SimError> {
-        let Simulation {
-            comps,
-            plan,
-            scratch,
-            opts,
-            ..
-        } = self;
-        if opts.method != Method::Jacobi {
-            for t in plan.stages.iter().flatten() {
-                transfer(comps, t, scratch, time)?;
-            }
-            return Ok(());
-        }
-        let fmi = SimError::fmi;
-        let mut k = 0usize;
-        for t in plan.stages.iter().flatten() {
-            let n = t.src_vrs.len();
-            let c = &mut comps[t.src].inst;
-            match t.kind {
-                Kind::Real => c.get_real(&t.src_vrs, &mut scratch.real[k..k + n]),
-                Kind::Integer => c.get_integer(&t.src_vrs, &mut scratch.integer[k..k + n]),
-                Kind::Boolean => c.get_boolean(&t.src_vrs, &mut scratch.boolean[k..k + n]),
-            }
-            .map_err(fmi(time))?;
-            k += n;
-        }
-        let mut k = 0usize;
-        for t in plan.stages.iter().flatten() {
-            let n = t.dst_vrs.len();
-            let c = &mut comps[t.dst].inst;
-            match t.kind {
-                Kind::Real => c.set_real(&t.dst_vrs, &scratch.real[k..k + n]),
-                Kind::Integer => c.set_integer(&t.dst_vrs, &scratch.integer[k..k + n]),
-                Kind::Boolean => c.set_boolean(&t.dst_vrs, &scratch.boolean[k..k + n]),
-            }
-            .map_err(fmi(time))?;
-            k += n;
-        }
-        Ok(())
+    /// Evaluate the connections at `time`: stage by stage (Ordered: in feedthrough order;
+    /// Jacobi: one stage, every get before every set), making the gets `gets` says.
+    fn propagate(&mut self, gets: Gets, time: f64) -> Result<(), SimError> {
+        self.exchange.propagate(&mut self.comps, gets, time)
     }
 
     /// Set the inputs of component `c` from its sources (Gauss-Seidel).
     fn feed(&mut self, c: usize, time: f64) -> Result<(), SimError> {
-        let Simulation {
-            comps,
-            plan,
-            scratch,
-            ..
-        } = self;
-        for t in &plan.into[c] {
-            transfer(comps, t, scratch, time)?;
-        }
-        Ok(())
+        self.exchange.feed(&mut self.comps, c, time)
     }
 
     /// Set the input signals of the table at `time`.
@@ -165,43 +80,12 @@ impl Simulation {
         Ok(())
     }
 
-    fn record(&mut self, time: f64, out: &mut dyn Recorder) -> Result<(), SimError> {
-        let Simulation {
-            comps,
-            plan,
-            scratch,
-            ..
-        } = self;
-        let fmi = SimError::fmi;
-        let row = &mut scratch.row;
-        row[0] = time;
-        let mut k = 1;
-        for p in &plan.probes {
-            let inst = &mut comps[p.comp].inst;
-            let n = p.real.len();
-            inst.get_real(&p.real, &mut row[k..k + n])
-                .map_err(fmi(time))?;
-            k += n;
-            let n = p.integer.len();
-            if n > 0 {
-                inst.get_integer(&p.integer, &mut scratch.integer[..n])
-                    .map_err(fmi(time))?;
-            }
-            for (slot, v) in row[k..k + n].iter_mut().zip(&scratch.integer[..n]) {
-                *slot = f64::from(*v);
-            }
-            k += n;
-            let n = p.boolean.len();
-            if n > 0 {
-                inst.get_boolean(&p.boolean, &mut scratch.boolean[..n])
-                    .map_err(fmi(time))?;
-            }
-            for (slot, v) in row[k..k + n].iter_mut().zip(&scratch.boolean[..n]) {
-                *slot = if *v { 1.0 } else { 0.0 };
-            }
-            k += n;
-        }
-        out.record(&row[..k])?;
+    /// Record the row at `time`; `merged`: also make the exchange's gets that carry the
+    /// record (where the exchange did not make them at this point).
+    fn record(&mut self, time: f64, merged: bool, out: &mut dyn Recorder) -> Result<(), SimError> {
+        self.exchange
+            .record_row(&mut self.comps, merged, time, &mut self.row)?;
+        out.record(&self.row)?;
         Ok(())
     }
 
@@ -230,10 +114,10 @@ impl Simulation {
             }
             Method::Jacobi => {
                 for _ in 0..self.comps.len() {
-                    self.propagate(t0)?;
+                    self.propagate(Gets::Connections, t0)?;
                 }
             }
-            _ => self.propagate(t0)?,
+            _ => self.propagate(Gets::Connections, t0)?,
         }
         for c in &mut self.comps {
             c.inst
@@ -291,28 +175,30 @@ impl Simulation {
     /// initialization, where the exchange was made in initialization mode).
     fn communicate(&mut self, t: f64, first: bool, out: &mut dyn Recorder) -> Result<(), SimError> {
         match self.opts.method {
-            // The values that are exchanged at t: after the propagation.
+            // The values that are exchanged at t: after the propagation (whose gets read the
+            // record where they give the same values).
             Method::Ordered => {
                 if !first {
                     self.apply_inputs(t)?;
-                    self.propagate(t)?;
+                    self.propagate(Gets::All, t)?;
                 }
-                self.record(t, out)
+                self.record(t, first, out)
             }
             // The inputs are set just before each component's step.
             Method::GaussSeidel => {
                 if !first {
                     self.apply_inputs(t)?;
                 }
-                self.record(t, out)
+                self.record(t, false, out)
             }
             // The values read at t, before the inputs of t are set (a feedthrough output then
-            // shows what its consumer receives).
+            // shows what its consumer receives); the exchange reuses the gets of the record
+            // where no input signal comes between.
             Method::Jacobi => {
-                self.record(t, out)?;
+                self.record(t, true, out)?;
                 if !first {
                     self.apply_inputs(t)?;
-                    self.propagate(t)?;
+                    self.propagate(Gets::Unmerged, t)?;
                 }
                 Ok(())
             }
@@ -375,7 +261,7 @@ impl Simulation {
         };
         tracing::info!(target: "cosim", "{ended}");
         let at = if time.is_finite() { *time } else { t_next };
-        self.record(at, out)?;
+        self.record(at, true, out)?;
         for c in &mut self.comps {
             c.inst.terminate().map_err(SimError::fmi(at))?;
         }

@@ -3,9 +3,10 @@
 
 use std::sync::Arc;
 
-use super::plan::{Plan, Scratch};
+use super::exchange::Exchange;
+use super::plan::Plan;
 use super::{Options, TimeGrid};
-use crate::import::{ModelDescription, Slave};
+use crate::import::{CallCounts, ModelDescription, Slave};
 use crate::ssp::System;
 
 /// One instantiated component.
@@ -27,7 +28,10 @@ pub struct Simulation {
     pub(super) grid: TimeGrid,
     pub(super) opts: Options,
     pub(super) warnings: Vec<String>,
-    pub(super) scratch: Scratch,
+    /// The exchange as the loop runs it, compiled from `plan` (see [`Exchange`]).
+    pub(super) exchange: Exchange,
+    /// The row being recorded (sized once: no allocation per step).
+    pub(super) row: Vec<f64>,
     /// The components and connections it was built for (see [`Simulation::reset_for`]).
     pub(super) structure: Structure,
 }
@@ -59,6 +63,16 @@ impl Simulation {
     /// The communication points of the run.
     pub fn grid(&self) -> TimeGrid {
         self.grid
+    }
+
+    /// The value and step calls made on each component so far (name, counts), in the
+    /// system's order: how many FMI calls a run makes per macro step
+    /// (`tools/cosim/tests/calls_per_step.rs`).
+    pub fn fmi_calls(&self) -> Vec<(&str, CallCounts)> {
+        self.comps
+            .iter()
+            .map(|c| (c.name.as_str(), c.inst.calls()))
+            .collect()
     }
 }
 
