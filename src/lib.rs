@@ -9,9 +9,10 @@
 //! - [`model`]: the FMU's variable table (rows, families over the joints) and its mapping onto
 //!   the laws, on the version-free core `fmu-core`.
 //! - [`fmu3`]: the FMI 3.0 FMU (arrays over the joints, the structural parameter `n`).
-//! - The C functions of every build exist in every build (the tests call them in-process);
-//!   the features above choose which set is the binary's symbols (none by default, so that
-//!   the workspace links every FMU crate in-process side by side).
+//! - The features above choose which FMU a binary is: its C functions are the binary's symbols
+//!   and only its code is compiled (`cfg(fmu = ...)`, set by `build.rs`). With none (the
+//!   default) every FMU's C functions are compiled and none is exported, so that the tests call
+//!   them in-process and the workspace links every FMU crate side by side.
 #![allow(non_snake_case)]
 
 pub use sync_control::laws;
@@ -31,6 +32,7 @@ pub use model::{SyncController, SyncControllerN};
 /// The engine for `n` is the FMI 2.0 FMUs' `SyncControllerN<N>`, monomorphized for each
 /// N = 2..=16 and chosen when configuration mode ends ([`SyncController3::engine`]): the
 /// FMI 3.0 controller runs exactly the arithmetic of the FMI 2.0 one for the same n.
+#[cfg(fmu = "fmi3")]
 pub mod fmu3 {
     use crate::model::{MAX_JOINTS, ROWS, SyncControllerN};
     use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
@@ -100,20 +102,25 @@ const _: () = assert!(
     "the features fmi2, n2, n4 and n6 exclude each other: build one FMI 2.0 FMU at a time"
 );
 
+#[cfg(fmu = "fmi2")]
 fmi2::export_fmu!(crate::model::SyncController, exported_if(feature = "fmi2"));
+#[cfg(fmu = "fmi3")]
 fmi3::export_fmu3!(crate::fmu3::SyncController3, exported_if(feature = "fmi3"));
 
 /// SyncController2 (FMI 2.0, n = 2: a dual-drive gantry, a 2-actuator parallel mechanism).
+#[cfg(fmu = "n2")]
 pub mod n2 {
     fmi2::export_fmu!(crate::SyncControllerN<2>, mod api, exported_if(feature = "n2"));
     pub use api::*;
 }
 /// SyncController4 (FMI 2.0, n = 4: a 4-leg parallel mechanism).
+#[cfg(fmu = "n4")]
 pub mod n4 {
     fmi2::export_fmu!(crate::SyncControllerN<4>, mod api, exported_if(feature = "n4"));
     pub use api::*;
 }
 /// SyncController6 (FMI 2.0, n = 6: a hexapod).
+#[cfg(fmu = "n6")]
 pub mod n6 {
     fmi2::export_fmu!(crate::SyncControllerN<6>, mod api, exported_if(feature = "n6"));
     pub use api::*;

@@ -3,7 +3,8 @@
 //!
 //! A model is one crate (`src/` for SyncController, `plant-fmu/`, `trajectory-fmu/`) that holds
 //! the C functions of every FMU built from it; a cargo feature chooses which set is the
-//! binary's symbols (see `fmi2::export_fmu!`). Each feature set is one build, whose
+//! binary's symbols (see `fmi2::export_fmu!`) and, through the crate's `build.rs`
+//! (`cfg(fmu = ...)`), the only FMU the build compiles. Each feature set is one build, whose
 //! `lib<crate>.so` is copied to `target/fmu-bin/<version>/<modelIdentifier>.so` before the
 //! next build overwrites it; the packer and the checks read from there.
 
