@@ -23,23 +23,20 @@ fn root() -> PathBuf {
         .to_path_buf()
 }
 
-/// Best wall time of `reps` runs of cosim on `ssp` (the run only: FMUs already instantiated).
-fn cosim_best(ssp: &Path, set: Option<&str>, stop: f64, step: f64, reps: usize) -> f64 {
-    let mut best = f64::INFINITY;
-    for _ in 0..reps {
-        let opts = Options {
-            stop,
-            step,
-            ..Options::default()
-        };
-        let mut sim = load(ssp, set, opts).expect("system loads");
-        let t0 = Instant::now();
-        let (r, outcome) = sim.run_to_results();
-        best = best.min(t0.elapsed().as_secs_f64());
-        assert!(outcome.is_ok(), "{outcome:?}");
-        std::hint::black_box(r);
-    }
-    best
+/// Wall time of one cosim run on `ssp` (the run only: FMUs already instantiated).
+fn cosim_once(ssp: &Path, set: Option<&str>, stop: f64, step: f64) -> f64 {
+    let opts = Options {
+        stop,
+        step,
+        ..Options::default()
+    };
+    let mut sim = load(ssp, set, opts).expect("system loads");
+    let t0 = Instant::now();
+    let (r, outcome) = sim.run_to_results();
+    let t = t0.elapsed().as_secs_f64();
+    assert!(outcome.is_ok(), "{outcome:?}");
+    std::hint::black_box(r);
+    t
 }
 
 /// Best wall time of the fmpy loop, as it prints it; None without the venv.
@@ -179,18 +176,20 @@ fn main() {
         );
         return;
     }
-    let (stop, step, reps): (f64, f64, usize) = (0.7, 1e-3, 7);
+    let (stop, step, reps): (f64, f64, usize) = (0.7, 1e-3, 15);
     let steps = (stop / step).round();
 
-    println!("(a) PrrTriangle.ssp, synchronous set, {steps} steps of 1 ms (best of {reps}):");
-    let t_cosim = cosim_best(&ssp, Some("synchronous"), stop, step, reps);
+    println!(
+        "(a) PrrTriangle.ssp, synchronous set, {steps} steps of 1 ms (best of {reps}, cosim and in-process alternating):"
+    );
     let archive = SspArchive::open(&ssp).unwrap();
     let (cset, pset) = (
         archive.parameter_set("synchronous").unwrap(),
         archive.parameter_set("plant").unwrap(),
     );
-    let mut t_direct = f64::INFINITY;
+    let (mut t_cosim, mut t_direct) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..reps {
+        t_cosim = t_cosim.min(cosim_once(&ssp, Some("synchronous"), stop, step));
         let mut m = common_inprocess::InProcess::new(&cset, &pset);
         let t0 = Instant::now();
         std::hint::black_box(m.run(stop, step, true));
@@ -203,7 +202,7 @@ fn main() {
     );
     println!("  same models in-process:      {:9.3} ms", t_direct * 1e3);
     println!(
-        "  ratio cosim / in-process = {:.3} (FMI + master overhead {:+.1} %, target <= 25 %)",
+        "  ratio cosim / in-process = {:.3} (FMI + master overhead {:+.1} %, target <= 10 %)",
         t_cosim / t_direct,
         (t_cosim / t_direct - 1.0) * 100.0
     );
@@ -211,5 +210,9 @@ fn main() {
         println!("  fmpy FMU2Slave loop:         {:9.3} ms", t_fmpy * 1e3);
         println!("  ratio fmpy / cosim = {:.2}", t_fmpy / t_cosim);
     }
+    println!(
+        "  the models alone bound a sweep of such runs at {:.1} runs per second per core",
+        1.0 / t_direct
+    );
     sweep_throughput(&ssp);
 }

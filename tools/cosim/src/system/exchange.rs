@@ -69,8 +69,8 @@ pub(super) struct Exchange {
     pub into: Vec<Stage>,
     /// Reads for the record alone (components whose record is not merged).
     pub record: Vec<Read>,
-    /// Where each recorded column (after `time`) is in the store.
-    pub columns: Vec<(Kind, usize)>,
+    /// Where each recorded column is in the store, by kind: (row index, store index).
+    pub columns: [Vec<(usize, usize)>; 3],
     pub store: Store,
     /// The values of one set, gathered.
     pub buf: Store,
@@ -312,9 +312,9 @@ fn resolve_writes(st: &mut Stage) {
     }
 }
 
-/// Where each recorded column is in the store: in the read that carries the record of its
-/// component.
-fn columns(x: &Exchange, probes: &[Probe]) -> Vec<(Kind, usize)> {
+/// Where each recorded column is in the store (in the read that carries the record of its
+/// component), by kind: (row index, store index).
+fn columns(x: &Exchange, probes: &[Probe]) -> [Vec<(usize, usize)>; 3] {
     let mut at: HashMap<(usize, Kind, u32), usize> = HashMap::new();
     let carrying = x
         .stages
@@ -327,15 +327,16 @@ fn columns(x: &Exchange, probes: &[Probe]) -> Vec<(Kind, usize)> {
             at.insert((r.comp, r.kind, *vr), r.at + i);
         }
     }
-    probes
-        .iter()
-        .flat_map(|p| {
-            recorded(p)
-                .into_iter()
-                .flat_map(move |(kind, vrs)| vrs.iter().map(move |vr| (kind, (p.comp, kind, *vr))))
-        })
-        .map(|(kind, key)| (kind, at[&key]))
-        .collect()
+    let mut cols: [Vec<(usize, usize)>; 3] = Default::default();
+    let keys = probes.iter().flat_map(|p| {
+        recorded(p)
+            .into_iter()
+            .flat_map(move |(kind, vrs)| vrs.iter().map(move |vr| (p.comp, kind, *vr)))
+    });
+    for (i, key) in keys.enumerate() {
+        cols[slot(key.1)].push((1 + i, at[&key]));
+    }
+    cols
 }
 
 /// Which gets of a stage to make.
@@ -470,18 +471,14 @@ impl Exchange {
             get(comps, r, r.vrs.len(), store, t)?;
         }
         row[0] = t;
-        for (slot, &(kind, at)) in row[1..].iter_mut().zip(columns.iter()) {
-            *slot = match kind {
-                Kind::Real => store.real[at],
-                Kind::Integer => f64::from(store.integer[at]),
-                Kind::Boolean => {
-                    if store.boolean[at] {
-                        1.0
-                    } else {
-                        0.0
-                    }
-                }
-            };
+        for &(i, at) in &columns[0] {
+            row[i] = store.real[at];
+        }
+        for &(i, at) in &columns[1] {
+            row[i] = f64::from(store.integer[at]);
+        }
+        for &(i, at) in &columns[2] {
+            row[i] = if store.boolean[at] { 1.0 } else { 0.0 };
         }
         Ok(())
     }
