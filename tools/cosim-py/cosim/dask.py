@@ -2,6 +2,7 @@
 plants) cut into deterministic chunks, each chunk a Dask task that runs its co-simulations on a
 worker; the rows gathered in plan order into the same CSV as the local sweep.
 
+- ``run_tunings``: ``Study.tune`` (``prr-study tune``'s procedure) as one task per tuning.
 - ``scheduler="tcp://host:port"`` runs on an existing cluster; with none, a ``LocalCluster``.
 - The system file is sent to the workers once (scattered), so they need no shared disk.
 - A worker that dies loses nothing: the scheduler runs its tasks again elsewhere, and each
@@ -112,6 +113,33 @@ def run_tasks(
             progress(done, len(parts))
     rows = [row for part in results for row in part]
     return rows, errors
+
+
+def tune_task(system: tuple, job: dict) -> dict:
+    """A Dask task: one ``Study.tune`` (keyword arguments ``job``) on one worker thread; its
+    result with the wall time in ``seconds``."""
+    digest, data = system
+    t0 = time.perf_counter()
+    r = _worker_study(digest, data).tune(**dict(job, threads=1))
+    r["seconds"] = time.perf_counter() - t0
+    return r
+
+
+def run_tunings(client, system, jobs: list, retries: int = 2) -> list:
+    """Each of ``jobs`` (keyword arguments of ``Study.tune``) as one Dask task, in the given
+    order of submission; the results in the order of ``jobs``, a job that failed as a whole
+    as its error text (str)."""
+    with open(system, "rb") as f:
+        data = f.read()
+    ssp = client.scatter((hashlib.sha256(data).hexdigest(), data), broadcast=True, hash=False)
+    futures = [client.submit(tune_task, ssp, job, pure=False, retries=retries) for job in jobs]
+    out = []
+    for fut in futures:
+        try:
+            out.append(fut.result())
+        except Exception as e:  # the others go on; the caller reports it
+            out.append(f"task failed on the cluster: {type(e).__name__}: {e}")
+    return out
 
 
 def _client(scheduler: Optional[str], workers: int):

@@ -478,6 +478,80 @@ impl Study {
             .collect())
     }
 
+    /// `prr-study tune`'s procedure for one controller (a parameter set, or "uncoupled": the
+    /// synchronous law with beta = K_eps = 0) from start point `start` (0: the hand-picked
+    /// gains; see `prr_study::tune::start_point`), with `budget` objective evaluations, each a
+    /// co-simulation per ordering of `delay` ("none", "one-step" or "both") with the overrides
+    /// `fixed` (`[(component, variable, value)]`: the condition). On `threads` threads (1 on a
+    /// Dask worker), the GIL released. Returns a dict: `objective`, `uncoupled_objective`
+    /// (synchronous and uncoupled; else None), `evaluations`, `gains` (`{name: value}`, a
+    /// family as one value), `metrics` (the tuned gains co-simulated once more, in the order of
+    /// `metric_names`, under the first ordering of `delay`; None if that run failed),
+    /// `assessed` (J of that run: equal to `objective`) and `cosimulations` (all it ran).
+    #[pyo3(signature = (controller, start=0, budget=240, delay="none", fixed=Vec::new(), stop=0.7, step=1e-3, tau_limit=1000.0, threads=1))]
+    #[allow(clippy::too_many_arguments)]
+    fn tune<'py>(
+        &self,
+        py: Python<'py>,
+        controller: String,
+        start: usize,
+        budget: usize,
+        delay: &str,
+        fixed: Vec<(String, String, String)>,
+        stop: f64,
+        step: f64,
+        tau_limit: f64,
+        threads: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        use prr_study::tune;
+        let delays = tune::Delay::parse_list(delay).ok_or_else(|| {
+            study_error(format!("delay '{delay}': expected none, one-step or both"))
+        })?;
+        let obj = tune::Objective {
+            tau_limit,
+            stop,
+            step,
+            delays,
+            fixed,
+        };
+        let (t, (assessed, m)) = py
+            .detach(|| -> Result<_, String> {
+                let go = || -> Result<_, String> {
+                    let (p, r) = (&self.prepared, &self.roles);
+                    let t = tune::tune_from(p, r, &controller, start, budget, &obj, &|_, _| {})
+                        .map_err(|e| e.to_string())?;
+                    let a = tune::assess(p, r, &controller, &t, &obj).map_err(|e| e.to_string())?;
+                    Ok((t, a))
+                };
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads.max(1))
+                    .build()
+                    .map_err(|e| format!("starting {threads} threads: {e}"))?
+                    .install(go)
+            })
+            .map_err(study_error)?;
+        let d = PyDict::new(py);
+        d.set_item("objective", t.objective)?;
+        d.set_item("uncoupled_objective", t.uncoupled_objective)?;
+        d.set_item("evaluations", t.evaluations)?;
+        // The co-simulations spent: the budget's, the start point's check and the assessment,
+        // each once per ordering.
+        d.set_item("cosimulations", (t.evaluations + 2) * obj.delays.len())?;
+        let gains = PyDict::new(py);
+        for (g, v) in t.gains.iter().zip(&t.values) {
+            gains.set_item(g.name, *v)?;
+        }
+        d.set_item("gains", gains)?;
+        d.set_item("metrics", m.as_ref().map(sweep::metric_values))?;
+        d.set_item("assessed", assessed)?;
+        Ok(d)
+    }
+
+    /// The names of a run's metrics (`tune`'s `metrics`, the sweep CSV's metric columns).
+    fn metric_names(&self) -> Vec<String> {
+        sweep::metric_names(self.roles.axes)
+    }
+
     /// Write `rows` (in their order) as the CSV of `prr-study sweep`.
     fn write_csv(&self, rows: Vec<RowTuple>, path: PathBuf) -> PyResult<()> {
         let tasks: Vec<sweep::Task> = rows

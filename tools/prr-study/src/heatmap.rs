@@ -113,6 +113,17 @@ pub fn colour_of(ratio: f64) -> RGBColor {
     RGBColor(fade(r, w), fade(g, w), fade(b, w))
 }
 
+/// The title of map `name`: a `coupling...` map is the ratio synchronous / its uncoupled form
+/// (the re-tuned map), any other synchronous / better of PID and adaptive.
+pub fn title(name: &str) -> String {
+    let what = if name.starts_with("coupling") {
+        "synchronous / uncoupled (blue < 1: the coupling helps)"
+    } else {
+        "synchronous / better of PID, adaptive (blue < 1: synchronous better)"
+    };
+    format!("{}: {what}", name.replace('_', " "))
+}
+
 /// Draw `map` as `<out_dir>/sync_map_<name>.png`.
 pub fn draw(map: &Map, title: &str, out_dir: &Path) -> Result<PathBuf, PlotError> {
     register_bundled_font()?;
@@ -134,7 +145,9 @@ fn draw_cells(
     path: &Path,
 ) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let (nx, ny) = (map.x_ticks.len(), map.y_ticks.len());
-    let root = BitMapBackend::new(path, (900, 700)).into_drawing_area();
+    // Wide enough for each column's tick label (a long row of conditions, as the re-tuned map's).
+    let width = (200 + 150 * nx as u32).max(900);
+    let root = BitMapBackend::new(path, (width, 700)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, (FONT, 22))?;
     let mut chart = ChartBuilder::on(&root)

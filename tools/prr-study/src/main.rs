@@ -98,6 +98,14 @@ enum Cmd {
         #[arg(long, default_value = "results")]
         out_dir: PathBuf,
     },
+    /// Figures of the re-tuned map from a CSV (`figure,x_name,x_value,series,median,lo,hi`, as
+    /// study/retuned_map.py writes it): one PNG `retuned_<figure>.png` per figure, each point
+    /// with its range over the start points as an error bar.
+    Ratios {
+        table: PathBuf,
+        #[arg(long, default_value = "results")]
+        out_dir: PathBuf,
+    },
     /// The report of the comparison (Markdown on stdout): Table 2 vs the paper, control effort,
     /// figures, robustness over randomized plants, the symmetric undisturbed control experiment.
     Report {
@@ -155,6 +163,7 @@ fn real_main(cli: Cli) -> Result<ExitCode> {
                 stop,
                 step,
                 delays,
+                fixed: Vec::new(),
             };
             let list = if controllers.is_empty() {
                 demo_order().map(String::from).to_vec()
@@ -189,12 +198,20 @@ fn real_main(cli: Cli) -> Result<ExitCode> {
                 .map_err(anyhow::Error::msg)
                 .with_context(|| format!("in {}", table.display()))?;
             for m in &maps {
-                let title = format!(
-                    "{}: synchronous / better of PID, adaptive (blue < 1: synchronous better)",
-                    m.name.replace('_', " ")
-                );
+                let title = prr_study::heatmap::title(&m.name);
                 let p = prr_study::heatmap::draw(m, &title, &out_dir)?;
                 println!("wrote {}", p.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Cmd::Ratios { table, out_dir } => {
+            let text = std::fs::read_to_string(&table)
+                .with_context(|| format!("reading {}", table.display()))?;
+            let figs = prr_study::ratios::read(&text)
+                .map_err(anyhow::Error::msg)
+                .with_context(|| format!("in {}", table.display()))?;
+            for f in &figs {
+                println!("wrote {}", prr_study::ratios::draw(f, &out_dir)?.display());
             }
             Ok(ExitCode::SUCCESS)
         }

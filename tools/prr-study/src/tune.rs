@@ -106,6 +106,9 @@ pub struct Objective {
     /// force acts in the step of its measurement) and/or [`Delay::OneStep`] (Jacobi, as the
     /// Open Simulation Platform's masters and a controller with computation delay).
     pub delays: Vec<Delay>,
+    /// Overrides every evaluation starts from (`component`, `variable`, `value`): the
+    /// condition tuned for, such as a plant's load or friction (empty: the system's own).
+    pub fixed: Vec<(String, String, String)>,
 }
 
 /// The delay between the measurement and the force it produces.
@@ -166,7 +169,7 @@ pub fn evaluate(
             stop: obj.stop,
             step: obj.step,
             method: d.method(),
-            overrides: extra.to_vec(),
+            overrides: [&obj.fixed[..], extra].concat(),
             ..Options::default()
         };
         let mut sim = p.simulation(&system, opts)?;
@@ -300,7 +303,39 @@ pub struct Tuned {
     pub uncoupled_objective: Option<f64>,
 }
 
-/// Tune `controller` (the parameter set of that name) with `budget` co-simulations.
+/// The fourth controller of the re-tuned map: the synchronous law without its coupling
+/// (beta = K_eps = 0 throughout), tuned on its own with the whole budget.
+pub const UNCOUPLED: &str = "uncoupled";
+
+/// How far the other start points lie from the hand-picked one: each gain times
+/// e^(u * START_SPREAD), u uniform in [-1, 1].
+pub const START_SPREAD: f64 = 0.5;
+
+/// Start point `k` of `gains`: k = 0 the hand-picked starts of [`gains`]; k > 0 each gain
+/// scaled by e^(u * [`START_SPREAD`]), u in [-1, 1] a fixed function of (k, gain index), so
+/// every controller and condition gets the same start point rule.
+pub fn start_point(gains: &[Gain], k: usize) -> Vec<f64> {
+    gains
+        .iter()
+        .enumerate()
+        .map(|(i, g)| {
+            if k == 0 {
+                return g.start;
+            }
+            // SplitMix64 of (k, i): a reproducible uniform u in [-1, 1].
+            let mut z = (k as u64) << 32 | i as u64;
+            z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^= z >> 31;
+            let u = (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+            g.start * (u * START_SPREAD).exp()
+        })
+        .collect()
+}
+
+/// Tune `controller` (the parameter set of that name, or [`UNCOUPLED`]) with `budget`
+/// objective evaluations, from the hand-picked start point.
 pub fn tune(
     p: &Prepared,
     roles: &Roles,
@@ -309,77 +344,113 @@ pub fn tune(
     obj: &Objective,
     progress: &(dyn Fn(usize, f64) + Sync),
 ) -> Result<Tuned, SimError> {
+    tune_from(p, roles, controller, 0, budget, obj, progress)
+}
+
+/// The parameter set a controller of [`tune_from`] runs with.
+pub fn parameter_set(controller: &str) -> &str {
+    if controller == UNCOUPLED {
+        crate::triangle::CLAIMED
+    } else {
+        controller
+    }
+}
+
+/// [`tune`] from start point `start` (see [`start_point`]).
+pub fn tune_from(
+    p: &Prepared,
+    roles: &Roles,
+    controller: &str,
+    start: usize,
+    budget: usize,
+    obj: &Objective,
+    progress: &(dyn Fn(usize, f64) + Sync),
+) -> Result<Tuned, SimError> {
     let comp = roles.controller.as_str();
     let axes = roles.axes;
-    let base = gains(controller).ok_or_else(|| {
+    let set = parameter_set(controller);
+    let base = gains(set).ok_or_else(|| {
         SimError::Setup(format!(
-            "cannot tune '{controller}': the tunable controllers are {}",
+            "cannot tune '{controller}': the tunable controllers are {}, {UNCOUPLED}",
             CONTROLLERS.join(", ")
         ))
     })?;
+    let x0 = start_point(&base, start);
     // Fail early, with the message, if the set does not even run.
-    evaluate(
-        p,
-        roles,
-        controller,
-        &overrides(
-            comp,
-            axes,
-            &base,
-            &base.iter().map(|g| g.start).collect::<Vec<_>>(),
-        ),
-        obj,
-    )?;
+    evaluate(p, roles, set, &overrides(comp, axes, &base, &x0), obj)?;
     let run = |gs: &[Gain], fixed: &[(String, String, String)], x0: &[f64], budget: usize| {
         let f = |x: &[f64]| {
             let mut o = fixed.to_vec();
             o.extend(overrides(comp, axes, gs, x));
-            evaluate(p, roles, controller, &o, obj)
+            evaluate(p, roles, set, &o, obj)
                 .map(|r| r.0)
                 .unwrap_or(FAILED)
         };
         nelder_mead(x0, budget, &f, progress)
     };
-    if controller == crate::triangle::CLAIMED {
-        let off = vec![
-            (comp.to_string(), "beta".to_string(), "0.0".to_string()),
-            (comp.to_string(), "Keps".to_string(), "0.0".to_string()),
-        ];
-        let b1 = budget * 2 / 3;
-        let x0: Vec<f64> = base.iter().map(|g| g.start).collect();
-        let (x1, j1, e1) = run(&base, &off, &x0, b1);
+    let off = vec![
+        (comp.to_string(), "beta".to_string(), "0.0".to_string()),
+        (comp.to_string(), "Keps".to_string(), "0.0".to_string()),
+    ];
+    let with_coupling = || {
         let mut all = base.clone();
         all.extend(coupling_gains());
-        let mut x0 = x1.clone();
-        x0.extend(coupling_gains().iter().map(|g| g.start));
-        let (x2, j2, e2) = run(&all, &[], &x0, budget.saturating_sub(e1));
-        // Opening the coupling is kept only if it helps (the paper's strategy starts from the
-        // uncoupled law); otherwise the uncoupled gains with beta = K_eps = 0 are the result.
-        let (values, objective) = if j2 < j1 {
-            (x2, j2)
-        } else {
-            let mut v = x1;
-            v.extend([0.0, 0.0]);
-            (v, j1)
-        };
-        Ok(Tuned {
-            gains: all,
+        all
+    };
+    if controller == UNCOUPLED {
+        let (mut values, objective, evaluations) = run(&base, &off, &x0, budget);
+        values.extend([0.0, 0.0]);
+        return Ok(Tuned {
+            gains: with_coupling(),
             values,
             objective,
-            evaluations: e1 + e2,
-            uncoupled_objective: Some(j1),
-        })
-    } else {
-        let x0: Vec<f64> = base.iter().map(|g| g.start).collect();
+            evaluations,
+            uncoupled_objective: Some(objective),
+        });
+    }
+    if controller != crate::triangle::CLAIMED {
         let (values, objective, evaluations) = run(&base, &[], &x0, budget);
-        Ok(Tuned {
+        return Ok(Tuned {
             gains: base,
             values,
             objective,
             evaluations,
             uncoupled_objective: None,
-        })
+        });
     }
+    let (x1, j1, e1) = run(&base, &off, &x0, budget * 2 / 3);
+    let mut x0 = x1.clone();
+    x0.extend(coupling_gains().iter().map(|g| g.start));
+    let (x2, j2, e2) = run(&with_coupling(), &[], &x0, budget.saturating_sub(e1));
+    // Opening the coupling is kept only if it helps (the paper's strategy starts from the
+    // uncoupled law); otherwise the uncoupled gains with beta = K_eps = 0 are the result.
+    let (values, objective) = if j2 < j1 {
+        (x2, j2)
+    } else {
+        let mut v = x1;
+        v.extend([0.0, 0.0]);
+        (v, j1)
+    };
+    Ok(Tuned {
+        gains: with_coupling(),
+        values,
+        objective,
+        evaluations: e1 + e2,
+        uncoupled_objective: Some(j1),
+    })
+}
+
+/// Co-simulate the tuned gains `t` of `controller` once more: J and the metrics of the first
+/// ordering of `obj.delays` (the same numbers the tuner saw for its best point).
+pub fn assess(
+    p: &Prepared,
+    roles: &Roles,
+    controller: &str,
+    t: &Tuned,
+    obj: &Objective,
+) -> Result<(f64, Option<Metrics>), SimError> {
+    let o = overrides(&roles.controller, roles.axes, &t.gains, &t.values);
+    evaluate(p, roles, parameter_set(controller), &o, obj)
 }
 
 #[cfg(test)]
@@ -416,6 +487,28 @@ mod tests {
     }
 
     #[test]
+    fn start_points_follow_one_rule() {
+        let g = gains("synchronous").unwrap();
+        let s0 = start_point(&g, 0);
+        assert_eq!(s0, g.iter().map(|g| g.start).collect::<Vec<_>>());
+        let (s1, s2) = (start_point(&g, 1), start_point(&g, 2));
+        assert_eq!(s1, start_point(&g, 1), "reproducible");
+        assert_ne!(s1, s2);
+        for s in [&s1, &s2] {
+            for (x, g) in s.iter().zip(&g) {
+                let r = (x / g.start).ln().abs();
+                assert!(r > 0.0 && r <= START_SPREAD, "{} scaled by e^{r}", g.name);
+            }
+        }
+        // The same rule for every controller: the factor depends on (k, index) only.
+        let p = gains("pid").unwrap();
+        let f = |s: &[f64], g: &[Gain]| s[0] / g[0].start;
+        assert_eq!(f(&start_point(&p, 1), &p), f(&s1, &g));
+        assert_eq!(parameter_set(UNCOUPLED), "synchronous");
+        assert_eq!(parameter_set("pid"), "pid");
+    }
+
+    #[test]
     fn overrides_expand_families() {
         let g = gains("pid").unwrap();
         let o = overrides("controller", 3, &g, &[1.0, 2.0, 3.0]);
@@ -431,6 +524,7 @@ mod tests {
             stop: 0.7,
             step: 1e-3,
             delays: vec![Delay::None],
+            fixed: Vec::new(),
         };
         let mut m = Metrics {
             max_x: 3e-4,
