@@ -1,6 +1,8 @@
 //! Benchmarks of the study on the triangle, printed as ratios measured in one run:
 //! (a) `cosim` vs the fmpy FMU2Slave loop (tests/python/fmpy_master.py) and vs the same Rust
-//!     models stepped in-process without FMI;
+//!     models stepped in-process without FMI, alternating;
+//! (b) the same two as instructions per macro step (callgrind in a child process: the ratio
+//!     does not depend on the load of the machine; skipped without valgrind);
 //! (c) sweep throughput on 1 and 2 threads: today's sweep against reused instances and the
 //!     SSP's integration substep.
 //! The fmpy part needs target/venv (made by `cargo xtask test`); without it it is skipped with
@@ -79,6 +81,87 @@ fn fmpy_best(ssp: &Path, set: Option<&str>, stop: f64, step: f64, reps: usize) -
         .trim()
         .parse()
         .ok()
+}
+
+/// One run for [`instructions`], in a child process under callgrind: `cosim` or the models
+/// in-process (the environment variable `STUDY_CALLGRIND_CHILD`).
+fn callgrind_child(ssp: &Path, what: &str, stop: f64, step: f64) {
+    if what == "cosim" {
+        cosim_once(ssp, Some("synchronous"), stop, step);
+        return;
+    }
+    let archive = SspArchive::open(ssp).unwrap();
+    let (cset, pset) = (
+        archive.parameter_set("synchronous").unwrap(),
+        archive.parameter_set("plant").unwrap(),
+    );
+    let mut m = common_inprocess::InProcess::new(&cset, &pset);
+    std::hint::black_box(m.run(stop, step, true));
+}
+
+/// (b) Instructions of one run, `cosim` (`Simulation::run_to_results`) against the models
+/// in-process (`InProcess::run`), counted by callgrind in a child process: unlike wall time
+/// on a shared machine, the same from run to run. None without valgrind.
+fn instructions(what: &str, pattern: &str, stop: f64) -> Option<u64> {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("callgrind.out");
+    let status = Command::new("valgrind")
+        .args([
+            "--tool=callgrind",
+            "--collect-atstart=no",
+            &format!("--toggle-collect={pattern}"),
+            &format!("--callgrind-out-file={}", out.display()),
+        ])
+        .arg(std::env::current_exe().unwrap())
+        .env("STUDY_CALLGRIND_CHILD", what)
+        .env("STUDY_CALLGRIND_STOP", stop.to_string())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .ok()?;
+    assert!(status.success(), "callgrind of {what}: {status}");
+    let text = std::fs::read_to_string(out).unwrap();
+    text.lines()
+        .find_map(|l| l.strip_prefix("totals:").or(l.strip_prefix("summary:")))
+        .and_then(|v| v.trim().parse().ok())
+}
+
+/// (b) as printed: whole runs of `stop` s (in-process: with and without building the models,
+/// which `cosim` does in initialization mode), and per macro step from runs of `stop` and
+/// `2 stop` (the difference: initialization drops out).
+fn instruction_ratio(stop: f64, steps: f64) {
+    let count = |what: &str, pattern: &str, stop: f64| instructions(what, pattern, stop);
+    let Some(cosim) = count("cosim", "*run_to_results", stop) else {
+        println!("(b) instructions: skipped (valgrind is not installed)");
+        return;
+    };
+    let direct = count("inproc", "*InProcess::run", stop).unwrap();
+    let built = count("inproc", "*InProcess::new", stop).unwrap();
+    let cosim2 = count("cosim", "*run_to_results", 2.0 * stop).unwrap();
+    let direct2 = count("inproc", "*InProcess::run", 2.0 * stop).unwrap();
+    let ratio = |a: u64, b: u64| a as f64 / b as f64;
+    println!("(b) instructions (callgrind; the same from run to run):");
+    println!(
+        "  one run: cosim {:.2} M, in-process {:.2} M steps + {:.2} M building the models",
+        cosim as f64 / 1e6,
+        direct as f64 / 1e6,
+        built as f64 / 1e6
+    );
+    println!(
+        "  ratio cosim / in-process = {:.3} (steps alone), {:.3} (models built included)",
+        ratio(cosim, direct),
+        ratio(cosim, direct + built)
+    );
+    let (c, d) = (
+        (cosim2 - cosim) as f64 / steps,
+        (direct2 - direct) as f64 / steps,
+    );
+    println!(
+        "  per macro step (runs of {stop} s and {} s, the difference): cosim {c:.0}, in-process {d:.0}; ratio = {:.3} (overhead {:+.1} %, target <= 10 %)",
+        2.0 * stop,
+        c / d,
+        (c / d - 1.0) * 100.0
+    );
 }
 
 /// Today's integration substep of PrrPlant (its default), the sweep's before this change.
@@ -178,6 +261,11 @@ fn main() {
     }
     let (stop, step, reps): (f64, f64, usize) = (0.7, 1e-3, 15);
     let steps = (stop / step).round();
+    if let Ok(what) = std::env::var("STUDY_CALLGRIND_CHILD") {
+        let stop = std::env::var("STUDY_CALLGRIND_STOP").map_or(stop, |s| s.parse().unwrap());
+        callgrind_child(&ssp, &what, stop, step);
+        return;
+    }
 
     println!(
         "(a) PrrTriangle.ssp, synchronous set, {steps} steps of 1 ms (best of {reps}, cosim and in-process alternating):"
@@ -187,24 +275,35 @@ fn main() {
         archive.parameter_set("synchronous").unwrap(),
         archive.parameter_set("plant").unwrap(),
     );
-    let (mut t_cosim, mut t_direct) = (f64::INFINITY, f64::INFINITY);
+    let (mut t_cosim, mut t_direct, mut t_built) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
     for _ in 0..reps {
         t_cosim = t_cosim.min(cosim_once(&ssp, Some("synchronous"), stop, step));
-        let mut m = common_inprocess::InProcess::new(&cset, &pset);
         let t0 = Instant::now();
+        let mut m = common_inprocess::InProcess::new(&cset, &pset);
+        let t1 = Instant::now();
         std::hint::black_box(m.run(stop, step, true));
-        t_direct = t_direct.min(t0.elapsed().as_secs_f64());
+        t_direct = t_direct.min(t1.elapsed().as_secs_f64());
+        t_built = t_built.min(t0.elapsed().as_secs_f64());
     }
     println!(
         "  cosim (FMI + master):        {:9.3} ms  ({:.2} us per macro step)",
         t_cosim * 1e3,
         t_cosim / steps * 1e6
     );
-    println!("  same models in-process:      {:9.3} ms", t_direct * 1e3);
+    println!(
+        "  same models in-process:      {:9.3} ms ({:.3} ms with building the models, which cosim does in initialization mode)",
+        t_direct * 1e3,
+        t_built * 1e3
+    );
     println!(
         "  ratio cosim / in-process = {:.3} (FMI + master overhead {:+.1} %, target <= 10 %)",
         t_cosim / t_direct,
         (t_cosim / t_direct - 1.0) * 100.0
+    );
+    println!(
+        "  ratio cosim / in-process with the models built = {:.3} ({:+.1} %)",
+        t_cosim / t_built,
+        (t_cosim / t_built - 1.0) * 100.0
     );
     if let Some(t_fmpy) = fmpy_best(&ssp, Some("synchronous"), stop, step, reps) {
         println!("  fmpy FMU2Slave loop:         {:9.3} ms", t_fmpy * 1e3);
@@ -214,5 +313,6 @@ fn main() {
         "  the models alone bound a sweep of such runs at {:.1} runs per second per core",
         1.0 / t_direct
     );
+    instruction_ratio(stop, steps);
     sweep_throughput(&ssp);
 }
