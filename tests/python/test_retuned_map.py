@@ -113,14 +113,15 @@ def test_the_ratios_cells_and_figures_follow_from_the_tunings(smoke):
     points = {(p["figure"], p["x_value"], p["series"]): p for p in figures}
     for (level, delay), rs in by.items():
         law = [float(r["law_platform"]) for r in rs]
-        x = "demo" if level == "" else f"sample period {level}"
+        x = "demo" if level == "" else rm.SHORT["period"].format(level)
         assert cells[("law_platform_retuned", x, delay)] == float(np.median(law))
         p = points[("period_platform", level or "1", f"law ({rm.DELAY_NAMES[delay]})")]
         assert (float(p["median"]), float(p["lo"]), float(p["hi"])) == (np.median(law), min(law), max(law))
         # The verdict in the page: only where every start point agrees.
         expected = rm.verdict(min(law), max(law), "synchronous", "PID/adaptive")
-        row = [line for line in stdout.splitlines()
-               if line.startswith(f"| {'demo plant' if level == '' else 'sample period [ms]'} | {level} | {delay} |")]
+        # (the first table's row: the one with the ranges)
+        row = [line for line in stdout.splitlines() if line.startswith(f"| {'demo plant' if level == '' else 'sample period [ms]'} | {level} | {delay} |")
+               and "[" in line.split(" | ")[3]]
         assert len(row) == 1 and row[0].split(" | ")[4] == expected, row
     for png in ["sync_map_law_platform_retuned", "sync_map_coupling_sync_retuned", "retuned_period_platform",
                 "retuned_period_sync"]:
@@ -133,3 +134,13 @@ def test_verdicts_need_every_start_point():
     assert rm.verdict(1.05, 1.3, "a", "b") == "b"
     assert rm.verdict(0.9, 1.1, "a", "b") == "undecided"
     assert rm.verdict(np.nan, 1.1, "a", "b") == "failed"
+
+
+def test_the_rows_alone_redraw_the_same_tables(smoke, tmp_path):
+    out = smoke[0]
+    r = subprocess.run([sys.executable, str(STUDY / "retuned_map.py"), "--smoke", "--from-rows",
+                        str(out / "retuned_map"), "--out-dir", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout == smoke[1].replace(str(out), str(tmp_path))
+    for name in ("tunes.csv", "ratios.csv", "table.csv", "figures.csv", "run.json"):
+        assert (tmp_path / "retuned_map" / name).read_bytes() == (out / "retuned_map" / name).read_bytes(), name

@@ -28,6 +28,7 @@ prints the Markdown section (with ``--doc`` also replaces it in that page).
 
 import argparse
 import csv
+import json
 import os
 import pathlib
 import subprocess
@@ -51,6 +52,8 @@ FACTORS = {
     "asym": ("friction asymmetry a", [0.0, 0.25, 0.5]),
     "enc": ("encoder resolution [um]", [0.0, 1.5e-6, 1e-5]),
 }
+# The heat maps' column labels.
+SHORT = {"period": "T = {} ms", "load": "F = {} N", "asym": "a = {}", "enc": "enc {} um"}
 DELAYS = ["none", "one-step"]
 DELAY_NAMES = {"none": "no delay", "one-step": "one-step delay"}
 CONTROLLERS = ["synchronous", "uncoupled", "pid", "adaptive"]
@@ -95,24 +98,37 @@ def run(system, factors, budget, client):
         if isinstance(r, str):  # a tuning that failed as a whole: reported, the rest goes on
             print(f"warning: tuning {ctrl} start {s} ({d} delay) of condition {k} failed: {r}", file=sys.stderr)
             r = None
-        rows.append((k, d, ctrl, s, r))
+        rows.append((k, d, ctrl, s, record(study, r)))
     rows.sort(key=lambda r: (r[0], DELAYS.index(r[1]), CONTROLLERS.index(r[2]), r[3]))
     return study, conds, rows
 
 
-def metric_values(study, result):
-    """The ratio metrics of a tuning's assessed run (None if it failed)."""
-    if result is None or result["metrics"] is None:
+def record(study, result):
+    """A tuning's row: its J, budget, time and gains, and the errors of its assessed run (x, y
+    and the platform error in mm, sync the largest synchronization error; None if it failed)."""
+    if result is None:
         return None
-    m = dict(zip(study.metric_names(), result["metrics"]))
-    eps = [v for n, v in m.items() if n.startswith("max_eps_")]
-    return {"x": m["max_x_mm"], "y": m["max_y_mm"], "platform": max(m["max_x_mm"], m["max_y_mm"]),
-            "sync": max(eps)}
+    r = {k: result[k] for k in ("objective", "assessed", "uncoupled_objective", "evaluations", "cosimulations",
+                                "seconds", "gains")}
+    r["errors"] = None
+    if result["metrics"] is not None:
+        m = dict(zip(study.metric_names(), result["metrics"]))
+        eps = [v for n, v in m.items() if n.startswith("max_eps_")]
+        r["errors"] = {"x": m["max_x_mm"], "y": m["max_y_mm"], "sync": max(eps)}
+    return r
 
 
-def ratios(study, conds, rows):
+def errors(r):
+    """The ratio metrics of a row (None if its tuning or its assessed run failed)."""
+    if r is None or r["errors"] is None:
+        return None
+    e = r["errors"]
+    return dict(e, platform=max(e["x"], e["y"]))
+
+
+def ratios(conds, rows):
     """Per (condition, delay, start): both ratios of every metric (NaN where a run failed)."""
-    by = {(k, d, c, s): metric_values(study, r) for k, d, c, s, r in rows}
+    by = {(k, d, c, s): errors(r) for k, d, c, s, r in rows}
     out = []
     for k in range(len(conds)):
         for d in DELAYS:
@@ -163,21 +179,43 @@ def factor_levels(conds, f):
     return sorted(ks)
 
 
-def write_rows(study, conds, rows, path):
+TUNES_HEADER = ["factor", "level", "delay", "controller", "start", "objective", "assessed", "uncoupled_objective",
+                "evaluations", "cosimulations", "seconds", "max_x_mm", "max_y_mm", "max_sync", "gains"]
+
+
+def write_rows(conds, rows, path):
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["factor", "level", "delay", "controller", "start", "objective", "assessed", "uncoupled_objective",
-                    "evaluations", "cosimulations", "seconds", "max_x_mm", "max_y_mm", "max_sync", "gains"])
+        w.writerow(TUNES_HEADER)
         for k, d, c, s, r in rows:
             f, v = label(conds, k)
             if r is None:
-                w.writerow([f, v, d, c, s] + [""] * 10)
+                w.writerow([f, v, d, c, s] + [""] * (len(TUNES_HEADER) - 5))
                 continue
-            m = metric_values(study, r) or {}
+            e = r["errors"] or {}
             gains = ";".join(f"{n}={g!r}" for n, g in r["gains"].items())
             w.writerow([f, v, d, c, s, repr(r["objective"]), repr(r["assessed"]), repr(r["uncoupled_objective"]),
-                        r["evaluations"], r["cosimulations"], f"{r['seconds']:.3f}", repr(m.get("x")), repr(m.get("y")),
-                        repr(m.get("sync")), gains])
+                        r["evaluations"], r["cosimulations"], f"{r['seconds']:.3f}", repr(e.get("x")),
+                        repr(e.get("y")), repr(e.get("sync")), gains])
+
+
+def read_rows(conds, path):
+    """The rows of a tunes.csv that `write_rows` wrote for `conds`."""
+    index = {label(conds, k): k for k in range(len(conds))}
+    num = lambda t: None if t in ("", "None") else float(t)  # noqa: E731
+    rows = []
+    for t in csv.DictReader(open(path)):
+        k = index[(t["factor"], t["level"])]
+        r = None
+        if t["objective"] != "":
+            r = {"objective": num(t["objective"]), "assessed": num(t["assessed"]),
+                 "uncoupled_objective": num(t["uncoupled_objective"]), "evaluations": int(t["evaluations"]),
+                 "cosimulations": int(t["cosimulations"]), "seconds": float(t["seconds"]),
+                 "gains": {n: float(g) for n, g in (x.split("=") for x in t["gains"].split(";"))},
+                 "errors": None if t["max_x_mm"] == "None" else
+                 {"x": num(t["max_x_mm"]), "y": num(t["max_y_mm"]), "sync": num(t["max_sync"])}}
+        rows.append((k, t["delay"], t["controller"], int(t["start"]), r))
+    return rows
 
 
 def write_ratios(conds, entries, path):
@@ -195,9 +233,8 @@ def heat_table(conds, entries):
     for r in RATIOS:
         for m in ("platform", "sync"):
             for d in DELAYS:
-                for k in range(len(conds)):
-                    f, v = label(conds, k)
-                    x = "demo" if f == "demo plant" else f"{f.split(' [')[0]} {v}"
+                for k, (f, v, _) in enumerate(conds):
+                    x = "demo" if f is None else SHORT[f].format(shown(f, v))
                     med, _, _ = summary(entries, k, d, f"{r}_{m}")
                     lines.append(f"{r}_{m}_retuned,condition,{x},delay,{d},{med!r},{STARTS}")
     return "\n".join(lines) + "\n"
@@ -218,6 +255,13 @@ def figure_table(conds, entries, factors):
     return "\n".join(lines) + "\n"
 
 
+def share(law, coupling):
+    """How much of the law's advantage (as a log ratio) the coupling accounts for."""
+    if not (np.isfinite(law) and np.isfinite(coupling)) or law >= 1:
+        return "-"
+    return f"{round(np.log(coupling) / np.log(law) * 100) + 0:d} %"
+
+
 def fmt(t):
     med, lo, hi = t
     return "-" if not np.isfinite(med) else f"{med:.2f} [{lo:.2f}-{hi:.2f}]"
@@ -232,17 +276,18 @@ def markdown(conds, rows, entries, factors, stats, figures):
          f"same run: {stats['inproc']:.0f} per second on {stats['threads']} threads.\n",
          "Each cell: median [range] over the start points of the ratio; a verdict only where every start point "
          "agrees. Law: synchronous / better of PID and adaptive; coupling: synchronous / uncoupled. "
-         "Platform error = the larger of the X and Y errors. J spread: the largest (max - min) / min of J over "
+         "Platform error = the larger of the X and Y errors. The coupling's share of the advantage: "
+         "ln(coupling ratio) / ln(law ratio), of the medians, where the law ratio is below 1. J spread: the largest (max - min) / min of J over "
          "the start points, over the four controllers.\n",
-         "| factor | level | delay | law ratio (platform) | verdict | coupling ratio (platform) | verdict | J spread |",
-         "|---|---|---|---|---|---|---|---|"]
+         "| factor | level | delay | law ratio (platform) | verdict | coupling ratio (platform) | verdict | coupling's share | J spread |",
+         "|---|---|---|---|---|---|---|---|---|"]
     for k in range(len(conds)):
         for d in DELAYS:
             f, v = label(conds, k)
             law, cpl = summary(entries, k, d, "law_platform"), summary(entries, k, d, "coupling_platform")
             s.append(f"| {f} | {v} | {d} | {fmt(law)} | {verdict(law[1], law[2], 'synchronous', 'PID/adaptive')} | "
                      f"{fmt(cpl)} | {verdict(cpl[1], cpl[2], 'coupling helps', 'coupling hurts')} | "
-                     f"{spread(rows, k, d) * 100:.0f} % |")
+                     f"{share(law[0], cpl[0])} | {spread(rows, k, d) * 100:.0f} % |")
     s += ["", "The same ratios by metric (medians over the start points):\n",
           "| factor | level | delay | law X | law Y | law sync | coupling X | coupling Y | coupling sync |",
           "|---|---|---|---|---|---|---|---|---|"]
@@ -292,27 +337,23 @@ def main(argv=None):
     p.add_argument("--smoke", action="store_true", help="one factor at two levels and a small budget (a test)")
     p.add_argument("--doc", help="replace the retuned-map section of this Markdown page (docs/study.md)")
     p.add_argument("--study-bin", default=str(ROOT / "target" / "release" / "prr-study"))
+    p.add_argument("--from-rows", metavar="DIR", help="no tuning: redraw the table, figures and section from "
+                                                       "DIR/tunes.csv and DIR/run.json of an earlier run")
     a = p.parse_args(argv)
     factors = SMOKE["factors"] if a.smoke else {f: v for f, (_, v) in FACTORS.items()}
     budget = a.budget or (SMOKE["budget"] if a.smoke else BUDGET)
     out = pathlib.Path(a.out_dir)
-    (out / "retuned_map").mkdir(parents=True, exist_ok=True)
-    client, cluster = cosim.dask._client(a.scheduler, a.workers)
-    where = a.scheduler or f"a LocalCluster of {a.workers} worker processes"
-    try:
-        t0 = time.perf_counter()
-        study, conds, rows = run(a.system, factors, budget, client)
-        seconds = time.perf_counter() - t0
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
-    stats = {"budget": budget, "seconds": seconds, "where": where, "threads": a.workers,
-             "cosims": sum(r["cosimulations"] for *_, r in rows if r is not None),
-             "inproc": in_process_rate(a.system, a.workers)}
-    entries = ratios(study, conds, rows)
     d = out / "retuned_map"
-    write_rows(study, conds, rows, d / "tunes.csv")
+    d.mkdir(parents=True, exist_ok=True)
+    conds = conditions(factors)
+    if a.from_rows:
+        src = pathlib.Path(a.from_rows)
+        rows, stats = read_rows(conds, src / "tunes.csv"), json.loads((src / "run.json").read_text())
+    else:
+        rows, stats = tune_all(a, factors, budget)
+    write_rows(conds, rows, d / "tunes.csv")
+    (d / "run.json").write_text(json.dumps(stats, indent=1) + "\n")
+    entries = ratios(conds, rows)
     write_ratios(conds, entries, d / "ratios.csv")
     (d / "table.csv").write_text(heat_table(conds, entries))
     (d / "figures.csv").write_text(figure_table(conds, entries, factors))
@@ -323,6 +364,25 @@ def main(argv=None):
         links = [pathlib.Path(os.path.relpath(f, doc.parent)) for f in figures]
         replace_section(doc, markdown(conds, rows, entries, factors, stats, links))
     return 0
+
+
+def tune_all(a, factors, budget):
+    """Every tuning on the cluster, then the in-process sweep's rate: the rows and the run's
+    numbers (kept in run.json)."""
+    client, cluster = cosim.dask._client(a.scheduler, a.workers)
+    where = a.scheduler or f"a LocalCluster of {a.workers} worker processes"
+    try:
+        t0 = time.perf_counter()
+        _, _, rows = run(a.system, factors, budget, client)
+        seconds = time.perf_counter() - t0
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    stats = {"budget": budget, "seconds": seconds, "where": where, "threads": a.workers,
+             "cosims": sum(r["cosimulations"] for *_, r in rows if r is not None),
+             "inproc": in_process_rate(a.system, a.workers)}
+    return rows, stats
 
 
 if __name__ == "__main__":

@@ -173,7 +173,7 @@ fn draw_points(fig: &Figure, path: &Path) -> Result<(), Box<dyn std::error::Erro
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(SeriesLabelPosition::UpperLeft)
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .label_font((FONT, 15))
