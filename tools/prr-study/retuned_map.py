@@ -272,8 +272,8 @@ def markdown(conds, rows, entries, factors, stats, figures):
     s = [f"{len(rows)} tunings ({len(conds)} conditions x {len(DELAYS)} delays x {len(CONTROLLERS)} controllers "
          f"x {STARTS} start points, {stats['budget']} evaluations each; {len(rows) - n_ok} failed): "
          f"{stats['cosims']} co-simulations in {stats['seconds']:.0f} s on Dask ({stats['where']}), "
-         f"{stats['cosims'] / stats['seconds']:.0f} per second; the in-process sweep of the same machine in the "
-         f"same run: {stats['inproc']:.0f} per second on {stats['threads']} threads.\n",
+         f"{stats['cosims'] / stats['seconds']:.0f} per second; the in-process sweep (`Study.run`) on the same mix of "
+         f"sample periods, in the same run: {stats['inproc']:.0f} per second on {stats['threads']} threads.\n",
          "Each cell: median [range] over the start points of the ratio; a verdict only where every start point "
          "agrees. Law: synchronous / better of PID and adaptive; coupling: synchronous / uncoupled. "
          "Platform error = the larger of the X and Y errors. The coupling's share of the advantage: "
@@ -310,13 +310,16 @@ def replace_section(doc, body):
     doc.write_text(text[: a + len(begin)] + body + text[b:])
 
 
-def in_process_rate(system, threads):
-    """Co-simulations per second of the in-process sweep (every controller, the demo plant)."""
+def in_process_rate(system, threads, factors):
+    """Co-simulations per second of the in-process sweep on the map's mix of sample periods
+    (each period as often as the map's conditions have it; every controller, the demo plant)."""
     study = cosim.Study(str(system))
-    tasks = study.plan(cosim.Study.controllers(), [], 0, 1) * 40
-    t0 = time.perf_counter()
-    study.run(tasks, STOP, DEMO["period"], threads)
-    return len(tasks) / (time.perf_counter() - t0)
+    tasks = study.plan(cosim.Study.controllers(), [], 0, 1) * 8
+    n, t0 = 0, time.perf_counter()
+    for _, _, c in conditions(factors):
+        study.run(tasks, STOP, c["period"], threads)
+        n += len(tasks)
+    return n / (time.perf_counter() - t0)
 
 
 def draw(study_bin, what, table, out):
@@ -381,7 +384,7 @@ def tune_all(a, factors, budget):
             cluster.close()
     stats = {"budget": budget, "seconds": seconds, "where": where, "threads": a.workers,
              "cosims": sum(r["cosimulations"] for *_, r in rows if r is not None),
-             "inproc": in_process_rate(a.system, a.workers)}
+             "inproc": in_process_rate(a.system, a.workers, factors)}
     return rows, stats
 
 
