@@ -32,6 +32,8 @@ pub(super) struct Write {
     pub kind: Kind,
     pub vrs: Vec<u32>,
     pub from: Vec<usize>,
+    /// `from` is `at, at + 1, ...`: the values are set from the store directly.
+    pub run: Option<usize>,
     sources: Vec<(usize, u32)>,
 }
 
@@ -71,6 +73,8 @@ pub(super) struct Exchange {
     pub record: Vec<Read>,
     /// Where each recorded column is in the store, by kind: (row index, store index).
     pub columns: [Vec<(usize, usize)>; 3],
+    /// The Real columns as runs (row index, store index, length): copied as slices.
+    pub real_runs: Vec<(usize, usize, usize)>,
     pub store: Store,
     /// The values of one set, gathered.
     pub buf: Store,
@@ -124,6 +128,7 @@ fn stage_of(transfers: &[Transfer]) -> Stage {
                     kind: t.kind,
                     vrs: Vec::new(),
                     from: Vec::new(),
+                    run: None,
                     sources: Vec::new(),
                 });
                 s.writes.len() - 1
@@ -275,6 +280,7 @@ pub(super) fn compile(
         resolve_writes(st);
     }
     x.columns = columns(&x, probes);
+    x.real_runs = runs(&x.columns[0]);
     let widest = |k: Kind| {
         x.stages
             .iter()
@@ -309,7 +315,21 @@ fn resolve_writes(st: &mut Stage) {
             .iter()
             .map(|&(c, vr)| at[&(c, kind, vr)])
             .collect();
+        let consecutive = w.from.windows(2).all(|p| p[1] == p[0] + 1);
+        w.run = w.from.first().copied().filter(|_| consecutive);
     }
+}
+
+/// Consecutive (row index, store index) pairs as runs (row index, store index, length).
+fn runs(cols: &[(usize, usize)]) -> Vec<(usize, usize, usize)> {
+    let mut out: Vec<(usize, usize, usize)> = Vec::new();
+    for &(i, at) in cols {
+        match out.last_mut() {
+            Some((r, a, n)) if *r + *n == i && *a + *n == at => *n += 1,
+            _ => out.push((i, at, 1)),
+        }
+    }
+    out
 }
 
 /// Where each recorded column is in the store (in the read that carries the record of its
@@ -363,9 +383,18 @@ fn get(comps: &mut [Comp], r: &Read, n: usize, store: &mut Store, t: f64) -> Res
     .map_err(SimError::fmi(t))
 }
 
-/// Gather `from` out of `store` into `buf` and return the gathered values.
+/// The values at `from` in `store`: the slice itself where `from` is consecutive from `run`,
+/// else gathered into `buf`.
 #[inline]
-fn gather<'a, T: Copy>(store: &[T], from: &[usize], buf: &'a mut [T]) -> &'a [T] {
+fn gather<'a, T: Copy>(
+    store: &'a [T],
+    from: &[usize],
+    run: Option<usize>,
+    buf: &'a mut [T],
+) -> &'a [T] {
+    if let Some(at) = run {
+        return &store[at..at + from.len()];
+    }
     let buf = &mut buf[..from.len()];
     for (b, &i) in buf.iter_mut().zip(from) {
         *b = store[i];
@@ -384,13 +413,15 @@ fn put(
 ) -> Result<(), SimError> {
     let inst = &mut comps[w.comp].inst;
     match w.kind {
-        Kind::Real => inst.set_real(&w.vrs, gather(&store.real, &w.from, &mut buf.real)),
-        Kind::Integer => {
-            inst.set_integer(&w.vrs, gather(&store.integer, &w.from, &mut buf.integer))
-        }
-        Kind::Boolean => {
-            inst.set_boolean(&w.vrs, gather(&store.boolean, &w.from, &mut buf.boolean))
-        }
+        Kind::Real => inst.set_real(&w.vrs, gather(&store.real, &w.from, w.run, &mut buf.real)),
+        Kind::Integer => inst.set_integer(
+            &w.vrs,
+            gather(&store.integer, &w.from, w.run, &mut buf.integer),
+        ),
+        Kind::Boolean => inst.set_boolean(
+            &w.vrs,
+            gather(&store.boolean, &w.from, w.run, &mut buf.boolean),
+        ),
     }
     .map_err(SimError::fmi(t))
 }
@@ -460,6 +491,7 @@ impl Exchange {
             record,
             store,
             columns,
+            real_runs,
             ..
         } = self;
         if merged {
@@ -471,8 +503,8 @@ impl Exchange {
             get(comps, r, r.vrs.len(), store, t)?;
         }
         row[0] = t;
-        for &(i, at) in &columns[0] {
-            row[i] = store.real[at];
+        for &(i, at, n) in real_runs.iter() {
+            row[i..i + n].copy_from_slice(&store.real[at..at + n]);
         }
         for &(i, at) in &columns[1] {
             row[i] = f64::from(store.integer[at]);
