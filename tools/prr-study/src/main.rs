@@ -40,7 +40,8 @@ enum Cmd {
     Tune {
         #[arg(default_value = SSP)]
         system: PathBuf,
-        /// Controllers (parameter sets) to tune; repeatable (default: all).
+        /// Controllers (parameter sets) to tune, or `uncoupled` (the synchronous law with
+        /// beta = K_eps = 0 throughout, tuned on its own); repeatable (default: every set).
         #[arg(long = "controller")]
         controllers: Vec<String>,
         /// Objective evaluations per controller (each is one co-simulation per ordering of
