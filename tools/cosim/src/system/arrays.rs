@@ -4,7 +4,7 @@
 //! mismatch is found here, before the run. `y[i]` names one element as any scalar.
 
 use super::SimError;
-use super::simulation::Comp;
+use super::component::Comp;
 use crate::ssp::System;
 
 /// The element names of array `var` of component `comp`; None if it is not an FMI 3.0 array.

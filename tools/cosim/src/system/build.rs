@@ -4,9 +4,10 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
+use super::component::Comp;
 use super::plan::{Kind, Plan, Probe, Transfer, kind_of};
 use super::schedule::{self, Link};
-use super::simulation::{Comp, Structure};
+use super::simulation::Structure;
 use super::{Method, Options, SimError, Simulation};
 use crate::import::{Fmu, ModelDescription, Slave, Variable};
 use crate::ssp::{self, Connection, System};

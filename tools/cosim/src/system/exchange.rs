@@ -7,8 +7,8 @@
 
 use std::collections::HashMap;
 
+use super::component::Comp;
 use super::plan::{BoundInput, Kind, Probe, Transfer};
-use super::simulation::Comp;
 use super::{Method, SimError};
 
 /// One get: values `vrs` of component `comp` into the store of `kind` at `at..`. The first

@@ -24,6 +24,7 @@
 
 mod arrays;
 mod build;
+mod component;
 mod error;
 mod exchange;
 mod grid;

@@ -4,9 +4,9 @@
 use wildmatch::WildMatch;
 
 use super::SimError;
+use super::component::Comp;
 use super::options::Outputs;
 use super::plan::{Kind, Probe, kind_of};
-use super::simulation::Comp;
 use crate::import::{Causality, Variable};
 
 /// One selection entry, compiled once.

@@ -1,23 +1,12 @@
 //! A co-simulation ready to run ([`Simulation`]): its components, its plan, its grid and its
 //! settings. It is built in `build`, run in `run`, fed in `values` and reused in `reuse`.
 
-use std::sync::Arc;
-
+use super::component::Comp;
 use super::exchange::Exchange;
 use super::plan::Plan;
 use super::{Options, TimeGrid};
-use crate::import::{CallCounts, ModelDescription, Slave};
+use crate::import::CallCounts;
 use crate::ssp::System;
-
-/// One instantiated component.
-pub(super) struct Comp {
-    pub(super) name: String,
-    pub(super) inst: Slave,
-    /// The variables the master addresses (FMI 3.0: the instance's flat view).
-    pub(super) md: Arc<ModelDescription>,
-    /// The structural parameters it was configured with (FMI 3.0), by variable name.
-    pub(super) structural: Vec<(String, crate::ssp::ParameterValue)>,
-}
 
 /// A co-simulation ready to run.
 pub struct Simulation {
