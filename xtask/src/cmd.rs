@@ -53,3 +53,12 @@ pub fn which(program: &str) -> Option<PathBuf> {
         .map(|d| d.join(program))
         .find(|p| p.is_file())
 }
+
+/// The venv's bin directory first on PATH (fmpy, fmutool, cmake from the pinned requirements).
+pub fn venv_path(venv: &Path) -> String {
+    format!(
+        "{}:{}",
+        venv.join("bin").display(),
+        std::env::var("PATH").unwrap_or_default()
+    )
+}

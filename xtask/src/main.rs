@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use archive::{Entry, write_zip};
-use cmd::{cargo, root, run};
+use cmd::{cargo, root, run, venv_path};
 use fmus::{FMUS, Fmi, Fmu};
 
 mod archive;
@@ -28,6 +28,7 @@ mod platforms;
 mod portable;
 mod prereq;
 mod reference;
+mod wheel;
 
 /// The docs page that holds the generated variable tables of the triangle's FMUs.
 const FMUS_DOC: &str = "docs/fmus.md";
@@ -430,18 +431,10 @@ fn clippy() -> Result<()> {
     ]))
 }
 
-/// The venv's bin directory first on PATH (fmpy, fmutool, cmake from the pinned requirements).
-fn venv_path(venv: &Path) -> String {
-    format!(
-        "{}:{}",
-        venv.join("bin").display(),
-        std::env::var("PATH").unwrap_or_default()
-    )
-}
-
 /// The Python package `cosim` (python/): maturin builds its wheel into target/wheels, pip
-/// installs it into the venv (the tests in tests/python import it from there).
-fn python_package(venv: &Path) -> Result<()> {
+/// installs it into the venv (the tests in tests/python import it from there); the aarch64
+/// wheel is built and checked next to it ([`wheel::aarch64`]).
+fn python_package(venv: &Path, platforms: &[&platforms::Platform]) -> Result<()> {
     let wheels = root().join("target/wheels");
     if wheels.exists() {
         std::fs::remove_dir_all(&wheels)?;
@@ -469,6 +462,7 @@ fn python_package(venv: &Path) -> Result<()> {
     }
     eprintln!("xtask: built the wheel {name}");
     fresh_venv_triangle(&wheel)?;
+    wheel::aarch64(venv, &wheel, platforms, WHEEL_POLICY)?;
     run(pip_install(&venv.join("bin/python"))
         .args(["--force-reinstall", "--no-deps"])
         .arg(&wheel))
@@ -551,7 +545,7 @@ fn test() -> Result<()> {
     check_binaries(portable, &platforms)?;
     run(cargo().args(["build", "--release", "-p", "cosim", "-p", "prr-study"]))?;
     run_platforms(&platforms, &venv)?;
-    python_package(&venv)?;
+    python_package(&venv, &platforms)?;
     let mut pytest = Command::new(venv.join("bin/python"));
     pytest
         .current_dir(root())
@@ -645,6 +639,10 @@ fn main() -> Result<()> {
         "test" => test(),
         "cycles" => cycles::run(&root()),
         "platforms" => platforms_cmd(),
+        "wheel" => {
+            let venv = venv()?;
+            python_package(&venv, &platforms::available(Ok(&venv)))
+        }
         "ssp" => fmu().and_then(|f| ssp(&f)).map(|_| ()),
         "demo" => demo(),
         "doctor" => {
@@ -659,7 +657,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask <demo|test|cycles|doctor|fmu|platforms|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu (every platform whose toolchain is installed)\n  platforms  fmu, ssp, the checks of the other platforms' binaries and the runs under Wine and qemu\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
+                "usage: cargo xtask <demo|test|cycles|doctor|fmu|platforms|wheel|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu (every platform whose toolchain is installed)\n  platforms  fmu, ssp, the checks of the other platforms' binaries and the runs under Wine and qemu\n  wheel  the Python wheels (x86_64: installed into a fresh venv and run; aarch64: built and checked), installed into target/venv\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
             );
             std::process::exit(2);
         }
