@@ -144,3 +144,10 @@ def test_the_rows_alone_redraw_the_same_tables(smoke, tmp_path):
     assert r.stdout == smoke[1].replace(str(out), str(tmp_path))
     for name in ("tunes.csv", "ratios.csv", "table.csv", "figures.csv", "run.json"):
         assert (tmp_path / "retuned_map" / name).read_bytes() == (out / "retuned_map" / name).read_bytes(), name
+
+
+def test_from_rows_without_an_earlier_run_says_what_is_missing(tmp_path):
+    r = subprocess.run([sys.executable, str(STUDY / "retuned_map.py"), "--smoke", "--from-rows", str(tmp_path),
+                        "--out-dir", str(tmp_path / "out")], capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0
+    assert "--from-rows" in r.stderr and "tunes.csv or run.json" in r.stderr, r.stderr

@@ -31,7 +31,6 @@ import csv
 import json
 import os
 import pathlib
-import subprocess
 import sys
 import time
 
@@ -41,7 +40,7 @@ import cosim
 import cosim.dask
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from sync_map import point, shown  # noqa: E402  (the plant overrides of a condition)
+from sync_map import draw, point, replace_section, shown  # noqa: E402  (shared with the fixed-gain map)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 # The demo plant's level of each factor, and the levels tried one factor at a time.
@@ -301,15 +300,6 @@ def markdown(conds, rows, entries, factors, stats, figures):
     return "\n".join(s) + "\n"
 
 
-def replace_section(doc, body):
-    text = doc.read_text()
-    begin, end = "<!-- BEGIN retuned-map -->\n", "<!-- END retuned-map -->"
-    a, b = text.find(begin), text.find(end)
-    if a < 0 or b < 0:
-        raise SystemExit(f"{doc} lacks the markers {begin.strip()} ... {end}")
-    doc.write_text(text[: a + len(begin)] + body + text[b:])
-
-
 def in_process_rate(system, threads, factors):
     """Co-simulations per second of the in-process sweep on the map's mix of sample periods
     (each period as often as the map's conditions have it; every controller, the demo plant)."""
@@ -320,13 +310,6 @@ def in_process_rate(system, threads, factors):
         study.run(tasks, STOP, c["period"], threads)
         n += len(tasks)
     return n / (time.perf_counter() - t0)
-
-
-def draw(study_bin, what, table, out):
-    r = subprocess.run([study_bin, what, str(table), "--out-dir", str(out)], capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SystemExit(f"prr-study {what} failed: {r.stderr}")
-    return [pathlib.Path(line.split(" ", 1)[1]) for line in r.stdout.splitlines() if line.startswith("wrote ")]
 
 
 def main(argv=None):
@@ -351,6 +334,10 @@ def main(argv=None):
     conds = conditions(factors)
     if a.from_rows:
         src = pathlib.Path(a.from_rows)
+        missing = [f for f in ("tunes.csv", "run.json") if not (src / f).is_file()]
+        if missing:
+            raise SystemExit(f"--from-rows {src}: no {' or '.join(missing)} there (the retuned_map/ folder of an "
+                             "earlier run, e.g. results/retuned_map)")
         rows, stats = read_rows(conds, src / "tunes.csv"), json.loads((src / "run.json").read_text())
     else:
         rows, stats = tune_all(a, factors, budget)
@@ -365,7 +352,7 @@ def main(argv=None):
     if a.doc:
         doc = pathlib.Path(a.doc)
         links = [pathlib.Path(os.path.relpath(f, doc.parent)) for f in figures]
-        replace_section(doc, markdown(conds, rows, entries, factors, stats, links))
+        replace_section(doc, markdown(conds, rows, entries, factors, stats, links), "retuned-map")
     return 0
 
 

@@ -165,9 +165,18 @@ def markdown(entries, levels, n_runs, seconds, where, figures):
     return "\n".join(s) + "\n"
 
 
-def replace_section(doc, body):
+def draw(study_bin, what, table, out):
+    """`prr-study <what> <table> --out-dir <out>` (heatmap, ratios): the PNGs it wrote."""
+    r = subprocess.run([study_bin, what, str(table), "--out-dir", str(out)], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"prr-study {what} failed: {r.stderr}")
+    return [pathlib.Path(line.split(" ", 1)[1]) for line in r.stdout.splitlines() if line.startswith("wrote ")]
+
+
+def replace_section(doc, body, section="sync-map"):
+    """Replace what stands between `<!-- BEGIN section -->` and `<!-- END section -->` in doc."""
     text = doc.read_text()
-    begin, end = "<!-- BEGIN sync-map -->\n", "<!-- END sync-map -->"
+    begin, end = f"<!-- BEGIN {section} -->\n", f"<!-- END {section} -->"
     a, b = text.find(begin), text.find(end)
     if a < 0 or b < 0:
         raise SystemExit(f"{doc} lacks the markers {begin.strip()} ... {end}")
@@ -202,11 +211,7 @@ def main(argv=None):
     n_runs = sum(len(r) for r in rows.values())
     entries = ratios(study, conds, rows)
     (out / "sync_map" / "table.csv").write_text(table(entries, levels))
-    r = subprocess.run([a.study_bin, "heatmap", str(out / "sync_map" / "table.csv"), "--out-dir", str(out)],
-                       capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SystemExit(f"prr-study heatmap failed: {r.stderr}")
-    figures = [pathlib.Path(line.split(" ", 1)[1]) for line in r.stdout.splitlines() if line.startswith("wrote ")]
+    figures = draw(a.study_bin, "heatmap", out / "sync_map" / "table.csv", out)
     md = markdown(entries, levels, n_runs, seconds, where, figures)
     print(md)
     if a.doc:

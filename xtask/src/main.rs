@@ -449,11 +449,7 @@ fn python_package(venv: &Path, platforms: &[&platforms::Platform]) -> Result<()>
         .arg("--out")
         .arg(&wheels)
         .env("PATH", venv_path(venv)))?;
-    let wheel = std::fs::read_dir(&wheels)?
-        .flatten()
-        .map(|e| e.path())
-        .find(|p| p.extension().is_some_and(|e| e == "whl"))
-        .with_context(|| format!("maturin wrote no wheel into {}", wheels.display()))?;
+    let wheel = wheel::find(&wheels)?;
     let name = file_name(&wheel);
     if !(name.contains("-cp39-abi3-") && name.contains(WHEEL_POLICY)) {
         bail!(

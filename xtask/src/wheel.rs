@@ -41,11 +41,7 @@ pub fn aarch64(
         .args(["--compatibility", policy, "--out"])
         .arg(&out)
         .env("PATH", venv_path(venv)))?;
-    let wheel = std::fs::read_dir(&out)?
-        .flatten()
-        .map(|e| e.path())
-        .find(|p| p.extension().is_some_and(|e| e == "whl"))
-        .with_context(|| format!("maturin wrote no wheel into {}", out.display()))?;
+    let wheel = find(&out)?;
     let name = wheel
         .file_name()
         .unwrap_or_default()
@@ -59,6 +55,15 @@ pub fn aarch64(
     platforms::check_binary(p, "cosim wheel", &arm, &host, "PyInit")?;
     eprintln!("xtask: built and checked the wheel {name} (not run: no aarch64 Python here)");
     Ok(())
+}
+
+/// The wheel maturin wrote into `dir`.
+pub fn find(dir: &Path) -> Result<PathBuf> {
+    std::fs::read_dir(dir)?
+        .flatten()
+        .map(|e| e.path())
+        .find(|p| p.extension().is_some_and(|e| e == "whl"))
+        .with_context(|| format!("maturin wrote no wheel into {}", dir.display()))
 }
 
 /// Copy the extension module out of `wheel` to `to`.

@@ -335,3 +335,55 @@ fn a_system_whose_components_have_other_names_runs_the_study() {
         text(&o)
     );
 }
+
+#[test]
+fn ratios_refuses_a_malformed_table_naming_the_line_and_draws_a_good_one() {
+    let d = tempfile::tempdir().unwrap();
+    let ratios = |name: &str, rows: &str| {
+        let csv = d.path().join(name);
+        std::fs::write(
+            &csv,
+            format!("figure,x_name,x_value,series,median,lo,hi\n{rows}"),
+        )
+        .unwrap();
+        study(&[
+            "ratios",
+            csv.to_str().unwrap(),
+            "--out-dir",
+            d.path().to_str().unwrap(),
+        ])
+    };
+    let o = ratios("bad.csv", "period,T [ms],1,law,0.9,0.95,1.0\n");
+    let t = text(&o);
+    assert!(!o.status.success(), "{t}");
+    assert!(
+        t.contains("line 2") && t.contains("lo <= median <= hi") && t.contains("bad.csv"),
+        "{t}"
+    );
+    let o = ratios(
+        "good.csv",
+        "period,T [ms],1,law,0.9,0.85,1.0\nperiod,T [ms],2,law,1.1,1.0,1.2\n",
+    );
+    assert!(o.status.success(), "{}", text(&o));
+    let png = std::fs::read(d.path().join("retuned_period.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+}
+
+#[test]
+fn tune_names_every_tunable_controller_when_given_another() {
+    require!(artifacts::triangle_ssp());
+    let o = study(&[
+        "tune",
+        ssp().to_str().unwrap(),
+        "--controller",
+        "lqr",
+        "--budget",
+        "4",
+    ]);
+    let t = text(&o);
+    assert!(!o.status.success(), "{t}");
+    assert!(
+        t.contains("cannot tune 'lqr'") && t.contains("uncoupled"),
+        "{t}"
+    );
+}
