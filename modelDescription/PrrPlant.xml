@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PrrPlant" guid="{afa61421-370d-be0a-5d12-ac15259ff283}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PrrPlant" guid="{a331c0ff-cb19-440d-db01-735b723b07e0}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with internal substeps of h_int where a joint is near rest and up to h_max elsewhere" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PrrPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -239,8 +239,11 @@
     <ScalarVariable name="phi0" valueReference="65" description="Initial platform attitude phi (at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.773180858633488"/>
     </ScalarVariable>
-    <ScalarVariable name="h_int" valueReference="66" description="Internal RK4 substep (communication steps are split into substeps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_int" valueReference="66" description="Internal RK4 substep (communication steps are split into substeps), taken wherever the Coulomb friction is stiff" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-6" max="0.01" start="8.333333333333333e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_max" valueReference="67" description="Longest RK4 substep, taken where every joint speed is above 5 v_s (friction not stiff); &lt;= h_int: fixed substeps of h_int" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="0.01" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PrrPlant" instantiationToken="{a32f717a-9016-a739-5d2e-64edcf74c4d6}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi3 (Rust) 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PrrPlant" instantiationToken="{830640e5-4ebb-9097-54fd-79a3c6803574}" description="3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with internal substeps of h_int where a joint is near rest and up to h_max elsewhere" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi3 (Rust) 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PrrPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -107,8 +107,9 @@
     <Float64 name="x0" valueReference="56" description="Initial platform x (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="-10" max="10" start="0.005"/>
     <Float64 name="y0" valueReference="57" description="Initial platform y (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="-10" max="10" start="0.005"/>
     <Float64 name="phi0" valueReference="58" description="Initial platform attitude phi (at rest)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.773180858633488"/>
-    <Float64 name="h_int" valueReference="59" description="Internal RK4 substep (communication steps are split into substeps)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.000001" max="0.01" start="0.00008333333333333333"/>
-    <Float64 name="time" valueReference="60" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="h_int" valueReference="59" description="Internal RK4 substep (communication steps are split into substeps), taken wherever the Coulomb friction is stiff" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.000001" max="0.01" start="0.00008333333333333333"/>
+    <Float64 name="h_max" valueReference="60" description="Longest RK4 substep, taken where every joint speed is above 5 v_s (friction not stiff); &lt;= h_int: fixed substeps of h_int" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="0.01" start="0.001"/>
+    <Float64 name="time" valueReference="61" description="simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="2" dependencies=""/>

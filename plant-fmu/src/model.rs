@@ -143,7 +143,7 @@ impl Model for PrrPlant {
         }
         ModelInfo {
             model_name: "PrrPlant",
-            description: "3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with a fixed internal substep",
+            description: "3-DOF P-R-R planar parallel manipulator: coupled rigid-body dynamics of seven bodies (natural orthogonal complement), reflected actuator inertia, force saturation, Coulomb + viscous friction, encoder quantization, load disturbance; RK4 with internal substeps of h_int where a joint is near rest and up to h_max elsewhere",
             author: "syncfmu developers",
             version: env!("CARGO_PKG_VERSION"),
             license: Some(env!("CARGO_PKG_LICENSE")),

@@ -32,7 +32,7 @@ fn the_start_values_are_the_shipped_plant_set() {
         );
         compared += 1;
     }
-    assert_eq!(compared, 5);
+    assert_eq!(compared, 6);
 }
 
 #[test]

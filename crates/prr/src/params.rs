@@ -185,8 +185,12 @@ pub struct PlantParams {
     pub disturbance: Disturbance,
     /// Initial pose `(x0, y0, phi0)` (m, m, rad), at rest.
     pub initial_pose: Vector3<f64>,
-    /// Internal RK4 substep (s).
+    /// Internal RK4 substep (s), taken wherever the Coulomb friction is stiff.
     pub h_int: f64,
+    /// Longest RK4 substep (s), taken where no joint is near zero speed (the friction is
+    /// not stiff there, see [`crate::plant::STIFF_SPEEDS`]); at most `h_int` (the default, 0)
+    /// means fixed substeps of `h_int` everywhere.
+    pub h_max: f64,
     /// Singularity thresholds (not in the FMU table; defaults in [`SingularityLimits`]).
     pub limits: SingularityLimits,
 }
@@ -202,6 +206,7 @@ impl Default for PlantParams {
             disturbance: Disturbance::default(),
             initial_pose: default_initial_pose(),
             h_int: DEFAULT_H_INT,
+            h_max: 0.0,
             limits: SingularityLimits::default(),
         }
     }
@@ -211,6 +216,14 @@ impl Default for PlantParams {
 /// halving it changes the triangle positions by less than 1e-6 m
 /// (tools/prr-study/tests/accuracy.rs), at 60 % of the cost of [`DEFAULT_H_INT`].
 pub const NOMINAL_H_INT: f64 = 1e-3 / 12.0;
+
+/// The longest RK4 substep of the nominal plant, 1 ms (one substep per 1 ms communication
+/// step), taken where every joint moves faster than [`crate::plant::STIFF_SPEEDS`] `v_s`:
+/// the integration error is that of the stiff stretches near rest, so the triangle's
+/// difference from fixed substeps of `NOMINAL_H_INT / 2` is the same as with fixed substeps
+/// of `NOMINAL_H_INT` (to 1e-11 m, tools/prr-study/tests/accuracy.rs), for a third of the
+/// RK4 stages.
+pub const NOMINAL_H_MAX: f64 = 1e-3;
 
 impl PlantParams {
     /// The nominal plant of the paper's experiment, the start values of the PrrPlant FMU: the
@@ -226,6 +239,7 @@ impl PlantParams {
                 duration: 0.05,
             },
             h_int: NOMINAL_H_INT,
+            h_max: NOMINAL_H_MAX,
             ..Self::default()
         }
     }
@@ -278,6 +292,8 @@ pub mod ranges {
     /// The internal RK4 substep: 1 us (50 times finer than the default, where halving it
     /// changes the closed-loop triangle by < 6e-8 m) to 10 ms.
     pub const H_INT: [f64; 2] = [1e-6, 1e-2];
+    /// The longest RK4 substep: 0 (fixed substeps of `h_int`) to 10 ms.
+    pub const H_MAX: [f64; 2] = [0.0, 1e-2];
     /// Trajectory path speed: 1 um/s to 100 m/s.
     pub const PATH_SPEED: [f64; 2] = [1e-6, 100.0];
     /// Trajectory path acceleration: 1 um/s^2 to 1e5 m/s^2.
@@ -519,7 +535,8 @@ with_geometry_params! {
         X0 => "x0", "m", POSITION, "Initial platform x (at rest)", |p| p.initial_pose.x;
         Y0 => "y0", "m", POSITION, "Initial platform y (at rest)", |p| p.initial_pose.y;
         Phi0 => "phi0", "rad", ANGLE, "Initial platform attitude phi (at rest)", |p| p.initial_pose.z;
-        HInt => "h_int", "s", H_INT, "Internal RK4 substep (communication steps are split into substeps)", |p| p.h_int;
+        HInt => "h_int", "s", H_INT, "Internal RK4 substep (communication steps are split into substeps), taken wherever the Coulomb friction is stiff", |p| p.h_int;
+        HMax => "h_max", "s", H_MAX, "Longest RK4 substep, taken where every joint speed is above 5 v_s (friction not stiff); <= h_int: fixed substeps of h_int", |p| p.h_max;
     }
 }
 

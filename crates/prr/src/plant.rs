@@ -1,18 +1,20 @@
-//! The plant: coupled rigid-body dynamics in platform coordinates `X`, integrated with a fixed
-//! RK4 substep, with actuator saturation, friction, encoder sensing and a load disturbance.
+//! The plant: coupled rigid-body dynamics in platform coordinates `X`, integrated with RK4,
+//! with actuator saturation, friction, encoder sensing and a load disturbance.
 //!
 //! Joint equation (notes): `H(q) q'' + C q' + F(q') + d(t) = sat(tau)`, integrated as
 //! `M(X) X'' + n(X, X') = J^T (sat(tau) - F(J X') - d(t))` (the same model in task space;
 //! `q = IK(X)` is then exact at every instant).
 //!
 //! `tau` is held constant over a communication step (zero-order hold). The step is split at
-//! the disturbance switching times and each piece into RK4 substeps of `h_int` (the last one
-//! shorter). [`Plant::step`] allocates nothing; on failure the state is left at the end of
-//! the last good substep.
+//! the disturbance switching times and each piece into RK4 substeps: of `h_int` where a joint
+//! is near rest (the Coulomb friction is stiff there, [`STIFF_SPEEDS`]) and of up to `h_max`
+//! where none is (`h_max <= h_int`: fixed substeps of `h_int`), the last one shorter.
+//! [`Plant::step`] allocates nothing; on failure the state is left at the end of the last good
+//! substep.
 
 use nalgebra::Vector3;
 
-use crate::dynamics::{forward_dynamics, inverse_dynamics, task_space};
+use crate::dynamics::{TaskSpace, forward_dynamics, inverse_dynamics, task_space};
 use crate::error::{KinematicsError, PlantError};
 use crate::kinematics::{KinematicState, Kinematics};
 use crate::params::{Friction, PlantParams, VelocityMode};
@@ -125,6 +127,12 @@ pub const MAX_SUBSTEPS: usize = 100_000;
 
 /// Relative tolerance for merging a tiny remainder into the previous substep.
 const SPLIT_TOL: f64 = 1e-9;
+
+/// Joint speeds, in units of the friction's smoothing speed `v_s`, above which its Coulomb
+/// term is not stiff: `d/dv Fc tanh(v / v_s) = (Fc / v_s) sech^2(v / v_s)` is below
+/// 2e-4 `Fc / v_s` beyond 5 `v_s` (5 N s/m for the defaults, against 15-25 N s/m viscous),
+/// where it is `Fc / v_s` (up to 25 kN s/m) at rest.
+pub const STIFF_SPEEDS: f64 = 5.0;
 
 impl Plant {
     /// Validates the parameters and puts the plant at rest at the initial pose (t = 0).
@@ -274,12 +282,24 @@ impl Plant {
         tau_sat: &Vector3<f64>,
         dist: &Vector3<f64>,
     ) -> Result<Vector3<f64>, KinematicsError> {
+        self.accel_task_space(x, xd, tau_sat, dist).map(|(xdd, _)| xdd)
+    }
+
+    /// [`Plant::accel`] and the task-space terms it was computed from.
+    #[inline]
+    fn accel_task_space(
+        &self,
+        x: &Vector3<f64>,
+        xd: &Vector3<f64>,
+        tau_sat: &Vector3<f64>,
+        dist: &Vector3<f64>,
+    ) -> Result<(Vector3<f64>, TaskSpace), KinematicsError> {
         let ks = self.kin.state(x)?;
         let ts = task_space(&ks, &self.params.inertia, xd);
         let tau_net = tau_sat - friction_force(&self.params.friction, &ts.qd) - dist;
         let xdd = forward_dynamics(&ts, &tau_net);
         if xdd.iter().all(|v| v.is_finite()) {
-            Ok(xdd)
+            Ok((xdd, ts))
         } else {
             Err(KinematicsError::NonFinite {
                 what: "acceleration",
@@ -288,12 +308,45 @@ impl Plant {
         }
     }
 
-    /// One RK4 substep of length `h` from the current state at time `t`; commits only if the
-    /// end pose passes all checks.
+    /// The first RK4 stage at the current state: `X''` and the joint accelerations
+    /// `q'' = J X'' + J'X'` (for [`Plant::substep_length`]).
+    fn first_stage(
+        &self,
+        t: f64,
+        tau: &Vector3<f64>,
+        dist: &Vector3<f64>,
+    ) -> Result<(Vector3<f64>, Vector3<f64>), PlantError> {
+        let (x, v) = (self.state.x, self.state.xd);
+        let err = |source| PlantError::Kinematics {
+            t,
+            t_good: self.state.t,
+            source,
+        };
+        let (a1, ts) = self.accel_task_space(&x, &v, tau, dist).map_err(err)?;
+        Ok((a1, ts.j * a1 + ts.jdxd)) // q'' = J X'' + J'X'
+    }
+
+    /// The length of the next substep, at most `left`: `h_max` where every joint with
+    /// Coulomb friction moves faster than [`STIFF_SPEEDS`] `v_s` and keeps doing so over
+    /// `h_max` at twice its present acceleration, else `h_int`. A remainder of less than
+    /// 1e-9 `h_int` after it is merged into it.
+    fn substep_length(&self, qdd: &Vector3<f64>, left: f64) -> f64 {
+        let (f, qd) = (&self.params.friction, &self.state.qd);
+        let (hi, hm) = (self.params.h_int, self.params.h_max);
+        let smooth = (0..3).all(|i| {
+            f.fc[i] == 0.0 || qd[i].abs() - 2.0 * qdd[i].abs() * hm > STIFF_SPEEDS * f.v_s
+        });
+        let h = if smooth { hm } else { hi };
+        if h >= left - SPLIT_TOL * hi { left } else { h }
+    }
+
+    /// One RK4 substep of length `h` from the current state at time `t`, whose first stage
+    /// `a1` is given; commits only if the end pose passes all checks.
     fn substep(
         &mut self,
         t: f64,
         h: f64,
+        a1: Vector3<f64>,
         tau: &Vector3<f64>,
         dist: &Vector3<f64>,
     ) -> Result<(), PlantError> {
@@ -306,7 +359,6 @@ impl Plant {
                 source,
             }
         };
-        let a1 = self.accel(&x, &v, tau, dist).map_err(err(t))?;
         let (x2, v2) = (x + 0.5 * h * v, v + 0.5 * h * a1);
         let a2 = self.accel(&x2, &v2, tau, dist).map_err(err(t + 0.5 * h))?;
         let (x3, v3) = (x + 0.5 * h * v2, v + 0.5 * h * a2);
@@ -330,9 +382,41 @@ impl Plant {
         Ok(())
     }
 
-    /// Integrate `[a, b]` with constant inputs in substeps of `h_int` (the last one shorter;
-    /// a remainder below 1e-9 h_int is merged into the previous substep).
+    /// One RK4 substep of length `h` from the current state at time `t`.
+    fn fixed_substep(
+        &mut self,
+        t: f64,
+        h: f64,
+        tau: &Vector3<f64>,
+        dist: &Vector3<f64>,
+    ) -> Result<(), PlantError> {
+        let (x, v) = (self.state.x, self.state.xd);
+        let t_good = self.state.t;
+        let a1 = self
+            .accel(&x, &v, tau, dist)
+            .map_err(|source| PlantError::Kinematics { t, t_good, source })?;
+        self.substep(t, h, a1, tau, dist)
+    }
+
+    /// Integrate `[a, b]` with constant inputs: in substeps of `h_int` (fixed), or, with
+    /// `h_max > h_int`, of [`Plant::substep_length`] each.
     fn integrate(
+        &mut self,
+        a: f64,
+        b: f64,
+        tau: &Vector3<f64>,
+        dist: &Vector3<f64>,
+    ) -> Result<(), PlantError> {
+        if self.params.h_max > self.params.h_int {
+            self.integrate_adaptive(a, b, tau, dist)
+        } else {
+            self.integrate_fixed(a, b, tau, dist)
+        }
+    }
+
+    /// `[a, b]` in substeps of `h_int` (the last one shorter; a remainder below 1e-9 h_int
+    /// is merged into the previous substep).
+    fn integrate_fixed(
         &mut self,
         a: f64,
         b: f64,
@@ -350,11 +434,31 @@ impl Plant {
         };
         let mut t = a;
         for _ in 0..n_full {
-            self.substep(t, hi, tau, dist)?;
+            self.fixed_substep(t, hi, tau, dist)?;
             t += hi;
         }
         if last > 0.0 {
-            self.substep(t, last, tau, dist)?;
+            self.fixed_substep(t, last, tau, dist)?;
+        }
+        self.state.t = b;
+        Ok(())
+    }
+
+    /// `[a, b]` in substeps of `h_int` where the friction is stiff and up to `h_max`
+    /// elsewhere ([`Plant::substep_length`]); at most as many substeps as fixed ones.
+    fn integrate_adaptive(
+        &mut self,
+        a: f64,
+        b: f64,
+        tau: &Vector3<f64>,
+        dist: &Vector3<f64>,
+    ) -> Result<(), PlantError> {
+        let mut t = a;
+        while t < b {
+            let (a1, qdd) = self.first_stage(t, tau, dist)?;
+            let h = self.substep_length(&qdd, b - t);
+            self.substep(t, h, a1, tau, dist)?;
+            t = if h == b - t { b } else { t + h };
         }
         self.state.t = b;
         Ok(())

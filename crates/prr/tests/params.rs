@@ -40,12 +40,13 @@ fn plant_parameter_names_are_exact() {
         "y0",
         "phi0",
         "h_int",
+        "h_max",
     ] {
         expect.push(n.into());
     }
     let names: Vec<&str> = PlantParam::ALL.iter().map(|p| p.name()).collect();
     assert_eq!(names, expect);
-    assert_eq!(PlantParam::COUNT, 52);
+    assert_eq!(PlantParam::COUNT, 53);
     for (i, p) in PlantParam::ALL.iter().enumerate() {
         assert_eq!(p.index(), i);
         assert_eq!(PlantParam::from_name(p.name()), Some(*p));
@@ -175,6 +176,14 @@ fn values_outside_their_range_are_rejected_with_the_range_named() {
             "{e}"
         );
         assert!(e.to_string().contains("[1e-6, 0.01]"), "{e}");
+    }
+    // The longest substep: not negative, not NaN, at most 10 ms.
+    for h_max in [-1e-3, f64::NAN, 0.02] {
+        let e = bad(PlantParam::HMax, h_max);
+        assert!(
+            matches!(e, ParamError::OutOfRange { name: "h_max", .. }),
+            "{e}"
+        );
     }
     // A denormal encoder resolution (it gave q = inf at initialization).
     for enc in [1e-320, 5e-10] {

@@ -422,3 +422,34 @@ fn a_huge_step_is_refused_at_once_and_changes_nothing() {
     )
     .unwrap();
 }
+
+#[test]
+fn longer_substeps_away_from_rest_cost_no_accuracy() {
+    // The nominal plant's substeps (h_int near rest, up to h_max = 1 ms elsewhere) against
+    // fixed substeps of h_int and of h_int / 2, on the closed-loop triangle with exact
+    // sensing, at three communication steps: the longer substeps add less than 1e-9 m to the
+    // integration error, which stays below 1e-6 m.
+    let base = exact_sensing(PlantParams::nominal());
+    assert!(base.h_max > base.h_int);
+    for h in [0.25e-3, 1e-3, 2e-3] {
+        let fixed = PlantParams { h_max: 0.0, ..base };
+        let fine = run_triangle(PlantParams { h_int: base.h_int / 2.0, ..fixed }, h, 0.7);
+        let d_fixed = max_position_diff(&run_triangle(fixed, h, 0.7).poses, &fine.poses);
+        let d_adaptive = max_position_diff(&run_triangle(base, h, 0.7).poses, &fine.poses);
+        println!("step {h:e} s: max |dp| vs fixed h_int / 2: fixed h_int {d_fixed:.3e} m, h_max {d_adaptive:.3e} m");
+        assert!(d_adaptive < 1e-6, "{d_adaptive:e}");
+        assert!((d_adaptive - d_fixed).abs() < 1e-9, "{d_adaptive:e} vs {d_fixed:e}");
+    }
+}
+
+#[test]
+fn h_max_up_to_h_int_is_the_fixed_substep_bit_for_bit() {
+    let base = PlantParams::nominal();
+    let runs: Vec<Run> = [0.0, base.h_int]
+        .map(|h_max| run_triangle(PlantParams { h_max, ..base }, H, 0.3))
+        .into();
+    assert_eq!(runs[0].poses, runs[1].poses);
+    // And the longer substeps do change the bits (they are taken).
+    let adaptive = run_triangle(base, H, 0.3);
+    assert_ne!(adaptive.poses, runs[0].poses);
+}

@@ -3,8 +3,8 @@
 //!     models stepped in-process without FMI, alternating;
 //! (b) the same two as instructions per macro step (callgrind in a child process: the ratio
 //!     does not depend on the load of the machine; skipped without valgrind);
-//! (c) sweep throughput on 1 and 2 threads: today's sweep against reused instances and the
-//!     SSP's integration substep.
+//! (c) sweep throughput on 1 and 2 threads: fixed RK4 substeps against the SSP's (longer
+//!     where no joint is near rest), instances reused and made anew.
 //! The fmpy part needs target/venv (made by `cargo xtask test`); without it it is skipped with
 //! a message. Run: `cargo bench -p prr-study --bench study`.
 use std::path::{Path, PathBuf};
@@ -148,7 +148,7 @@ fn instruction_ratio(stop: f64, steps: f64) {
         built as f64 / 1e6
     );
     println!(
-        "  ratio cosim / in-process = {:.3} (steps alone), {:.3} (models built included)",
+        "  ratio cosim / in-process = {:.3} (steps alone; target <= 1.10), {:.3} (models built included)",
         ratio(cosim, direct),
         ratio(cosim, direct + built)
     );
@@ -157,31 +157,29 @@ fn instruction_ratio(stop: f64, steps: f64) {
         (direct2 - direct) as f64 / steps,
     );
     println!(
-        "  per macro step (runs of {stop} s and {} s, the difference): cosim {c:.0}, in-process {d:.0}; ratio = {:.3} (overhead {:+.1} %, target <= 10 %)",
+        "  per macro step (runs of {stop} s and {} s, the difference: the pose held at rest, substeps of h_int throughout): cosim {c:.0}, in-process {d:.0}; ratio = {:.3} (overhead {:+.1} %)",
         2.0 * stop,
         c / d,
         (c / d - 1.0) * 100.0
     );
 }
 
-/// Today's integration substep of PrrPlant (its default), the sweep's before this change.
-const TODAY_H_INT: &str = "5e-5";
-
-/// (c) Sweep throughput on 1 and 2 threads, measured in one run: today's sweep (instances
-/// made anew for every run, h_int = 0.05 ms) against instances reused (fmi2Reset), alone and
-/// with the SSP's h_int (1/12 ms: halving it changes the positions by < 1e-6 m, tests/accuracy.rs).
-/// The variants alternate, best of `reps` each.
+/// (c) Sweep throughput on 1 and 2 threads, measured in one run: instances reused
+/// (fmi2Reset) with fixed RK4 substeps of the SSP's `h_int` (`h_max` = 0, the sweep before
+/// the longer substeps) against the SSP's substeps (`h_int` near rest, up to `h_max`
+/// elsewhere: the same accuracy, tests/accuracy.rs), with instances reused and made anew.
+/// The variants alternate, best of 3 each.
 fn sweep_throughput(ssp: &Path) {
     use prr_study::sweep::{Instances, PlantBase, Task, random_plant, run_with};
     let p = cosim::system::Prepared::open(ssp).expect("ssp opens");
     let roles = Roles::find(&p).unwrap();
     let base = PlantBase::from_system(&p, &roles).unwrap();
-    let tasks = |today_h_int: bool| -> Vec<Task> {
+    let tasks = |fixed: bool| -> Vec<Task> {
         (0..40)
             .flat_map(|k| {
                 let mut point = random_plant(&base, &roles.plant, 1, k as u64);
-                if today_h_int {
-                    point.push((roles.plant.clone(), "h_int".into(), TODAY_H_INT.into()));
+                if fixed {
+                    point.push((roles.plant.clone(), "h_max".into(), "0".into()));
                 }
                 CONTROLLERS.map(|s| Task {
                     sample: Some(k),
@@ -191,22 +189,18 @@ fn sweep_throughput(ssp: &Path) {
             })
             .collect()
     };
-    let (today_tasks, new_tasks) = (tasks(true), tasks(false));
-    let n = today_tasks.len();
+    let (fixed_tasks, ssp_tasks) = (tasks(true), tasks(false));
+    let n = fixed_tasks.len();
     let variants: [(&str, &[Task], Instances); 3] = [
         (
-            "today: new instances, h_int 0.05 ms",
-            &today_tasks,
-            Instances::New,
-        ),
-        (
-            "instances reused, h_int 0.05 ms",
-            &today_tasks,
+            "before: reused, fixed substeps of h_int",
+            &fixed_tasks,
             Instances::Reused,
         ),
+        ("new instances, the SSP's substeps", &ssp_tasks, Instances::New),
         (
-            "instances reused, h_int 1/12 ms (the SSP's)",
-            &new_tasks,
+            "reused, the SSP's substeps (h_max)",
+            &ssp_tasks,
             Instances::Reused,
         ),
     ];
@@ -243,7 +237,7 @@ fn sweep_throughput(ssp: &Path) {
     }
     for (v, (label, _, _)) in variants.iter().enumerate().skip(1) {
         println!(
-            "  ratio vs today, {label}: {:.2} on 1 thread, {:.2} on 2 threads",
+            "  ratio vs before, {label}: {:.2} on 1 thread, {:.2} on 2 threads",
             best[0][0] / best[v][0],
             best[0][1] / best[v][1]
         );
