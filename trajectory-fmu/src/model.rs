@@ -49,7 +49,29 @@ pub mod vr {
 /// The trajectory, built from the parameters (outputs are a function of time only).
 #[derive(Clone, Debug, Default)]
 pub struct PrrTrajectory {
-    traj: Option<Trajectory>,
+    /// The trajectory with the parameter values it was built from: built again only when a
+    /// value differs (a cache of the parameters, not a state: not saved).
+    traj: Option<Built>,
+}
+
+/// The parameter values, in the order of [`TrajectoryParam`].
+type Params = [f64; TrajectoryParam::COUNT];
+
+/// A trajectory and the parameter values it was built from.
+#[derive(Clone, Debug)]
+struct Built {
+    params: Params,
+    traj: Trajectory,
+}
+
+impl Built {
+    /// True when built from exactly `params` (the same bits: 0.0 and -0.0 differ).
+    fn built_from(&self, params: &Params) -> bool {
+        self.params
+            .iter()
+            .zip(params)
+            .all(|(a, b)| a.to_bits() == b.to_bits())
+    }
 }
 
 fn build(v: &Store) -> Result<Trajectory, ModelError> {
@@ -59,6 +81,22 @@ fn build(v: &Store) -> Result<Trajectory, ModelError> {
     })
     .map_err(|e| ModelError::error(format!("PrrTrajectory: {e}")))?;
     Trajectory::new(params).map_err(|e| ModelError::error(format!("PrrTrajectory: {e}")))
+}
+
+impl PrrTrajectory {
+    /// Builds the trajectory of the parameter values in `v`, unless the one kept was built
+    /// from the same values ([`Trajectory::new`] checks hundreds of poses: initialization
+    /// mode's reads, `initialize` and the first `calculate` would build it three times).
+    fn build_for(&mut self, v: &Store) -> Result<(), ModelError> {
+        let params = v.reals_at(vr::PARAMS);
+        if !self.traj.as_ref().is_some_and(|b| b.built_from(&params)) {
+            self.traj = Some(Built {
+                traj: build(v)?,
+                params,
+            });
+        }
+        Ok(())
+    }
 }
 
 impl Model for PrrTrajectory {
@@ -117,16 +155,16 @@ impl Model for PrrTrajectory {
     }
 
     fn initialize(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
-        self.traj = Some(build(ctx.values)?);
-        Ok(())
+        self.build_for(ctx.values)
     }
 
     fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
-        // Parameters may still change while initializing; a restored instance builds it anew.
+        // Parameters may still change while initializing (built again when one did); a
+        // restored instance builds it anew.
         if ctx.initializing || self.traj.is_none() {
-            self.traj = Some(build(ctx.values)?);
+            self.build_for(ctx.values)?;
         }
-        let Some(traj) = &self.traj else {
+        let Some(Built { traj, .. }) = &self.traj else {
             return Err(ModelError::error("PrrTrajectory: not initialized"));
         };
         let s = traj

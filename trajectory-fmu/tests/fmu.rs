@@ -96,6 +96,70 @@ fn bad_waypoint_is_an_error_with_a_message() {
     unsafe { fmi2FreeInstance(c) };
 }
 
+/// The 12 outputs of `core` at `t`, in value-reference order.
+fn core_outputs(core: &prr::Trajectory, t: f64) -> Vec<f64> {
+    let s = core.sample(t).unwrap();
+    s.q_ref
+        .iter()
+        .chain(s.v_ref.iter())
+        .chain(s.a_ref.iter())
+        .chain(s.x_ref.iter())
+        .copied()
+        .collect()
+}
+
+/// The trajectory is built once for each set of parameter values (a read in initialization
+/// mode, `initialize` and the first output share it): a parameter set after a read in
+/// initialization mode is used all the same, at that mode's next read and after it.
+#[test]
+fn a_parameter_set_after_a_read_in_initialization_mode_is_used() {
+    let sink = LogSink::default();
+    let cb = callbacks(&sink);
+    let g = guid();
+    // SAFETY: valid strings and callbacks.
+    let c =
+        unsafe { fmi2Instantiate(c"traj".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    assert!(!c.is_null(), "{}", sink.text());
+    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+    let vrs: Vec<u32> = (0..12).collect();
+    let mut y = [0.0; 12];
+    let defaults = prr::Trajectory::new(prr::TrajectoryParams::default()).unwrap();
+    assert_eq!(
+        // SAFETY: 12 elements.
+        unsafe { fmi2GetReal(c, vrs.as_ptr(), 12, y.as_mut_ptr()) },
+        fmi2OK
+    );
+    assert_eq!(&y[..], &core_outputs(&defaults, 0.0)[..]);
+    let mut p = prr::TrajectoryParams::default();
+    p.set(prr::TrajectoryParam::Wp1X, 0.006).unwrap();
+    let moved = prr::Trajectory::new(p).unwrap();
+    let vr = ::PrrTrajectory::vr::PARAMS + prr::TrajectoryParam::Wp1X.index() as u32;
+    // SAFETY: one element.
+    assert_eq!(unsafe { fmi2SetReal(c, &vr, 1, &0.006) }, fmi2OK);
+    assert_eq!(
+        // SAFETY: 12 elements.
+        unsafe { fmi2GetReal(c, vrs.as_ptr(), 12, y.as_mut_ptr()) },
+        fmi2OK
+    );
+    assert_eq!(&y[..], &core_outputs(&moved, 0.0)[..]);
+    assert_ne!(&y[..], &core_outputs(&defaults, 0.0)[..]);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+    let (h, mut t) = (1e-3, 0.0);
+    for _ in 0..100 {
+        assert_eq!(
+            // SAFETY: 12 elements.
+            unsafe { fmi2GetReal(c, vrs.as_ptr(), 12, y.as_mut_ptr()) },
+            fmi2OK
+        );
+        assert_eq!(&y[..], &core_outputs(&moved, t)[..], "t = {t}");
+        assert_eq!(fmi2DoStep(c, t, h, 1), fmi2OK);
+        t += h; // the FMU's time after the step is currentCommunicationPoint + h
+    }
+    // SAFETY: valid instance.
+    unsafe { fmi2FreeInstance(c) };
+}
+
 #[test]
 fn model_description_and_readme_table_are_current() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))

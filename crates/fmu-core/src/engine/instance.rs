@@ -69,14 +69,16 @@ pub struct Instance<M: Model, S: Sink> {
     outputs_after_step: bool,
     /// Directory of the unpacked `resources/`, if the master gave a usable URI.
     pub resource_dir: Option<std::path::PathBuf>,
-    /// What the run getters and setters check of each variable, by value reference (empty
-    /// when the table is not indexed by value reference: then they check one by one).
+    /// What the getters and setters of Reals check of each variable, by value reference
+    /// (empty when the table is not indexed by value reference: then they look up each
+    /// variable).
     guards: Vec<Guard>,
 }
 
-/// A variable's checks for a run of Reals ([`Engine::get_real_run`],
-/// [`Engine::check_reals_run`]): the flags of [`Guard::of`], and [min, max] with the
-/// infinities for no bound.
+/// A variable's checks for the getters and setters of Reals ([`Engine::get_real`],
+/// [`Engine::check_reals`] and their runs): the flags of [`Guard::of`], and [min, max] with
+/// the infinities for no bound. A call whose every value passes them needs no lookup of a
+/// [`Variable`]; any other is checked one by one, which finds and reports the first bad one.
 #[derive(Clone, Copy, Debug)]
 struct Guard {
     flags: u8,
@@ -108,6 +110,22 @@ impl Guard {
             min: v.min.filter(|m| !m.is_nan()).unwrap_or(f64::NEG_INFINITY),
             max: v.max.filter(|m| !m.is_nan()).unwrap_or(f64::INFINITY),
         }
+    }
+
+    /// The flags a getter of Reals needs in `state` (an output has no value before
+    /// initialization mode).
+    fn readable_in(state: State) -> u8 {
+        match state {
+            State::Instantiated => Self::REAL | Self::READ_BEFORE_INIT,
+            _ => Self::REAL,
+        }
+    }
+
+    /// True when `x` passes every check of a setter that needs `need`: the flags, finite,
+    /// within [min, max].
+    #[inline]
+    fn accepts(&self, need: u8, x: f64) -> bool {
+        self.flags & need == need && x.is_finite() && x >= self.min && x <= self.max
     }
 
     /// The flags a setter needs in `state`.
@@ -183,12 +201,14 @@ pub trait Engine<S: Sink>: Send {
     fn refresh(&mut self, func: &str) -> Status;
 
     /// GetReal (`func` names it in messages): recomputes the outputs if inputs changed, then
-    /// copies the values of `vrs` to `out`.
+    /// copies the values of `vrs` to `out`. When every one is a readable Real (its
+    /// [`Guard`]), without looking up a variable; otherwise one by one, reporting the first
+    /// that is not.
     fn get_real(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status;
 
     /// [`Self::get_real`] of a run of consecutive value references (an FMI 3.0 array, or
     /// several arrays in a row): the same values, checks and messages, but when every
-    /// variable of the run is a readable Real, one slice copy instead of a lookup per
+    /// variable of the run is a readable Real, one slice copy instead of a copy per
     /// element; otherwise [`Self::get_real`] itself finds and reports the first bad one.
     fn get_real_run(&mut self, func: &str, vrs: &[u32], out: &mut [f64]) -> Status;
 
@@ -196,13 +216,14 @@ pub trait Engine<S: Sink>: Send {
     fn get_ints(&mut self, func: &str, acc: Accessor, vrs: &[u32], out: &mut [i32]) -> Status;
 
     /// The checks of SetReal without applying anything (type, settable in this state,
-    /// finite, within min/max); `Err` has been logged.
+    /// finite, within min/max); `Err` has been logged. A call whose every value passes its
+    /// variable's [`Guard`] looks up no variable; any other is checked one by one.
     fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status>;
 
     /// [`Self::check_reals`] of a run of consecutive value references (see
     /// [`Self::get_real_run`]): when every variable of the run is a Real settable in this
-    /// state and every value is finite and within its [min, max], no lookup per element;
-    /// otherwise [`Self::check_reals`] itself finds and reports the first bad one.
+    /// state and every value is finite and within its [min, max], the guards of the run in
+    /// one slice; otherwise [`Self::check_reals`] itself finds and reports the first bad one.
     fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status>;
 
     /// [`Self::apply_reals`] of a run checked by [`Self::check_reals_run`]: one slice copy.
@@ -486,6 +507,29 @@ impl<M: Model, S: Sink> Instance<M, S> {
             .then_some(r)
     }
 
+    /// The guard of value reference `vr` (`None`: unknown, or a table not indexed by value
+    /// reference).
+    #[inline]
+    fn guard(&self, vr: u32) -> Option<&Guard> {
+        self.guards.get(vr as usize)
+    }
+
+    /// True when every one of `vrs` is a variable whose guard has the flags `need`.
+    #[inline]
+    fn all_have(&self, vrs: &[u32], need: u8) -> bool {
+        vrs.iter()
+            .all(|&vr| self.guard(vr).is_some_and(|g| g.flags & need == need))
+    }
+
+    /// True when every pair of `vrs` and `vals` passes its guard for a setter that needs
+    /// `need` ([`Guard::accepts`]).
+    #[inline]
+    fn all_accept(&self, vrs: &[u32], vals: &[f64], need: u8) -> bool {
+        vrs.iter()
+            .zip(vals)
+            .all(|(&vr, &x)| self.guard(vr).is_some_and(|g| g.accepts(need, x)))
+    }
+
     /// GetFMUstate: a copy of the whole instance state.
     pub fn get_fmu_state(&self) -> Snapshot<M> {
         self.cur.clone()
@@ -673,6 +717,13 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
         if st > Status::Warning {
             return st;
         }
+        let n = vrs.len().min(out.len());
+        if self.all_have(&vrs[..n], Guard::readable_in(self.cur.state)) {
+            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                *o = self.cur.values.reals[*vr as usize];
+            }
+            return Status::Ok;
+        }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             if let Err(s) = self.lookup_value(func, *vr, Accessor::Real) {
                 return s;
@@ -687,10 +738,7 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
             return st;
         }
         if let Some(r) = self.run(vrs, out.len()) {
-            let need = match self.cur.state {
-                State::Instantiated => Guard::REAL | Guard::READ_BEFORE_INIT,
-                _ => Guard::REAL,
-            };
+            let need = Guard::readable_in(self.cur.state);
             if self.guards[r.clone()]
                 .iter()
                 .all(|g| g.flags & need == need)
@@ -715,6 +763,9 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
         Status::Ok
     }
     fn check_reals(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
+        if self.all_accept(vrs, vals, Guard::settable_in(self.cur.state)) {
+            return Ok(());
+        }
         for (vr, x) in vrs.iter().zip(vals) {
             let v = self.lookup(func, *vr, Accessor::Real)?;
             self.check_settable(func, v)?;
@@ -740,9 +791,10 @@ impl<M: Model, S: Sink> Engine<S> for Instance<M, S> {
     fn check_reals_run(&self, func: &str, vrs: &[u32], vals: &[f64]) -> Result<(), Status> {
         if let Some(r) = self.run(vrs, vals.len()) {
             let need = Guard::settable_in(self.cur.state);
-            let ok = self.guards[r].iter().zip(vals).all(|(g, x)| {
-                g.flags & need == need && x.is_finite() && *x >= g.min && *x <= g.max
-            });
+            let ok = self.guards[r]
+                .iter()
+                .zip(vals)
+                .all(|(g, x)| g.accepts(need, *x));
             if ok {
                 return Ok(());
             }
