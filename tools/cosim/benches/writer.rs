@@ -1,9 +1,10 @@
 //! Benchmark of the result writer alone, printed as ratios measured in one run: rows of 34
 //! columns (the triangle's `time` plus 33 outputs), values of every digit count as a
-//! simulation gives them, written by [`CsvWriter`] (zmij, one byte buffer per row) against the
-//! previous writer's formatting (`write!("{v:?}")` into a `String`, kept here only as the
-//! baseline), both into a 64 KiB-buffered file; 200 000 rows, interleaved rounds, the median.
-//! The target is at most 1 us per row.
+//! simulation gives them, written by [`CsvWriter`] (zmij, formatted straight into its 1 MiB
+//! buffer) against the previous writer's formatting (`write!("{v:?}")` into a `String`, kept
+//! here only as the baseline, into a 64 KiB-buffered file), and zmij's formatting of the same
+//! values alone, which bounds the writer; 200 000 rows, interleaved rounds, the median. The
+//! target is at most 1 us per row.
 //!
 //! Run: `cargo bench -p cosim --bench writer`.
 use std::fmt::Write as _;
@@ -59,6 +60,22 @@ fn new_rows(path: &std::path::Path, rows: &[[f64; COLUMNS]]) -> f64 {
     t0.elapsed().as_secs_f64() / rows.len() as f64
 }
 
+/// zmij alone: every value of every row formatted (the call `CsvWriter` makes for 99 % of these
+/// values; the 1 % in [1e-5, 1e-4) it writes with `{:?}`), the text's length summed so that
+/// nothing is optimized away; no copy, no separators, no file. What the writer cannot go below.
+fn formatting_alone(rows: &[[f64; COLUMNS]]) -> f64 {
+    let mut buf = zmij::Buffer::new();
+    let mut bytes = 0usize;
+    let t0 = Instant::now();
+    for r in rows {
+        for v in std::hint::black_box(r) {
+            bytes += buf.format_finite(*v).len();
+        }
+    }
+    std::hint::black_box(bytes);
+    t0.elapsed().as_secs_f64() / rows.len() as f64
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -74,12 +91,13 @@ fn main() {
         .collect();
     let d = tempfile::tempdir().unwrap();
     let (a, b) = (d.path().join("old.csv"), d.path().join("new.csv"));
-    let (mut old, mut new) = (Vec::new(), Vec::new());
+    let (mut old, mut new, mut fmt) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..ROUNDS {
         old.push(old_rows(&a, &rows));
         new.push(new_rows(&b, &rows));
+        fmt.push(formatting_alone(&rows));
     }
-    let (o, n) = (median(old) * 1e6, median(new) * 1e6);
+    let (o, n, f) = (median(old) * 1e6, median(new) * 1e6, median(fmt) * 1e6);
     let body = |p: &std::path::Path| {
         let s = std::fs::read_to_string(p).unwrap();
         s.split_once('\n').unwrap().1.to_string()
@@ -99,6 +117,10 @@ fn main() {
     );
     println!("  CsvWriter (zmij)         {n:.3} us per row");
     println!("  previous ({{:?}} + String) {o:.3} us per row");
+    println!(
+        "  formatting alone (zmij)  {f:.3} us per row ({:.1} ns per value)",
+        f * 1e3 / COLUMNS as f64
+    );
     println!("  previous / CsvWriter = {:.2}", o / n);
     println!("  rows whose text differs (a tie between two shortest forms): {differing} of {ROWS}");
 }

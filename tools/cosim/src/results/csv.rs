@@ -9,22 +9,45 @@ use super::record::{ColumnType, Recorder, ResultsError};
 /// The longest a computed row waits in the writer's buffer before it reaches the file.
 pub const FLUSH_INTERVAL: Duration = Duration::from_secs(1);
 
+/// The writer's buffer: the rows reach the file in writes of this size. The kernel's cost per
+/// byte falls with the size of the write (`cargo bench -p cosim --bench writer`: the rows cost
+/// about 0.1 us more each in writes of 64 KiB, no less in writes of 4 MiB). Where the
+/// allocator maps it fresh (glibc does for a process's first this large), its pages are touched
+/// only as rows fill them.
+const BUFFER: usize = 1 << 20;
+
+/// Bytes a value takes at most in a row of only Reals and integer-valued Integers, its comma
+/// included: the longest f64 in shortest form is 24 characters (`-2.2250738585072014e-308`),
+/// an integer below 9e15 17.
+const ROOM: usize = 25;
+
 /// Rows written as they come: header `"time","a","b"` (as fmpy's `write_csv`), values in the
 /// shortest representation that reads back to the same f64 (a CSV is a bit-exact record):
-/// `0.001`, `1.0`, as Rust's `{:?}` writes them (see [`push_real`]); the columns of
+/// `0.001`, `1.0`, as Rust's `{:?}` writes them (see [`put_real`]); the columns of
 /// Integer and Enumeration variables as integers (`1`, as fmpy writes them; a row holds them
 /// as f64, exact for every i32).
 /// Buffered, and flushed at least every [`FLUSH_INTERVAL`], so what was computed is on disk
 /// even if the process is killed; memory does not grow with the run, and a row allocates
-/// nothing.
+/// nothing: each value is formatted straight into the buffer that goes to the file.
 pub struct CsvWriter {
     path: PathBuf,
-    file: std::io::BufWriter<std::fs::File>,
-    line: Vec<u8>,
+    file: std::fs::File,
+    /// The rows not yet in the file are `buf[..len]`; one row fits after them (its room
+    /// checked before it is formatted).
+    buf: Box<[u8]>,
+    len: usize,
     floats: Floats,
+    /// The second set, for [`put_reals`].
+    floats2: Floats,
     ints: itoa::Buffer,
     /// Per column: written as an integer.
     integer: Vec<bool>,
+    /// Some column is written as an integer; decided once: a row of only Reals takes the loop
+    /// without the per-column check.
+    typed: bool,
+    /// A row with a non-integer value in an Integer column (never, for an Integer variable),
+    /// whose text has no bound: formatted here first.
+    line: Vec<u8>,
     last_flush: Instant,
     rows: u64,
 }
@@ -53,23 +76,25 @@ impl CsvWriter {
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).map_err(err)?;
         }
-        let f = std::fs::File::create(path).map_err(err)?;
-        let mut w = CsvWriter {
+        let mut file = std::fs::File::create(path).map_err(err)?;
+        let header: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
+        let header = header.join(",") + "\n";
+        file.write_all(header.as_bytes()).map_err(err)?;
+        let integer: Vec<bool> = types.iter().map(|t| *t == ColumnType::Integer).collect();
+        Ok(CsvWriter {
             path: path.to_path_buf(),
-            file: std::io::BufWriter::with_capacity(1 << 16, f),
-            // The longest f64 in shortest form is 24 characters (`-2.2250738585072014e-308`),
-            // an i32 11: one comma each and the newline, so no row ever grows the line.
-            line: Vec::with_capacity(25 * names.len() + 1),
+            file,
+            buf: vec![0; BUFFER.max(row_room(names.len()))].into_boxed_slice(),
+            len: 0,
             floats: Floats::default(),
+            floats2: Floats::default(),
             ints: itoa::Buffer::new(),
-            integer: types.iter().map(|t| *t == ColumnType::Integer).collect(),
+            typed: integer.contains(&true),
+            integer,
+            line: Vec::new(),
             last_flush: Instant::now(),
             rows: 0,
-        };
-        let header: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
-        writeln!(w.file, "{}", header.join(",")).map_err(err)?;
-        w.flush()?;
-        Ok(w)
+        })
     }
 
     fn err(&self) -> impl FnOnce(std::io::Error) -> ResultsError + '_ {
@@ -92,18 +117,25 @@ impl CsvWriter {
     /// Push the buffer to the file.
     pub fn flush(&mut self) -> Result<(), ResultsError> {
         self.last_flush = Instant::now();
-        let r = self.file.flush();
-        r.map_err(self.err())
+        self.write_out()
     }
 
     /// Flush and close.
     pub fn finish(mut self) -> Result<(), ResultsError> {
         self.flush()
     }
-}
 
-impl Recorder for CsvWriter {
-    fn record(&mut self, row: &[f64]) -> Result<(), ResultsError> {
+    /// The buffered rows to the file (what a failed write left is dropped: the run ends).
+    fn write_out(&mut self) -> Result<(), ResultsError> {
+        let r = self.file.write_all(&self.buf[..self.len]);
+        self.len = 0;
+        r.map_err(self.err())
+    }
+
+    /// The row in `self.line`, the rare way (see [`CsvWriter::line`]).
+    #[cold]
+    #[inline(never)]
+    fn record_via_line(&mut self, row: &[f64]) -> Result<(), ResultsError> {
         self.line.clear();
         for (j, v) in row.iter().enumerate() {
             if j > 0 {
@@ -116,8 +148,70 @@ impl Recorder for CsvWriter {
             }
         }
         self.line.push(b'\n');
-        let r = self.file.write_all(&self.line);
-        r.map_err(self.err())?;
+        if self.len + self.line.len() > self.buf.len() {
+            self.write_out()?;
+        }
+        if self.line.len() > self.buf.len() {
+            let r = self.file.write_all(&self.line);
+            return r.map_err(self.err());
+        }
+        self.buf[self.len..self.len + self.line.len()].copy_from_slice(&self.line);
+        self.len += self.line.len();
+        Ok(())
+    }
+}
+
+/// The most bytes a row of `columns` values takes (newline included), but for a non-integer
+/// value in an Integer column.
+fn row_room(columns: usize) -> usize {
+    ROOM * columns + 1
+}
+
+impl Recorder for CsvWriter {
+    fn record(&mut self, row: &[f64]) -> Result<(), ResultsError> {
+        let room = row_room(row.len());
+        if self.len + room > self.buf.len() {
+            self.write_out()?;
+            if room > self.buf.len() {
+                // A row longer than the header (a caller's error): room for it, once.
+                self.buf = vec![0; room].into_boxed_slice();
+            }
+        }
+        let out = &mut self.buf[self.len..self.len + room];
+        let mut i = 0;
+        if !self.typed {
+            i = put_reals(out, row, &mut self.floats, &mut self.floats2);
+        } else {
+            for (j, v) in row.iter().enumerate() {
+                if self.integer.get(j) == Some(&true) {
+                    match put_integer(out, i, *v, &mut self.ints) {
+                        Some(end) => i = end,
+                        None => {
+                            self.record_via_line(row)?;
+                            return self.recorded();
+                        }
+                    }
+                } else {
+                    i = put_real(out, i, *v, &mut self.floats);
+                }
+                out[i] = b',';
+                i += 1;
+            }
+        }
+        // The last comma becomes the newline (an empty row is a newline alone).
+        if i == 0 {
+            i = 1;
+        }
+        out[i - 1] = b'\n';
+        self.len += i;
+        self.recorded()
+    }
+}
+
+impl CsvWriter {
+    /// A row is in: counted, and the buffer flushed if the last flush is [`FLUSH_INTERVAL`] old.
+    #[inline]
+    fn recorded(&mut self) -> Result<(), ResultsError> {
         self.rows += 1;
         if self.last_flush.elapsed() >= FLUSH_INTERVAL {
             self.flush()?;
@@ -126,25 +220,115 @@ impl Recorder for CsvWriter {
     }
 }
 
-/// Append `v` in the shortest form that reads back to the same f64 (`1.0`, `0.001`, `1e-7`,
-/// `1e16`), in the form of Rust's `{:?}`, which earlier files have. `zmij` writes every value
-/// below 1e16 that way but those in [1e-5, 1e-4) (`0.00001`, where `{:?}` writes `1e-5`); from
-/// 1e16 on it writes `1e+16`, so `ryu` writes those (`1e16`); the values in [1e-5, 1e-4), NaN
-/// and the infinities go through `{:?}` (rare; still no allocation). Where the exact value lies
-/// halfway between two shortest forms of 16 or 17 significant digits (about 1.5 in 10^4 random
-/// doubles), zmij and ryu may choose the other one than `{:?}`: the last digit differs, the
-/// f64 read back is the same.
+/// Write `v` at `out[i..]` in the shortest form that reads back to the same f64 (`1.0`,
+/// `0.001`, `1e-7`, `1e16`), in the form of Rust's `{:?}`, which earlier files have; return the
+/// end. At most 24 bytes. `zmij` writes every value below 1e16 that way but those in
+/// [1e-5, 1e-4) (`0.00001`, where `{:?}` writes `1e-5`); from 1e16 on it writes `1e+16`, so
+/// `ryu` writes those (`1e16`); the values in [1e-5, 1e-4), NaN and the infinities go through
+/// `{:?}` (rare; still no allocation). Where the exact value lies halfway between two shortest
+/// forms of 16 or 17 significant digits (about 1.5 in 10^4 random doubles), zmij and ryu may
+/// choose the other one than `{:?}`: the last digit differs, the f64 read back is the same.
 #[inline]
-pub(crate) fn push_real(line: &mut Vec<u8>, v: f64, bufs: &mut Floats) {
+pub(crate) fn put_real(out: &mut [u8], i: usize, v: f64, bufs: &mut Floats) -> usize {
+    put_text(out, i, real_text(v, bufs), v)
+}
+
+/// The text of `v` by [`put_real`]'s rule, in `bufs`; `None` where it is `{:?}`'s.
+#[inline(always)]
+fn real_text(v: f64, bufs: &mut Floats) -> Option<&[u8]> {
     let a = v.abs();
     if a < 1e-5 || (1e-4..1e16).contains(&a) {
-        line.extend_from_slice(bufs.zmij.format_finite(v).as_bytes());
+        Some(bufs.zmij.format_finite(v).as_bytes())
     } else if a.is_finite() && a >= 1e16 {
-        line.extend_from_slice(bufs.ryu.format_finite(v).as_bytes());
+        Some(bufs.ryu.format_finite(v).as_bytes())
     } else {
-        // Writing into a Vec cannot fail.
-        let _ = write!(line, "{v:?}");
+        None
     }
+}
+
+/// [`real_text`]'s `text` of `v` at `out[i..]`; return the end.
+#[inline(always)]
+fn put_text(out: &mut [u8], i: usize, text: Option<&[u8]>, v: f64) -> usize {
+    match text {
+        Some(text) => put_short(out, i, text),
+        None => put_debug(out, i, v),
+    }
+}
+
+/// A row of Reals at `out[0..]`, each value followed by a comma, as [`put_real`] writes them;
+/// return the end. Each text is copied one value after it was formatted, the values
+/// alternating between the buffers `a` and `b`: a text read right after the formatter wrote it
+/// (in stores of other sizes than the copy's loads, so store forwarding fails) waits for those
+/// stores to reach the cache, about 0.1 us per row of 34; one value later they have.
+#[inline]
+fn put_reals(out: &mut [u8], row: &[f64], a: &mut Floats, b: &mut Floats) -> usize {
+    let mut i = 0;
+    // The value formatted in `b` but not copied yet.
+    let mut pending: Option<(Option<&[u8]>, f64)> = None;
+    for pair in row.chunks(2) {
+        let first = real_text(pair[0], a);
+        if let Some((text, v)) = pending.take() {
+            i = put_text(out, i, text, v);
+            out[i] = b',';
+            i += 1;
+        }
+        if let Some(&v) = pair.get(1) {
+            pending = Some((real_text(v, b), v));
+        }
+        i = put_text(out, i, first, pair[0]);
+        out[i] = b',';
+        i += 1;
+    }
+    if let Some((text, v)) = pending {
+        i = put_text(out, i, text, v);
+        out[i] = b',';
+        i += 1;
+    }
+    i
+}
+
+/// Copy `text` (a value's, at most 24 bytes) to `out[i..]`; return the end. Two fixed-size
+/// copies that overlap, inlined, instead of a call of `memcpy` for every value (0.02 us per
+/// row of 34).
+#[inline(always)]
+fn put_short(out: &mut [u8], i: usize, text: &[u8]) -> usize {
+    let n = text.len();
+    let to = &mut out[i..i + n];
+    if n > 32 {
+        to.copy_from_slice(text);
+    } else if n >= 16 {
+        to[..16].copy_from_slice(&text[..16]);
+        to[n - 16..].copy_from_slice(&text[n - 16..]);
+    } else if n >= 8 {
+        to[..8].copy_from_slice(&text[..8]);
+        to[n - 8..].copy_from_slice(&text[n - 8..]);
+    } else if n >= 4 {
+        to[..4].copy_from_slice(&text[..4]);
+        to[n - 4..].copy_from_slice(&text[n - 4..]);
+    } else {
+        for (t, b) in to.iter_mut().zip(text) {
+            *t = *b;
+        }
+    }
+    i + n
+}
+
+/// `{:?}` at `out[i..]`, for [`put_real`]; return the end.
+#[cold]
+#[inline(never)]
+fn put_debug(out: &mut [u8], i: usize, v: f64) -> usize {
+    let mut rest = &mut out[i..];
+    let room = rest.len();
+    // At most 24 bytes, which the caller has room for.
+    let _ = write!(rest, "{v:?}");
+    i + room - rest.len()
+}
+
+/// [`put_real`] appended to a `Vec`.
+pub(crate) fn push_real(line: &mut Vec<u8>, v: f64, bufs: &mut Floats) {
+    let mut text = [0; ROOM];
+    let end = put_real(&mut text, 0, v, bufs);
+    line.extend_from_slice(&text[..end]);
 }
 
 /// The float formatters' buffers (no allocation per value).
@@ -154,11 +338,28 @@ pub(crate) struct Floats {
     ryu: ryu::Buffer,
 }
 
+/// Whether `v` is written as an integer (`{}` of the `i64`, at most 17 bytes): a value that
+/// is not an integer is written as `{}` of the f64 (see [`push_integer`]).
+#[inline]
+fn integer_valued(v: f64) -> bool {
+    v.fract() == 0.0 && v.abs() < 9.0e15 && !(v == 0.0 && v.is_sign_negative())
+}
+
+/// Write an integer-valued `v` at `out[i..]` as an integer (`1`, `-2147483648`), as `{}`
+/// writes it; return the end, or `None` for a value that is not an integer (it never is, for
+/// a column of an Integer variable; see [`push_integer`]).
+#[inline]
+fn put_integer(out: &mut [u8], i: usize, v: f64, buf: &mut itoa::Buffer) -> Option<usize> {
+    if !integer_valued(v) {
+        return None;
+    }
+    Some(put_short(out, i, buf.format(v as i64).as_bytes()))
+}
+
 /// Append an integer-valued `v` as an integer (`1`, `-2147483648`), as `{}` writes it; a value
 /// that is not an integer (it never is, for a column of an Integer variable) as `{}` too.
-#[inline]
 fn push_integer(line: &mut Vec<u8>, v: f64, buf: &mut itoa::Buffer) {
-    if v.fract() == 0.0 && v.abs() < 9.0e15 && !(v == 0.0 && v.is_sign_negative()) {
+    if integer_valued(v) {
         line.extend_from_slice(buf.format(v as i64).as_bytes());
     } else {
         let _ = write!(line, "{v}");
@@ -168,7 +369,7 @@ fn push_integer(line: &mut Vec<u8>, v: f64, buf: &mut itoa::Buffer) {
 impl Drop for CsvWriter {
     fn drop(&mut self) {
         // Whatever ends the run (an error, an interrupt), the rows computed reach the file.
-        let _ = self.file.flush();
+        let _ = self.file.write_all(&self.buf[..self.len]);
     }
 }
 
@@ -281,6 +482,56 @@ mod tests {
             push_integer(&mut line, v, &mut buf);
             assert_eq!(std::str::from_utf8(&line).unwrap(), format!("{v}"), "{v:e}");
         }
+    }
+
+    #[test]
+    fn rows_past_the_buffer_and_the_rare_rows_are_written_as_a_line_of_them_would_be() {
+        let d = tempfile::tempdir().unwrap();
+        let path = d.path().join("r.csv");
+        let names: Vec<String> = ["time", "x", "n"].map(String::from).into();
+        let types = [ColumnType::Real, ColumnType::Real, ColumnType::Integer];
+        let mut w = CsvWriter::create_typed(&path, &names, &types).unwrap();
+        let (mut floats, mut ints) = (Floats::default(), itoa::Buffer::new());
+        let mut expected = b"\"time\",\"x\",\"n\"\n".to_vec();
+        let mut rows: Vec<Vec<f64>> = Vec::new();
+        // Past the buffer twice; then a non-integer in the Integer column (of no bounded
+        // length: `{}` of 1e300 has 301 digits), a NaN, an empty row, a row longer than the
+        // header.
+        for k in 0..(2 * BUFFER / 25) {
+            let t = k as f64 * 1e-3;
+            rows.push(vec![t, (t * 1.37).sin() * 1e-5, k as f64]);
+        }
+        rows.push(vec![1.0, 2.5e-5, 0.5]);
+        rows.push(vec![1.0, f64::NAN, 1e300]);
+        rows.push(vec![]);
+        rows.push(vec![1.0, -0.0, -0.0, 3.0, 1e16]);
+        for r in &rows {
+            w.record(r).unwrap();
+            for (j, v) in r.iter().enumerate() {
+                if j > 0 {
+                    expected.push(b',');
+                }
+                if j == 2 {
+                    push_integer(&mut expected, *v, &mut ints);
+                } else {
+                    push_real(&mut expected, *v, &mut floats);
+                }
+            }
+            expected.push(b'\n');
+        }
+        assert_eq!(w.rows(), rows.len() as u64);
+        w.finish().unwrap();
+        let text = std::fs::read(&path).unwrap();
+        assert!(text.len() > 2 * BUFFER);
+        assert!(text == expected, "the file differs from the rows' text");
+        let tail = format!(
+            "\n1.0,2.5e-5,0.5\n1.0,NaN,{}\n\n1.0,-0.0,-0,3.0,1e16\n",
+            1e300
+        );
+        assert_eq!(
+            std::str::from_utf8(&text[text.len() - tail.len()..]).unwrap(),
+            tail
+        );
     }
 
     #[test]
