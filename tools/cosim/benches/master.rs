@@ -390,25 +390,27 @@ fn side_by_side(chain: &Path) {
         return;
     }
     let ssp = root().join("target/ssp");
-    println!("cosim vs Ecos and libcosim, each without result files (10 000 - 1 000 macro steps):");
+    println!(
+        "cosim vs Ecos and libcosim, each without result files, over the same macro steps: the chain's 1 000-10 000; the triangle's 100-700 (0.1-0.7 s: the path, then the pose held from 0.607 s) and 1 000-10 000 (the pose held at rest, where the plant takes substeps of h_int throughout):"
+    );
+    let tri = |file: &str, set: &str, steps: &str| {
+        format!("{}:0.001:{set}:{steps}", ssp.join(file).display())
+    };
+    let mut systems = vec![format!("{}:0.001::1000:10000", chain.display())];
+    for (file, set) in [
+        ("PrrTriangle.ssp", "synchronous"),
+        ("PrrTriangle_pid.ssp", "pid"),
+        ("PrrTriangle_adaptive.ssp", "adaptive"),
+    ] {
+        systems.push(tri(file, set, "100:700"));
+    }
+    systems.push(tri("PrrTriangle.ssp", "synchronous", "1000:10000"));
     let status = Command::new(py)
         .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/side_by_side.py"))
         .arg("--cosim")
         .arg(env!("CARGO_BIN_EXE_cosim"))
-        .args(["--short", "1000", "--long", "10000"])
-        .arg(format!("{}:0.001", chain.display()))
-        .arg(format!(
-            "{}:0.001:synchronous",
-            ssp.join("PrrTriangle.ssp").display()
-        ))
-        .arg(format!(
-            "{}:0.001:pid",
-            ssp.join("PrrTriangle_pid.ssp").display()
-        ))
-        .arg(format!(
-            "{}:0.001:adaptive",
-            ssp.join("PrrTriangle_adaptive.ssp").display()
-        ))
+        .args(["--rounds", "11"])
+        .args(&systems)
         .status()
         .expect("python runs");
     assert!(status.success(), "benches/side_by_side.py failed");

@@ -267,7 +267,7 @@ fn run(system: &Path, set: Option<&str>, args: &RunArgs, out: &Path) -> Result<E
     };
     match outcome {
         Ok(o) => {
-            eprintln!("{rows} rows {written} ({secs:.2} s); {o}");
+            eprintln!("{rows} rows {written} ({}); {o}", run_time(secs));
             Ok(ExitCode::SUCCESS)
         }
         Err(e @ SimError::Interrupted { .. }) => {
@@ -276,6 +276,16 @@ fn run(system: &Path, set: Option<&str>, args: &RunArgs, out: &Path) -> Result<E
         }
         // A model failure (or a failure to record): exit 1, the rows so far kept.
         Err(e) => bail!("the run stopped early ({rows} rows up to there {kept}): {e}"),
+    }
+}
+
+/// The run's wall time for its closing line: milliseconds to 1 us below a second
+/// (`2.314 ms`), else seconds (`1.23 s`).
+fn run_time(secs: f64) -> String {
+    if secs < 1.0 {
+        format!("{:.3} ms", secs * 1e3)
+    } else {
+        format!("{secs:.2} s")
     }
 }
 
