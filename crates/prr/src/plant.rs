@@ -282,7 +282,8 @@ impl Plant {
         tau_sat: &Vector3<f64>,
         dist: &Vector3<f64>,
     ) -> Result<Vector3<f64>, KinematicsError> {
-        self.accel_task_space(x, xd, tau_sat, dist).map(|(xdd, _)| xdd)
+        self.accel_task_space(x, xd, tau_sat, dist)
+            .map(|(xdd, _)| xdd)
     }
 
     /// [`Plant::accel`] and the task-space terms it was computed from.

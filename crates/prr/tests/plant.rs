@@ -433,12 +433,24 @@ fn longer_substeps_away_from_rest_cost_no_accuracy() {
     assert!(base.h_max > base.h_int);
     for h in [0.25e-3, 1e-3, 2e-3] {
         let fixed = PlantParams { h_max: 0.0, ..base };
-        let fine = run_triangle(PlantParams { h_int: base.h_int / 2.0, ..fixed }, h, 0.7);
+        let fine = run_triangle(
+            PlantParams {
+                h_int: base.h_int / 2.0,
+                ..fixed
+            },
+            h,
+            0.7,
+        );
         let d_fixed = max_position_diff(&run_triangle(fixed, h, 0.7).poses, &fine.poses);
         let d_adaptive = max_position_diff(&run_triangle(base, h, 0.7).poses, &fine.poses);
-        println!("step {h:e} s: max |dp| vs fixed h_int / 2: fixed h_int {d_fixed:.3e} m, h_max {d_adaptive:.3e} m");
+        println!(
+            "step {h:e} s: max |dp| vs fixed h_int / 2: fixed h_int {d_fixed:.3e} m, h_max {d_adaptive:.3e} m"
+        );
         assert!(d_adaptive < 1e-6, "{d_adaptive:e}");
-        assert!((d_adaptive - d_fixed).abs() < 1e-9, "{d_adaptive:e} vs {d_fixed:e}");
+        assert!(
+            (d_adaptive - d_fixed).abs() < 1e-9,
+            "{d_adaptive:e} vs {d_fixed:e}"
+        );
     }
 }
 

@@ -197,7 +197,11 @@ fn sweep_throughput(ssp: &Path) {
             &fixed_tasks,
             Instances::Reused,
         ),
-        ("new instances, the SSP's substeps", &ssp_tasks, Instances::New),
+        (
+            "new instances, the SSP's substeps",
+            &ssp_tasks,
+            Instances::New,
+        ),
         (
             "reused, the SSP's substeps (h_max)",
             &ssp_tasks,

@@ -61,7 +61,10 @@ fn the_ssps_substeps_are_within_a_micrometre_of_half_as_long_fixed_ones() {
     let ssp = require!(artifacts::triangle_ssp());
     let p = Prepared::open(&ssp).unwrap();
     let (h, h_max) = (bound_real(&p, "h_int"), bound_real(&p, "h_max"));
-    assert!(h_max > h, "the SSP binds h_max = {h_max} <= h_int = {h}: fixed substeps");
+    assert!(
+        h_max > h,
+        "the SSP binds h_max = {h_max} <= h_int = {h}: fixed substeps"
+    );
     for set in CONTROLLERS {
         let ssp_run = run(&p, set, h, h_max);
         let (fixed, fine) = (run(&p, set, h, 0.0), run(&p, set, h / 2.0, 0.0));
