@@ -7,6 +7,7 @@ use ::PrrTrajectory::{
 };
 use fmi2::testing::{LogSink, callbacks};
 use fmi2::types::fmi2Status::*;
+use fmi2::types::{fmi2CallbackFunctions, fmi2Component};
 use std::ffi::CString;
 
 fn guid() -> CString {
@@ -19,15 +20,21 @@ fn guid() -> CString {
     .unwrap()
 }
 
+/// A co-simulation instance "traj" with the model's GUID and the callbacks `cb` (which must
+/// outlive it), logging into `sink`.
+fn instantiate(cb: &fmi2CallbackFunctions, sink: &LogSink) -> fmi2Component {
+    let g = guid();
+    // SAFETY: valid strings and callbacks.
+    let c = unsafe { fmi2Instantiate(c"traj".as_ptr(), 1, g.as_ptr(), std::ptr::null(), cb, 0, 0) };
+    assert!(!c.is_null(), "{}", sink.text());
+    c
+}
+
 #[test]
 fn outputs_equal_the_core_trajectory_at_every_step() {
     let sink = LogSink::default();
     let cb = callbacks(&sink);
-    let g = guid();
-    // SAFETY: valid strings and callbacks.
-    let c =
-        unsafe { fmi2Instantiate(c"traj".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
-    assert!(!c.is_null(), "{}", sink.text());
+    let c = instantiate(&cb, &sink);
     assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
@@ -72,10 +79,7 @@ fn outputs_equal_the_core_trajectory_at_every_step() {
 fn bad_waypoint_is_an_error_with_a_message() {
     let sink = LogSink::default();
     let cb = callbacks(&sink);
-    let g = guid();
-    // SAFETY: valid strings and callbacks.
-    let c =
-        unsafe { fmi2Instantiate(c"traj".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c = instantiate(&cb, &sink);
     let vr = ::PrrTrajectory::vr::PARAMS + prr::TrajectoryParam::Wp2X.index() as u32;
     assert_eq!(
         // SAFETY: one element.
@@ -115,11 +119,7 @@ fn core_outputs(core: &prr::Trajectory, t: f64) -> Vec<f64> {
 fn a_parameter_set_after_a_read_in_initialization_mode_is_used() {
     let sink = LogSink::default();
     let cb = callbacks(&sink);
-    let g = guid();
-    // SAFETY: valid strings and callbacks.
-    let c =
-        unsafe { fmi2Instantiate(c"traj".as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
-    assert!(!c.is_null(), "{}", sink.text());
+    let c = instantiate(&cb, &sink);
     assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
     let vrs: Vec<u32> = (0..12).collect();

@@ -309,8 +309,8 @@ impl Plant {
         }
     }
 
-    /// The first RK4 stage at the current state: `X''` and the joint accelerations
-    /// `q'' = J X'' + J'X'` (for [`Plant::substep_length`]).
+    /// The first RK4 stage at the current state: `X''`, and the joint accelerations
+    /// `q'' = J X'' + J'X'` that [`Plant::substep_length`] needs (a few products more).
     fn first_stage(
         &self,
         t: f64,
@@ -383,22 +383,6 @@ impl Plant {
         Ok(())
     }
 
-    /// One RK4 substep of length `h` from the current state at time `t`.
-    fn fixed_substep(
-        &mut self,
-        t: f64,
-        h: f64,
-        tau: &Vector3<f64>,
-        dist: &Vector3<f64>,
-    ) -> Result<(), PlantError> {
-        let (x, v) = (self.state.x, self.state.xd);
-        let t_good = self.state.t;
-        let a1 = self
-            .accel(&x, &v, tau, dist)
-            .map_err(|source| PlantError::Kinematics { t, t_good, source })?;
-        self.substep(t, h, a1, tau, dist)
-    }
-
     /// Integrate `[a, b]` with constant inputs: in substeps of `h_int` (fixed), or, with
     /// `h_max > h_int`, of [`Plant::substep_length`] each.
     fn integrate(
@@ -435,11 +419,13 @@ impl Plant {
         };
         let mut t = a;
         for _ in 0..n_full {
-            self.fixed_substep(t, hi, tau, dist)?;
+            let (a1, _) = self.first_stage(t, tau, dist)?;
+            self.substep(t, hi, a1, tau, dist)?;
             t += hi;
         }
         if last > 0.0 {
-            self.fixed_substep(t, last, tau, dist)?;
+            let (a1, _) = self.first_stage(t, tau, dist)?;
+            self.substep(t, last, a1, tau, dist)?;
         }
         self.state.t = b;
         Ok(())

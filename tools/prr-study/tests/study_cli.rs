@@ -157,10 +157,14 @@ fn tune_with_a_small_budget_writes_a_parameter_set_that_runs() {
         "--budget",
         "5",
     ]);
+    // An unknown controller: every tunable one is named, the uncoupled law too.
+    let t = text(&o);
+    assert!(!o.status.success(), "{t}");
     assert!(
-        !o.status.success() && text(&o).contains("adaptive, pid, synchronous"),
-        "{}",
-        text(&o)
+        t.contains("cannot tune 'lqr'")
+            && t.contains("adaptive, pid, synchronous")
+            && t.contains("uncoupled"),
+        "{t}"
     );
 }
 
@@ -367,23 +371,4 @@ fn ratios_refuses_a_malformed_table_naming_the_line_and_draws_a_good_one() {
     assert!(o.status.success(), "{}", text(&o));
     let png = std::fs::read(d.path().join("retuned_period.png")).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
-}
-
-#[test]
-fn tune_names_every_tunable_controller_when_given_another() {
-    require!(artifacts::triangle_ssp());
-    let o = study(&[
-        "tune",
-        ssp().to_str().unwrap(),
-        "--controller",
-        "lqr",
-        "--budget",
-        "4",
-    ]);
-    let t = text(&o);
-    assert!(!o.status.success(), "{t}");
-    assert!(
-        t.contains("cannot tune 'lqr'") && t.contains("uncoupled"),
-        "{t}"
-    );
 }
