@@ -61,7 +61,7 @@ CONTROLLERS = ["synchronous", "uncoupled", "pid", "adaptive"]
 STARTS = 3
 # The optimizers of ``--optimizer`` in words (an earlier run.json without the key: the simplex).
 OPTIMIZERS = {"global": "CMA-ES then Nelder-Mead", "simplex": "Nelder-Mead alone"}
-BUDGET = 720  # prr-study tune's default: objective evaluations per tuning
+BUDGET = 1440  # prr-study tune's default: objective evaluations per tuning
 # The smoke test's design: one factor at two levels, both delays, a small budget.
 SMOKE = {"factors": {"period": [1e-3, 2e-3]}, "budget": 12}
 STOP = 0.7

@@ -3,8 +3,9 @@ J per start point and controller with the simplex alone (``optimizer="simplex"``
 CMA-ES then the simplex (``optimizer="global"``, the default), the same budget and start points,
 and the spread of J over the start points.
 
-- Cases: ``CASES``, the conditions whose J spread was largest in the map tuned with the simplex
-  alone (three under the one-step delay, 2 ms without delay).
+- Cases: ``CASES``, the five conditions whose J spread over the start points was largest in the
+  map tuned with one CMA-ES run (population 4 times the default) then the simplex at 720
+  evaluations (four under the one-step delay, no load without delay).
 - Every tuning is ``cosim.Study.tune`` as in ``retuned_map.py`` (the same objective, conditions,
   start points and budget), one Dask task each.
 - The rows of the optimizer that made ``results/retuned_map/tunes.csv`` (its ``run.json``) are
@@ -33,7 +34,8 @@ from sync_map import point, replace_section, shown  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 # (factor, level, delay): factor None is the demo plant.
-CASES = [(None, None, "one-step"), ("load", 0.0, "one-step"), ("asym", 0.0, "one-step"), ("period", 2e-3, "none")]
+CASES = [("load", 0.0, "one-step"), ("load", 200.0, "one-step"), ("enc", 0.0, "one-step"), ("enc", 1e-5, "one-step"),
+         ("load", 0.0, "none")]
 OPTIMIZERS = ["simplex", "global"]
 
 

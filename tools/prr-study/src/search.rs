@@ -5,9 +5,11 @@
 //! - [`nelder_mead`]: the local simplex alone (to measure the default against): from a start point
 //!   in a plateau or a penalty basin it stays there.
 //! - [`minimize`]: a global phase, CMA-ES (Hansen, "The CMA Evolution Strategy: A Tutorial",
-//!   2016, its default parameters) from the start point with a wide step [`GLOBAL_SIGMA`] for
-//!   [`GLOBAL_SHARE`] of the budget (whole generations, one batch each), then the simplex from
-//!   the best point found, with the rest of the budget. Both phases draw their random numbers
+//!   2016, its default parameters) with restarts of growing population (IPOP-CMA-ES, Auger and
+//!   Hansen 2005): the first run from the start point with a wide step [`GLOBAL_SIGMA`], each
+//!   restart from a point drawn uniformly in the box, for [`GLOBAL_SHARE`] of the budget (whole
+//!   generations, one batch each); then the simplex from the best point found, with the rest
+//!   of the budget. Both phases draw their random numbers
 //!   from one [`SplitMix64`] stream of a given seed: the same seed, the same result.
 //!
 //! A point that cannot be scored counts as one evaluation like any other: the caller's
@@ -205,13 +207,15 @@ pub const GLOBAL_SIGMA: f64 = 1.5;
 /// The share of a search's budget the global phase may spend (in whole generations).
 pub const GLOBAL_SHARE: f64 = 0.75;
 
-/// The population: this many times the tutorial's default 4 + 3 ln n (28 for PID's 3 gains,
-/// 36 for the synchronous law's 6). A larger population is CMA-ES's own remedy for a rugged
-/// objective (Hansen and Kern 2004). Measured on the worst conditions of the map at 720
-/// evaluations (docs/study.md, "The tuner from every start point"): with the default
-/// population, a step of e^1 and half the budget, the largest spreads of J over the start
-/// points were 21, 20, 55 and 24 %; with these settings 12, 56, 4 and 8 %.
-pub const POPULATION_FACTOR: usize = 4;
+/// The first run's population: this many times the tutorial's default 4 + 3 ln n (14 for
+/// PID's 3 gains, 18 for the synchronous law's 6); each restart doubles it (IPOP). A larger
+/// population is CMA-ES's own remedy for a rugged objective (Hansen and Kern 2004). Measured
+/// on the five conditions of the map with the largest spreads of J over the start points
+/// (docs/study.md, "The tuner from every start point"), at 1440 evaluations: the largest
+/// spread per condition 28, 27, 3, 8 and 9 % with 2 (restarts), 4, 41, 5, 9 and 18 % with 1;
+/// with one run of 4 times the default at 720 evaluations (the tuner before) 56, 39, 31, 18
+/// and 17 %.
+pub const POPULATION_FACTOR: usize = 2;
 
 /// The simplex's first step after the global phase: the phase's final step size (its largest
 /// axis), within these bounds.
@@ -257,9 +261,10 @@ struct Strategy {
 }
 
 impl Strategy {
-    fn new(n: usize) -> Self {
+    /// The defaults for dimension `n`, the population `factor` times the default.
+    fn new(n: usize, factor: usize) -> Self {
         let nf = n as f64;
-        let lambda = (4 + (3.0 * nf.ln()).floor() as usize) * POPULATION_FACTOR;
+        let lambda = (4 + (3.0 * nf.ln()).floor() as usize) * factor;
         let mu = lambda / 2;
         let raw: Vec<f64> = (1..=mu)
             .map(|i| ((lambda as f64 + 1.0) / 2.0).ln() - (i as f64).ln())
@@ -369,9 +374,28 @@ impl Distribution {
     }
 }
 
-/// CMA-ES from `y0` with step [`GLOBAL_SIGMA`], as many whole generations as `share`
-/// evaluations allow (none when one generation does not fit); each generation one batch.
-/// Returns the final step size of its largest axis ([`GLOBAL_SIGMA`] if it ran none).
+/// A run of the global phase ends when its largest step (ln of a gain) falls below this: the
+/// gains move by less than 1 % and the simplex takes over.
+const TOL_STEP: f64 = 0.01;
+
+/// A run also ends when its best value has improved by less than this share over the last
+/// 10 + 30 n / lambda generations (the tutorial's TolHistFun length): a rugged plateau.
+const STALL_GAIN: f64 = 1e-3;
+
+fn knob(name: &str, default: f64) -> f64 {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// CMA-ES with restarts (IPOP-CMA-ES, Auger and Hansen 2005): the first run from `y0` with
+/// step [`GLOBAL_SIGMA`] and [`POPULATION_FACTOR`] times the default population; when a run
+/// has converged ([`TOL_STEP`]) or stalls ([`STALL_GAIN`]), the next starts from a point drawn
+/// uniformly in the box (from `y0` without one) with twice the population, until `share`
+/// evaluations are spent (whole generations; each generation one batch). Returns the final
+/// step size of the largest axis of the run that found the best point ([`GLOBAL_SIGMA`] if
+/// none ran).
 fn cma_es(
     e: &mut Evaluations,
     y0: &[f64],
@@ -379,9 +403,47 @@ fn cma_es(
     rng: &mut SplitMix64,
     progress: Progress,
 ) -> f64 {
-    let s = Strategy::new(y0.len());
-    let mut dist = Distribution::new(y0, GLOBAL_SIGMA);
     let stop = e.spent + share.min(e.left());
+    let mut factor = POPULATION_FACTOR;
+    let mut mean = y0.to_vec();
+    let mut best_step = GLOBAL_SIGMA;
+    loop {
+        let s = Strategy::new(y0.len(), factor);
+        if e.spent + s.lambda > stop {
+            break;
+        }
+        let before = e.best.1;
+        let step = cma_run(e, &s, &mean, stop, rng, progress);
+        if e.best.1 < before {
+            best_step = step;
+        }
+        factor *= 2;
+        mean = match &e.bounds {
+            Some((lo, hi)) => lo
+                .iter()
+                .zip(hi)
+                .map(|(l, h)| rng.uniform(*l, *h))
+                .collect(),
+            _ => y0.to_vec(),
+        };
+    }
+    best_step
+}
+
+/// One CMA-ES run from `y0` with strategy `s`, until it converges, stalls or the next
+/// generation would pass `stop` evaluations. Returns its final step of the largest axis.
+fn cma_run(
+    e: &mut Evaluations,
+    s: &Strategy,
+    y0: &[f64],
+    stop: usize,
+    rng: &mut SplitMix64,
+    progress: Progress,
+) -> f64 {
+    let mut dist = Distribution::new(y0, GLOBAL_SIGMA);
+    let n = y0.len();
+    let window = 10 + (30 * n).div_ceil(s.lambda);
+    let mut history: Vec<f64> = Vec::new();
     let mut g = 0;
     while e.spent + s.lambda <= stop {
         let ys: Vec<Vec<f64>> = (0..s.lambda).map(|_| dist.sample(rng)).collect();
@@ -390,9 +452,17 @@ fn cma_es(
         };
         r.sort_by(|a, b| a.1.total_cmp(&b.1));
         g += 1;
+        let run_best = history.last().map_or(r[0].1, |b: &f64| b.min(r[0].1));
+        history.push(run_best);
         let ranked: Vec<Vec<f64>> = r.into_iter().map(|p| p.0).collect();
-        dist.update(&s, &ranked, g);
+        dist.update(s, &ranked, g);
         progress(e.spent, e.best.1);
+        let stalled = history.len() > window
+            && history[history.len() - 1 - window] - run_best
+                <= STALL_GAIN * history[history.len() - 1 - window].abs();
+        if dist.largest_step() < TOL_STEP || stalled {
+            break;
+        }
     }
     dist.largest_step()
 }
@@ -550,6 +620,34 @@ mod tests {
             .iter()
             .fold((f64::MAX, 0.0f64), |(l, h), v| (l.min(*v), h.max(*v)));
         assert!((hi - lo) / lo < 0.01, "{found:?}");
+    }
+
+    #[test]
+    fn a_stalled_run_restarts_with_twice_the_population_until_the_share_is_spent() {
+        // On a flat objective every run stalls after its window: the generations' sizes
+        // (the progress calls' steps) are 14 (2 x (4 + 3 ln 3 rounded down)), then 28, then 56.
+        let spent = std::sync::Mutex::new(Vec::new());
+        let progress = |n: usize, _: f64| spent.lock().unwrap().push(n);
+        let b: Bounds = (vec![0.1; 3], vec![10.0; 3]);
+        let (_, _, total) = minimize(&[1.0; 3], &b, 1440, 9, &|_: &[f64]| 1.0, &progress);
+        assert_eq!(total, 1440);
+        let marks = spent.into_inner().unwrap();
+        let mut sizes: Vec<usize> = marks.windows(2).map(|w| w[1] - w[0]).collect();
+        sizes.insert(0, marks[0]);
+        let global: Vec<usize> = sizes
+            .iter()
+            .copied()
+            .take_while(|&s| s % 14 == 0 && s >= 14)
+            .collect();
+        let runs: Vec<usize> = global.chunk_by(|a, b| a == b).map(|c| c[0]).collect();
+        assert!(runs.starts_with(&[14, 28, 56]), "{sizes:?}");
+        // The window of the first run: 10 + 30 * 3 / 14 rounded up = 17 generations after the
+        // first, so 18 generations of 14 before the first restart.
+        assert_eq!(
+            global.iter().take_while(|&&s| s == 14).count(),
+            18,
+            "{sizes:?}"
+        );
     }
 
     #[test]

@@ -8,9 +8,10 @@
 //! followed (section 3): first beta = K_eps = 0 (two thirds of the budget), then the coupling is
 //! opened and all gains move together (the rest).
 //!
-//! Optimizer ([`Optimizer::Global`], the default): each stage is a global phase, CMA-ES from
-//! the stage's start point (step e^1.5 per gain, four times the default population) for three
-//! quarters of the stage's budget, then Nelder-Mead from the best point found for the rest
+//! Optimizer ([`Optimizer::Global`], the default): each stage is a global phase, CMA-ES with
+//! restarts (IPOP: the first run from the stage's start point with a step of e^1.5 per gain and
+//! twice the default population, each restart from a random point of the box with twice the
+//! population before) for three quarters of the stage's budget, then Nelder-Mead from the best point found for the rest
 //! ([`crate::search`]), every point within [`BOX_FACTOR`] of the hand-picked gains. The
 //! simplex alone ([`Optimizer::Simplex`], the tuner before) stays where a start point lies in
 //! the force-limit region: there the force is clamped at `tau_max`, the penalty is its ceiling
@@ -316,7 +317,7 @@ pub fn bounds(gains: &[Gain]) -> search::Bounds {
 
 /// The default budget of `prr-study tune` and the re-tuned map: objective evaluations per
 /// controller.
-pub const BUDGET: usize = 720;
+pub const BUDGET: usize = 1440;
 
 /// The parameter set a controller of [`tune`] runs with.
 pub fn parameter_set(controller: &str) -> &str {
