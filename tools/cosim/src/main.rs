@@ -175,7 +175,12 @@ enum Cmd {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     tracing_subscriber::fmt()
-        .with_env_filter(tracing_subscriber::EnvFilter::new(&cli.log))
+        // One level for the master and the FMUs (clap admits only LOG_LEVELS, which all parse).
+        .with_max_level(
+            cli.log
+                .parse::<tracing_subscriber::filter::LevelFilter>()
+                .unwrap_or(tracing_subscriber::filter::LevelFilter::WARN),
+        )
         .with_writer(std::io::stderr)
         .with_ansi(std::io::stderr().is_terminal())
         .init();
