@@ -1,7 +1,8 @@
 //! The FMUs of the workspace: one table ([`FMUS`]), one build ([`build`]), one packer
 //! ([`pack`]) and one symbol check ([`check_symbols`]) for both FMI versions.
 //!
-//! A model is one crate (`src/` for SyncController, `plant-fmu/`, `trajectory-fmu/`) that holds
+//! A model is one crate (`src/` for SyncController, `plant-fmu/`, `trajectory-fmu/`,
+//! `hexapod-plant-fmu/`, `hexapod-trajectory-fmu/`) that holds
 //! the C functions of every FMU built from it; a cargo feature chooses which set is the
 //! binary's symbols (see `fmi2::export_fmu!`) and, through the crate's `build.rs`
 //! (`cfg(fmu = ...)`), the only FMU the build compiles. Each feature set is one build, whose
@@ -89,6 +90,16 @@ const TRAJECTORY: Model = Model(
     "PrrTrajectory",
     "prr-trajectory-description",
 );
+const HEXAPOD_PLANT: Model = Model(
+    "hexapod-plant-fmu",
+    "HexapodPlant",
+    "hexapod-plant-description",
+);
+const HEXAPOD_TRAJECTORY: Model = Model(
+    "hexapod-trajectory-fmu",
+    "HexapodTrajectory",
+    "hexapod-trajectory-description",
+);
 
 /// The FMU `model_identifier` built from `model` with `feature` (and the description
 /// binary's selector `variant`).
@@ -112,19 +123,24 @@ const fn fmu(
     }
 }
 
-/// Every FMU the xtask packs, FMI 2.0 first (in this order: the triangle's three, then the
-/// controller for other numbers of joints), then FMI 3.0.
+/// Every FMU the xtask packs, FMI 2.0 first (in this order: the triangle's three, the
+/// hexapod's two, then the controller for other numbers of joints), then FMI 3.0. The rows of
+/// one feature stay together: each run of a feature is one build.
 #[rustfmt::skip]
 pub const FMUS: &[Fmu] = &[
     fmu(CONTROLLER, "SyncController", Fmi::V2, "fmi2", None, true),
     fmu(PLANT, "PrrPlant", Fmi::V2, "fmi2", None, true),
     fmu(TRAJECTORY, "PrrTrajectory", Fmi::V2, "fmi2", None, true),
+    fmu(HEXAPOD_PLANT, "HexapodPlant", Fmi::V2, "fmi2", None, false),
+    fmu(HEXAPOD_TRAJECTORY, "HexapodTrajectory", Fmi::V2, "fmi2", None, false),
     fmu(CONTROLLER, "SyncController2", Fmi::V2, "n2", Some("n2"), false),
     fmu(CONTROLLER, "SyncController4", Fmi::V2, "n4", Some("n4"), false),
     fmu(CONTROLLER, "SyncController6", Fmi::V2, "n6", Some("n6"), false),
     fmu(CONTROLLER, "SyncController", Fmi::V3, "fmi3", Some("fmi3"), true),
     fmu(PLANT, "PrrPlant", Fmi::V3, "fmi3", Some("fmi3"), true),
     fmu(TRAJECTORY, "PrrTrajectory", Fmi::V3, "fmi3", Some("fmi3"), true),
+    fmu(HEXAPOD_PLANT, "HexapodPlant", Fmi::V3, "fmi3", Some("fmi3"), false),
+    fmu(HEXAPOD_TRAJECTORY, "HexapodTrajectory", Fmi::V3, "fmi3", Some("fmi3"), false),
 ];
 
 impl Fmu {
@@ -205,7 +221,13 @@ fn description_bins() -> Result<PathBuf> {
         .get_or_init(|| {
             let mut c = cargo();
             c.args(["build", "--quiet", "--release", "--workspace"]);
-            for m in [CONTROLLER, PLANT, TRAJECTORY] {
+            for m in [
+                CONTROLLER,
+                PLANT,
+                TRAJECTORY,
+                HEXAPOD_PLANT,
+                HEXAPOD_TRAJECTORY,
+            ] {
                 c.args(["--bin", m.2]);
             }
             // A test target makes cargo resolve the dev-dependencies' features too; fmi-schema's

@@ -188,6 +188,11 @@ pub const UNITS: &[Unit] = &[
         base: b(1, -2, 0, 0),
         display: &[],
     },
+    Unit {
+        name: "Hz",
+        base: b(0, 0, -1, 0),
+        display: &[],
+    },
 ];
 
 /// Look a unit up by name.

@@ -1,0 +1,16 @@
+//! Prints the HexapodPlant modelDescription.xml, documentation or variable table (used by
+//! `cargo xtask fmu`): `hexapod-plant-description xml|html|markdown|check` for FMI 2.0,
+//! `hexapod-plant-description fmi3 xml` for FMI 3.0.
+fn main() -> std::process::ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
+        ["fmi3", what] => {
+            fmi3::description::description_main::<HexapodPlant::fmu3::HexapodPlant3>(what)
+        }
+        [what] => fmi2::description::description_main::<HexapodPlant::HexapodPlant>(what),
+        _ => {
+            eprintln!("usage: hexapod-plant-description [fmi3] xml|html|markdown|check");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
