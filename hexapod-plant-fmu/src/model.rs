@@ -283,13 +283,17 @@ impl Model for HexapodPlant {
             self.plant = None;
             return Ok(());
         }
-        let state = PlantState::from_slice(d).ok_or_else(|| {
+        let mut state = PlantState::from_slice(d).ok_or_else(|| {
             format!(
                 "{} numbers, expected {} with a unit quaternion",
                 d.len(),
                 hexapod::STATE_LEN
             )
         })?;
+        // The quaternion as saved (of unit length to 1e-9, checked above), not normalised
+        // once more: the restored state is the saved one bit for bit.
+        let q = nalgebra::Quaternion::new(d[4], d[5], d[6], d[7]);
+        state.pose.r = nalgebra::UnitQuaternion::new_unchecked(q);
         let off = (state.t - at.time).abs();
         if off.is_nan() || off > fmu_core::engine::time_tolerance(at.time) {
             return Err(format!(

@@ -68,9 +68,9 @@ const TRAJECTORY_PARAMS: usize = TrajectoryParams::TABLE.len();
 /// The trajectory, built from the parameters (outputs are a function of time only).
 #[derive(Clone, Debug, Default)]
 pub struct HexapodTrajectory {
-    /// The path with the parameter values it was built from: built again only when a value
-    /// differs (a cache of the parameters, not a state: not saved).
-    path: Option<(Params, Path)>,
+    /// The path, or why there is none, with the parameter values it was built from: built
+    /// again only when a value differs (a cache of the parameters, not a state: not saved).
+    path: Option<(Params, Result<Path, String>)>,
 }
 
 fn param_values(v: &Store) -> Params {
@@ -88,9 +88,15 @@ fn same_bits(a: &Params, b: &Params) -> bool {
     a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
+/// The path of `values`, or the message why they give none.
+fn build(values: &Params) -> Result<Path, String> {
+    let params = TrajectoryParams::from_values(values).map_err(|e| e.to_string())?;
+    Path::new(params).map_err(|e| e.to_string())
+}
+
 impl HexapodTrajectory {
-    /// Builds the path of the parameter values in `v`, unless the one kept was built from
-    /// the same values (`hexapod::HexapodTrajectory::new` checks 4000 poses).
+    /// The path of the parameter values in `v`, built unless the one kept (or the error) was
+    /// built from the same values (`hexapod::HexapodTrajectory::new` checks 4000 poses).
     fn build_for(&mut self, v: &Store) -> Result<&Path, ModelError> {
         let values = param_values(v);
         if !self
@@ -98,12 +104,12 @@ impl HexapodTrajectory {
             .as_ref()
             .is_some_and(|(p, _)| same_bits(p, &values))
         {
-            let err =
-                |e: &dyn std::fmt::Display| ModelError::error(format!("HexapodTrajectory: {e}"));
-            let params = TrajectoryParams::from_values(&values).map_err(|e| err(&e))?;
-            self.path = Some((values, Path::new(params).map_err(|e| err(&e))?));
+            self.path = Some((values, build(&values)));
         }
-        Ok(&self.path.as_ref().expect("built above").1)
+        match &self.path.as_ref().expect("built above").1 {
+            Ok(path) => Ok(path),
+            Err(e) => Err(ModelError::error(format!("HexapodTrajectory: {e}"))),
+        }
     }
 }
 

@@ -187,6 +187,13 @@ fn a_serialized_state_continues_bit_identically_in_a_fresh_instance() {
         assert_eq!(fmi2SetFMUstate(j.c, s), fmi2OK, "{}", sink2.text());
         assert_eq!(fmi2FreeFMUstate(j.c, &mut s), fmi2OK);
     }
+    // Serialized again, the same bytes. (A restore that normalised the saved quaternion once
+    // more broke this; this run's quaternion happens to survive that, the fmi3 fuzzer's
+    // FUZZ_SEED=1798191777064457706 did not.)
+    assert!(
+        saved(&j, 0) == buf,
+        "the restored state is the saved one bit for bit"
+    );
     assert_eq!(continue_run(&j, t0, 100), first);
 }
 

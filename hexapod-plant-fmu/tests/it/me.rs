@@ -1,6 +1,6 @@
 //! Model Exchange against the core: the derivatives are `hexapod::Plant::acceleration` and
 //! the quaternion rate bit for bit (FMI 2.0 and 3.0), an RK4 integration through the ME
-//! interface follows the CS plant, a pose outside the workspace is an Error without NaN.
+//! interface follows the CS plant, a pose outside the workspace is an Error naming the cause.
 #![allow(unsafe_code)] // calls the FMI C boundary; each block has a `// SAFETY:` comment
 use crate::common::*;
 use ::HexapodPlant::*;
@@ -146,14 +146,14 @@ fn rk4_through_model_exchange_follows_the_co_simulation_plant() {
 }
 
 #[test]
-fn a_pose_outside_the_workspace_is_an_error_without_nan() {
+fn a_pose_outside_the_workspace_is_an_error_naming_the_cause() {
     let sink = LogSink::default();
     let i = continuous(&sink);
     let core = Plant::new(PlantParams::default()).unwrap();
     let mut x = states_of(&core);
     x[2] -= 0.2; // 200 mm down: every leg below its shortest length
     assert_eq!(set_states(&i, &x), fmi2OK);
-    let (st, dx) = derivatives(&i);
+    let (st, _) = derivatives(&i);
     assert_eq!(st, fmi2Error, "{}", sink.text());
     assert!(
         sink.text().contains("outside its stroke"),

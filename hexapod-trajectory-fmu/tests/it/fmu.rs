@@ -13,11 +13,23 @@ const OUTPUTS: usize = 25;
 
 fn instantiate(sink: &LogSink, ty: i32) -> fmi2Component {
     let xml = fmi2::description::generate::<Traj>();
-    let guid = fmi2::schema::FmiModelDescription::from_xml(&xml).unwrap().guid;
+    let guid = fmi2::schema::FmiModelDescription::from_xml(&xml)
+        .unwrap()
+        .guid;
     let g = CString::new(guid).unwrap();
     let cb = callbacks(sink);
     // SAFETY: valid strings and callbacks; the sink outlives the instance.
-    let c = unsafe { fmi2Instantiate(c"traj".as_ptr(), ty, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            c"traj".as_ptr(),
+            ty,
+            g.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
     assert!(!c.is_null(), "{}", sink.text());
     c
 }
@@ -42,7 +54,13 @@ fn core_outputs(core: &hexapod::HexapodTrajectory, t: f64) -> [f64; OUTPUTS] {
     let s = core.sample(t).unwrap();
     let q = s.pose.r.quaternion();
     let mut y = Vec::with_capacity(OUTPUTS);
-    y.extend(s.q_ref.iter().chain(&s.v_ref).chain(&s.a_ref).chain(&s.pose.p));
+    y.extend(
+        s.q_ref
+            .iter()
+            .chain(&s.v_ref)
+            .chain(&s.a_ref)
+            .chain(&s.pose.p),
+    );
     y.extend([q.w, q.i, q.j, q.k]);
     y.try_into().unwrap()
 }
@@ -63,9 +81,15 @@ fn fmi2_co_simulation_outputs_are_the_core_samples() {
         assert_eq!(fmi2DoStep(c, t, h, 1), fmi2OK, "{}", sink.text());
         t += h;
     }
-    assert!(y[6..18].iter().all(|v| *v == 0.0), "at rest after the end: {y:?}");
+    assert!(
+        y[6..18].iter().all(|v| *v == 0.0),
+        "at rest after the end: {y:?}"
+    );
     let start = core_outputs(&core, 0.0);
-    assert!((0..6).all(|k| (y[k] - start[k]).abs() < 1e-12), "back at the start");
+    assert!(
+        (0..6).all(|k| (y[k] - start[k]).abs() < 1e-12),
+        "back at the start"
+    );
     // SAFETY: valid instance.
     unsafe { fmi2FreeInstance(c) };
 }
@@ -93,7 +117,10 @@ fn fmi3_co_simulation_outputs_are_the_core_samples() {
         )
     };
     assert!(!c.is_null(), "{}", sink.text());
-    assert_eq!(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), fmi3OK);
+    assert_eq!(
+        fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+        fmi3OK
+    );
     assert_eq!(fmi3ExitInitializationMode(c), fmi3OK, "{}", sink.text());
     let core = hexapod::HexapodTrajectory::new(TrajectoryParams::default()).unwrap();
     let vrs: Vec<u32> = (1..=10).collect();
@@ -123,7 +150,10 @@ fn model_exchange_outputs_are_the_core_samples_at_any_time() {
     let mut e = fmi2EventInfo::default();
     // SAFETY: a writable event info.
     assert_eq!(unsafe { fmi2NewDiscreteStates(c, &mut e) }, fmi2OK);
-    assert_eq!(e.nextEventTimeDefined, 0, "no time events: the acceleration is continuous");
+    assert_eq!(
+        e.nextEventTimeDefined, 0,
+        "no time events: the acceleration is continuous"
+    );
     assert_eq!(fmi2EnterContinuousTimeMode(c), fmi2OK);
     let core = hexapod::HexapodTrajectory::new(TrajectoryParams::default()).unwrap();
     for t in [0.0123456, 0.2, 0.33333, 0.7999, 1.2499, 3.0] {
@@ -131,7 +161,8 @@ fn model_exchange_outputs_are_the_core_samples_at_any_time() {
         assert_eq!(outputs(c, &sink), core_outputs(&core, t), "t = {t}");
     }
     // SAFETY: zero elements.
-    assert_eq!(unsafe { fmi2GetDerivatives(c, std::ptr::null_mut(), 0) }, fmi2OK);
+    let st = unsafe { fmi2GetDerivatives(c, std::ptr::null_mut(), 0) };
+    assert_eq!(st, fmi2OK);
     // SAFETY: valid instance.
     unsafe { fmi2FreeInstance(c) };
 }
