@@ -9,7 +9,8 @@ import pytest
 from conftest import fmu_path
 
 FMUS = ["SyncController", "PrrPlant", "PrrTrajectory",
-        "SyncController2", "SyncController4", "SyncController6"]
+        "SyncController2", "SyncController4", "SyncController6",
+        "HexapodPlant", "HexapodTrajectory"]
 
 
 @pytest.mark.parametrize("name", FMUS)
@@ -37,7 +38,8 @@ def test_fmutool_check(name):
 
 
 # The FMI 3.0 FMUs (target/fmu/3.0/, the same model identifiers).
-FMUS3 = ["3.0/SyncController", "3.0/PrrPlant", "3.0/PrrTrajectory"]
+FMUS3 = ["3.0/SyncController", "3.0/PrrPlant", "3.0/PrrTrajectory",
+         "3.0/HexapodPlant", "3.0/HexapodTrajectory"]
 
 
 @pytest.mark.parametrize("name", FMUS3)

@@ -22,7 +22,7 @@ fn committed(dir: &str) -> Vec<PathBuf> {
 #[test]
 fn the_fmi2_descriptions_round_trip_byte_for_byte() {
     let files = committed("modelDescription");
-    assert_eq!(files.len(), 6, "{files:?}");
+    assert_eq!(files.len(), 8, "{files:?}");
     for p in files {
         let xml = std::fs::read_to_string(&p).unwrap();
         let md = fmi2::FmiModelDescription::from_xml(&xml)
@@ -36,7 +36,7 @@ fn the_fmi2_descriptions_round_trip_byte_for_byte() {
 #[test]
 fn the_fmi3_descriptions_round_trip_byte_for_byte() {
     let files = committed("modelDescription/3.0");
-    assert_eq!(files.len(), 3, "{files:?}");
+    assert_eq!(files.len(), 5, "{files:?}");
     for p in files {
         let xml = std::fs::read_to_string(&p).unwrap();
         let md = fmi3::FmiModelDescription::from_xml(&xml)
