@@ -382,13 +382,6 @@ const TOL_STEP: f64 = 0.01;
 /// 10 + 30 n / lambda generations (the tutorial's TolHistFun length): a rugged plateau.
 const STALL_GAIN: f64 = 1e-3;
 
-fn knob(name: &str, default: f64) -> f64 {
-    std::env::var(name)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
-
 /// CMA-ES with restarts (IPOP-CMA-ES, Auger and Hansen 2005): the first run from `y0` with
 /// step [`GLOBAL_SIGMA`] and [`POPULATION_FACTOR`] times the default population; when a run
 /// has converged ([`TOL_STEP`]) or stalls ([`STALL_GAIN`]), the next starts from a point drawn
