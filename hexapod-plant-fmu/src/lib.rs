@@ -16,6 +16,7 @@
 #![allow(non_snake_case)]
 
 pub mod me;
+mod me_state;
 pub mod model;
 
 pub use model::*;

@@ -100,7 +100,7 @@ pub fn param_vr(name: &str) -> Option<u32> {
 #[derive(Clone, Debug, Default)]
 pub struct HexapodPlant {
     pub(crate) plant: Option<Plant>,
-    pub(crate) me: crate::me::MeState,
+    pub(crate) me: crate::me_state::MeState,
 }
 
 /// The parameters from the store (Integer and Boolean entries from their own storage).
@@ -167,7 +167,7 @@ pub fn holding_forces() -> [f64; AXES] {
 /// follow from the parameters (the twist and the velocities are 0 whatever they are).
 fn declare_dependencies(vars: &mut [Variable]) {
     let params: Vec<u32> = (vr::PARAMS..vr::DQUAT).collect();
-    let states = crate::me::interface().states;
+    let states = crate::me_state::interface().states;
     let forces: Vec<u32> = (vr::TAU..vr::TAU + AXES as u32).collect();
     let at_rest = |vr: u32| (vr::V..vr::V + 6).contains(&vr) || (vr::TWIST..vr::TILT).contains(&vr);
     for var in vars.iter_mut() {
@@ -273,7 +273,7 @@ impl Model for HexapodPlant {
     }
 
     fn restore(&mut self, values: &Store, d: &[f64], at: &Restored) -> Result<(), String> {
-        if d.len() == crate::me::SAVED_LEN {
+        if d.len() == crate::me_state::SAVED_LEN {
             return self.me_restore(values, d, at);
         }
         if d.is_empty() {
@@ -310,7 +310,7 @@ impl Model for HexapodPlant {
     }
 
     fn model_exchange() -> Option<fmu_core::ModelExchange> {
-        Some(crate::me::interface())
+        Some(crate::me_state::interface())
     }
 
     fn continuous_states(&self, x: &mut [f64]) {
