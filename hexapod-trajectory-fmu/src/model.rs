@@ -171,9 +171,16 @@ impl Model for HexapodTrajectory {
 
     fn calculate(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
         // Parameters may still change while initializing (built again when one did); a
-        // restored instance builds it anew.
+        // restored instance builds it anew (`restore` drops the path); after that the fixed
+        // parameters cannot change and the path kept is the one.
         let t = ctx.time;
-        let s = self.build_for(ctx.values)?.sample(t);
+        if ctx.initializing || !matches!(self.path, Some((_, Ok(_)))) {
+            self.build_for(ctx.values)?;
+        }
+        let Some((_, Ok(path))) = &self.path else {
+            return Err(ModelError::error("HexapodTrajectory: no path"));
+        };
+        let s = path.sample(t);
         let s = s.map_err(|e| ModelError::error(format!("HexapodTrajectory: {e}")))?;
         let q = s.pose.r.quaternion();
         let v = &mut *ctx.values;
@@ -224,7 +231,11 @@ impl Model for HexapodTrajectory {
 
     fn restore(&mut self, _values: &Store, d: &[f64], _at: &Restored) -> Result<(), String> {
         match d.is_empty() {
-            true => Ok(()),
+            true => {
+                // The restored parameters may differ: the next output builds their path.
+                self.path = None;
+                Ok(())
+            }
             false => Err(format!(
                 "{} numbers, but HexapodTrajectory has no states",
                 d.len()
