@@ -202,3 +202,30 @@ fn checked_in_model_descriptions_are_current() {
     let p = fmi3::description::checked_in_problems::<fmu3::HexapodTrajectory3>(&root);
     assert!(p.is_empty(), "{p:?}");
 }
+
+/// The hot path at the FMI boundary allocates nothing: fmi2DoStep and fmi2GetReal of the
+/// outputs, after the first step (the counting allocator of this binary, per thread).
+#[test]
+fn a_co_simulation_step_allocates_nothing() {
+    use test_support::alloc_counter::allocations;
+    let sink = LogSink::default();
+    let c = instantiate(&sink, 1);
+    assert_eq!(init(c), fmi2OK, "{}", sink.text());
+    let vrs: [u32; OUTPUTS] = std::array::from_fn(|k| k as u32);
+    let mut y = [0.0; OUTPUTS];
+    let h = 1e-3;
+    let mut cycle = |k: usize| {
+        assert_eq!(fmi2DoStep(c, k as f64 * h, h, 1), fmi2OK, "{}", sink.text());
+        // SAFETY: OUTPUTS elements; a live instance.
+        let st = unsafe { fmi2GetReal(c, vrs.as_ptr(), OUTPUTS, y.as_mut_ptr()) };
+        assert_eq!(st, fmi2OK);
+    };
+    cycle(0);
+    let before = allocations();
+    for k in 1..=200 {
+        cycle(k);
+    }
+    assert_eq!(allocations() - before, 0, "200 steps allocated");
+    // SAFETY: valid instance, freed once.
+    unsafe { fmi2FreeInstance(c) };
+}
