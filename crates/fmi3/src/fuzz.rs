@@ -185,17 +185,37 @@ pub fn check<F: Fmu3>(api: &Api, package: &str, calls: usize) -> Report {
     r
 }
 
-/// Every Model Exchange function was called, answered fmi3OK at least ten times and refused
-/// at least ten times (the fuzzer reached each mode it is allowed in and each guard).
+/// Every Model Exchange function was called, answered fmi3OK at least [`ME_COVERAGE`] times
+/// and refused as often (the fuzzer reached each mode it is allowed in and each guard).
 fn me_calls_answered(r: &Report) {
     for func in ME_FUNCTIONS {
-        let [ok, _, _, error] = r.statuses.get(func).copied().unwrap_or_default();
+        let [ok, _, _, error] = me_statuses(r, func);
         assert!(
-            ok >= 10 && error >= 10,
-            "{func}: {ok} OK, {error} Error\n{r}"
+            ok >= ME_COVERAGE && error >= ME_COVERAGE,
+            "{func}: {ok} OK, {error} Error after {} calls\n{r}",
+            r.calls
         );
     }
 }
+
+/// Whether [`me_calls_answered`] holds.
+fn me_covered(r: &Report) -> bool {
+    ME_FUNCTIONS.iter().all(|func| {
+        let [ok, _, _, error] = me_statuses(r, func);
+        ok >= ME_COVERAGE && error >= ME_COVERAGE
+    })
+}
+
+/// The OK, Warning, Discard and Error counts of `func`.
+fn me_statuses(r: &Report, func: &str) -> [usize; 4] {
+    r.statuses.get(func).copied().unwrap_or_default()
+}
+
+/// How often each Model Exchange function must have been answered OK and refused.
+const ME_COVERAGE: usize = 10;
+
+/// At most this many times the requested calls are made to reach [`ME_COVERAGE`].
+const ME_CALLS_FACTOR: usize = 4;
 
 /// The Model Exchange functions [`run`] calls.
 const ME_FUNCTIONS: [&str; 11] = [
@@ -1463,7 +1483,11 @@ pub fn run<F: Fmu3>(api: &Api, calls: usize, seed: u64) -> Report {
         nz: me.as_ref().map_or(0, |me| me.event_indicators),
         _fmu: std::marker::PhantomData,
     };
-    while f.tally.report.calls < calls {
+    // Past `calls`, on until every Model Exchange function has been answered both ways
+    // (`ME_COVERAGE` times), at most `ME_CALLS_FACTOR` times as many calls: how often the
+    // fuzzer reaches continuous-time mode depends on the seed, the coverage asserted does not.
+    let more = |r: &Report| me.is_some() && !me_covered(r) && r.calls < ME_CALLS_FACTOR * calls;
+    while f.tally.report.calls < calls || more(&f.tally.report) {
         f.tally.call = f.tally.report.calls;
         f.one_call();
         if sink.lines.lock().map(|l| l.len() > 1000).unwrap_or(false) {
