@@ -106,21 +106,21 @@ pub mod defaults {
     pub const Q_REF_MIN: f64 = 1e-3;
     // synchronous.ssv (eq. 7-12)
     /// Start value (1/s).
-    pub const BETA: f64 = 1.1626935504912155;
+    pub const BETA: f64 = 0.24743394432003482;
     /// Start value (1/s).
-    pub const LAMBDA: f64 = 126.27558863498054;
+    pub const LAMBDA: f64 = 156.75874870683333;
     /// Start value (kg).
-    pub const KH: f64 = 2.4977881685011143;
+    pub const KH: f64 = 2.8599160346064085;
     /// Start value (N s/m).
-    pub const KC: f64 = 68.78519093963767;
+    pub const KC: f64 = 4.568463094609456;
     /// Start value (N s/m).
-    pub const KR: f64 = 1248.5801012653878;
+    pub const KR: f64 = 848.0404246591817;
     /// Start value (N m).
-    pub const KEPS: f64 = 1.1393652871602522;
+    pub const KEPS: f64 = 14.257962884444455;
     /// Start value (kg).
-    pub const DELTA_H: f64 = 0.22079532606263186;
+    pub const DELTA_H: f64 = 0.17308841030537378;
     /// Start value (N s/m).
-    pub const DELTA_C: f64 = 5.846478004265081;
+    pub const DELTA_C: f64 = 23.203500704507537;
     /// Start value (m/s).
     pub const SAT_WIDTH: f64 = 0.01;
     /// Output saturation of every law, the actuators' limit in every shipped set.
@@ -128,22 +128,22 @@ pub mod defaults {
     pub const TAU_MAX: f64 = 1000.0;
     // pid.ssv
     /// Start value (N/m).
-    pub const KP: f64 = 162561.60938894527;
+    pub const KP: f64 = 28700.46043721302;
     /// Start value (N/(m s)).
-    pub const KI: f64 = 4810523.336950293;
+    pub const KI: f64 = 12099331.180627132;
     /// Start value (N s/m).
-    pub const KD: f64 = 2202.3722863135567;
+    pub const KD: f64 = 2394.415862405497;
     // adaptive.ssv (eq. 24-25)
     /// Start value (1/s).
-    pub const LAMBDA_A: f64 = 43.755408263248945;
+    pub const LAMBDA_A: f64 = 30.266111484656875;
     /// Start value (N s/m).
-    pub const KA: f64 = 927.1888842590524;
+    pub const KA: f64 = 2372.9542864811638;
     /// Start value (kg s2/m2).
-    pub const GAMMA_M: f64 = 10.874454703970844;
+    pub const GAMMA_M: f64 = 4.892220481032245;
     /// Start value (kg/m2).
-    pub const GAMMA_B: f64 = 297.13278503479813;
+    pub const GAMMA_B: f64 = 108.70188455918668;
     /// Start value (N/m).
-    pub const GAMMA_C: f64 = 5018.689985378539;
+    pub const GAMMA_C: f64 = 382.29403794523233;
     /// Start value (m/s).
     pub const V_SMOOTH: f64 = 0.01;
     /// Start value of the position inputs (a nonzero reference, so that the inverse-reference

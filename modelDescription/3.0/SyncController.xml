@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SyncController" instantiationToken="{81ac1e68-481e-329c-ceff-7e9b398bcfa7}" description="Synchronized (cross-coupled) control of an n-actuator parallel manipulator or dual-drive gantry (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), n = 2..16 set in configuration mode, with PID and adaptive (Slotine-Li) laws for comparison" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi3 (Rust) 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SyncController" instantiationToken="{9a5bb8d4-df24-c8e8-f066-f3f147bb10cd}" description="Synchronized (cross-coupled) control of an n-actuator parallel manipulator or dual-drive gantry (Sun, Ren, Mills et al., IJRR 2006, eq. 6-12), n = 2..16 set in configuration mode, with PID and adaptive (Slotine-Li) laws for comparison" author="syncfmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi3 (Rust) 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="SyncController" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" hasEventMode="false" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -91,38 +91,38 @@
       <Dimension valueReference="0"/>
     </Float64>
     <Float64 name="q_ref_min" valueReference="12" description="inverse_reference guard: |q_ref_i| below this is an error (fmi2Error), never inf/NaN; before the first valid reference the coupling of the start values is held (start-up)" causality="parameter" variability="tunable" initial="exact" unit="m" displayUnit="mm" min="0" max="1" start="0.001"/>
-    <Float64 name="beta" valueReference="13" description="weight of the synchronization integral, eq. (7)" causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0" max="100000" start="1.1626935504912155"/>
-    <Float64 name="Lambda" valueReference="14" description="command vector gain, eq. (9)" causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0" max="1000000" start="126.27558863498054"/>
-    <Float64 name="KH" valueReference="15" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="kg" min="0" max="100000" start="2.4977881685011143">
+    <Float64 name="beta" valueReference="13" description="weight of the synchronization integral, eq. (7)" causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0" max="100000" start="0.24743394432003482"/>
+    <Float64 name="Lambda" valueReference="14" description="command vector gain, eq. (9)" causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0" max="1000000" start="156.75874870683333"/>
+    <Float64 name="KH" valueReference="15" description="feedforward gain K^H_i, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="kg" min="0" max="100000" start="2.8599160346064085">
       <Dimension valueReference="0"/>
     </Float64>
-    <Float64 name="KC" valueReference="16" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="1000000" start="68.78519093963767">
+    <Float64 name="KC" valueReference="16" description="feedforward gain K^C_i, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="1000000" start="4.568463094609456">
       <Dimension valueReference="0"/>
     </Float64>
-    <Float64 name="Kr" valueReference="17" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="100000000" start="1248.5801012653878">
+    <Float64 name="Kr" valueReference="17" description="feedback gain K_ri, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="100000000" start="848.0404246591817">
       <Dimension valueReference="0"/>
     </Float64>
-    <Float64 name="Keps" valueReference="18" description="synchronization feedback gain K_eps, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="N.m" min="0" max="100000000" start="1.1393652871602522"/>
-    <Float64 name="DeltaH" valueReference="19" description="robust gain Delta^H, eq. (12)" causality="parameter" variability="tunable" initial="exact" unit="kg" min="0" max="100000" start="0.22079532606263186"/>
-    <Float64 name="DeltaC" valueReference="20" description="robust gain Delta^C, eq. (12)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="1000000" start="5.846478004265081"/>
+    <Float64 name="Keps" valueReference="18" description="synchronization feedback gain K_eps, eq. (11)" causality="parameter" variability="tunable" initial="exact" unit="N.m" min="0" max="100000000" start="14.257962884444455"/>
+    <Float64 name="DeltaH" valueReference="19" description="robust gain Delta^H, eq. (12)" causality="parameter" variability="tunable" initial="exact" unit="kg" min="0" max="100000" start="0.17308841030537378"/>
+    <Float64 name="DeltaC" valueReference="20" description="robust gain Delta^C, eq. (12)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="1000000" start="23.203500704507537"/>
     <Float64 name="sat_width" valueReference="21" description="0: sign() in eq. (11); &gt; 0: tanh(x / sat_width) against chattering" causality="parameter" variability="tunable" initial="exact" unit="m/s" displayUnit="mm/s" min="0" max="10" start="0.01"/>
     <Float64 name="tau_max" valueReference="22" description="output saturation |tau_i| &lt;= tau_max for every law (0 = none)" causality="parameter" variability="tunable" initial="exact" unit="N" min="0" max="1000000000" start="1000"/>
-    <Float64 name="Kp" valueReference="23" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="10000000000" start="162561.60938894527">
+    <Float64 name="Kp" valueReference="23" description="PID proportional gain" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="10000000000" start="28700.46043721302">
       <Dimension valueReference="0"/>
     </Float64>
-    <Float64 name="Ki" valueReference="24" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact" unit="N/(m.s)" min="0" max="1000000000000" start="4810523.336950293">
+    <Float64 name="Ki" valueReference="24" description="PID integral gain (conditional-integration anti-windup)" causality="parameter" variability="tunable" initial="exact" unit="N/(m.s)" min="0" max="1000000000000" start="12099331.180627132">
       <Dimension valueReference="0"/>
     </Float64>
-    <Float64 name="Kd" valueReference="25" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="100000000" start="2202.3722863135567">
+    <Float64 name="Kd" valueReference="25" description="PID derivative gain" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="100000000" start="2394.415862405497">
       <Dimension valueReference="0"/>
     </Float64>
-    <Float64 name="Lambda_a" valueReference="26" description="adaptive: sliding surface gain, s = dq' + Lambda_a dq" causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0" max="1000000" start="43.755408263248945"/>
-    <Float64 name="Ka" valueReference="27" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="100000000" start="927.1888842590524">
+    <Float64 name="Lambda_a" valueReference="26" description="adaptive: sliding surface gain, s = dq' + Lambda_a dq" causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0" max="1000000" start="30.266111484656875"/>
+    <Float64 name="Ka" valueReference="27" description="adaptive: feedback gain K_a, eq. (24)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="100000000" start="2372.9542864811638">
       <Dimension valueReference="0"/>
     </Float64>
-    <Float64 name="Gamma_m" valueReference="28" description="adaptive: adaptation gain of the mass estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact" unit="kg.s2/m2" min="0" max="100000000" start="10.874454703970844"/>
-    <Float64 name="Gamma_b" valueReference="29" description="adaptive: adaptation gain of the viscous-friction estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact" unit="kg/m2" min="0" max="10000000000" start="297.13278503479813"/>
-    <Float64 name="Gamma_c" valueReference="30" description="adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="10000000000" start="5018.689985378539"/>
+    <Float64 name="Gamma_m" valueReference="28" description="adaptive: adaptation gain of the mass estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact" unit="kg.s2/m2" min="0" max="100000000" start="4.892220481032245"/>
+    <Float64 name="Gamma_b" valueReference="29" description="adaptive: adaptation gain of the viscous-friction estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact" unit="kg/m2" min="0" max="10000000000" start="108.70188455918668"/>
+    <Float64 name="Gamma_c" valueReference="30" description="adaptive: adaptation gain of the Coulomb-friction estimate, eq. (25)" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="10000000000" start="382.29403794523233"/>
     <Float64 name="v_smooth" valueReference="31" description="adaptive: velocity scale of the Coulomb regressor tanh(q_r'/v_smooth)" causality="parameter" variability="tunable" initial="exact" unit="m/s" displayUnit="mm/s" min="0" max="10" start="0.01"/>
     <Float64 name="time" valueReference="32" description="simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
