@@ -23,9 +23,10 @@ LAWS = [("synchronous", 1, "PrrTriangle.ssp"), ("pid", 2, "PrrTriangle_pid.ssp")
 # initial exchange repeated once per component), so what is left is the communication times
 # they pass to fmi2DoStep (Ecos accumulates t += h, 5.6e-16 s late at 0.7 s; libcosim counts
 # integer nanoseconds; cosim computes t0 + k h) and the order of their own arithmetic, which the
-# closed loop carries on: measured 3.2e-13 (phi, rad) and 1.8e-13 m at most. TOL keeps a factor
-# 30 over that; a difference in the semantics (one initial exchange instead of three) moves x
-# by 1.4e-6 m, 1e5 times TOL, and a parameter set not applied by far more.
+# closed loop carries on: measured 1.7e-12 (phi, rad) and 6.1e-13 m at most (Ecos, PID set).
+# TOL keeps a factor 6 over that; a difference in the semantics (one initial exchange instead
+# of three) moves x by up to 8.7e-7 m, 9e4 times TOL, and a parameter set not applied by far
+# more.
 TOL = 1e-11  # m, and rad for phi
 
 

@@ -36,9 +36,10 @@ def ssp_path(name):
     return p
 
 
-def bound_parameters(ssp):
+def bound_parameters(ssp, overrides=()):
     """The SSP's parameter bindings as one fmpy ParameterSet, each name prefixed by its
-    component (simulate_ssp's `parameter_set` matches names by the component's path)."""
+    component (simulate_ssp's `parameter_set` matches names by the component's path), with
+    `overrides` (`component.variable=value`, Real) replacing or added to them."""
     from fmpy.ssp.ssd import Parameter, ParameterSet, find_components, read_ssd
     ps = ParameterSet(name="bindings")
     for c in find_components(read_ssd(str(ssp)).system):
@@ -48,6 +49,12 @@ def bound_parameters(ssp):
                     q = Parameter(name=f"{c.name}.{p.name}")
                     q.type, q.value = p.type, p.value
                     ps.parameters.append(q)
+    for o in overrides:
+        name, value = o.split("=")
+        ps.parameters = [p for p in ps.parameters if p.name != name]
+        q = Parameter(name=name)
+        q.type, q.value = "Real", value
+        ps.parameters.append(q)
     return ps
 
 
@@ -85,30 +92,37 @@ def test_simulate_ssp_defaults_stop_where_cosim_jacobi_stops_at_that_step(tmp_pa
     assert r.returncode != 0 and "stopped early" in r.stderr and "at t = 0.1 s" in r.stderr, r.stderr
 
 
-# The largest |simulate_ssp - cosim --method jacobi| measured over 0.7 s at 1 ms (positions
-# x, y, q_true_i [m]; phi [rad]): PrrTriangle 2.8e-6 m, 2.0e-5 rad; _pid 7.4e-6 m, 5.1e-5 rad;
-# _adaptive 1.7e-6 m, 1.1e-5 rad. The only difference in the algorithms is simulate_ssp's first
-# step, made with every input at 0: the plant gets tau = 0 on [0, h], and the controller steps
-# from zero references and positions (the start-up hold). That lag of a step at the start shows
-# within the first 50 ms (up to 3.0e-6 m) and then stays at a few of the encoder's 1.5 um
-# counts (enc_res: the measured positions are quantized, so the two loops read different counts
-# now and then, and the switching term of eq. (11) and the PID react to them) instead of
-# decaying to 0; it does not grow. Asserted: within 10 counts (1.5e-5 m) and 1e-4 rad, about
-# twice the worst measured.
-ENC_RES = 1.5e-6
-POSITION_BOUND, PHI_BOUND = 10 * ENC_RES, 1e-4
+# simulate_ssp and `cosim --method jacobi` run the same algorithm but for simulate_ssp's first
+# step, made with every input at 0 (the controller's start-up hold). With an exact encoder
+# (plant.enc_res = 0) that step changes nothing: over 0.7 s at 1 ms the two agree to 2.7e-15 m
+# and 1.6e-14 rad at most (every shipped SSP), asserted within EXACT_BOUND. With the shipped 1.5 um
+# encoder the first step's sub-count difference of the measured positions is enough for the
+# two loops to read a different count now and then, and each such flip is fed back (the
+# switching term of eq. (11), the PID's integral, the adaptive estimates): measured over 0.7 s,
+# PrrTriangle 2.2e-6 m and 1.4e-5 rad, _pid 1.2e-5 m and 6.4e-5 rad, _adaptive 1.1e-4 m
+# (growing about linearly with time) and 6.7e-4 rad. The same loop in cosim alone parts as much
+# from a change that flips a count: the plant's m_platform changed by 1e-6 relative moves
+# q_true_3 of the adaptive run by 2.6e-5 m, of the PID run by 1.0e-5 m. So the quantized runs
+# are compared with the error they are used to measure: the difference stays below
+# FLIP_SHARE of the run's own largest joint (phi) error, about twice the worst measured share
+# (adaptive: 1.1e-4 m of 0.83 mm, 13 %; phi 6.7e-4 of 5.3e-3 rad, 13 %).
+EXACT_BOUND = 1e-12
+FLIP_SHARE = 0.25
 LAW = {"PrrTriangle.ssp": "1", "PrrTriangle_pid.ssp": "2", "PrrTriangle_adaptive.ssp": "3"}
 
 
-@pytest.mark.parametrize("name", SHIPPED)
-def test_simulate_ssp_with_the_ssp_bindings_agrees_with_cosim_jacobi(tmp_path, name):
+def simulate_ssp_against_cosim_jacobi(tmp_path, name, overrides=()):
+    """The largest |simulate_ssp - cosim --method jacobi| of each position (and phi) over the
+    run of the shipped SSP `name`, both given the SSP's bindings and `overrides`
+    (`component.variable=value`), and cosim's run."""
     from fmpy.ssp.simulation import simulate_ssp
     ssp = ssp_path(name)
     out = tmp_path / "jacobi.csv"
-    r = cosim(ssp, "--out", out, "--stop", STOP, "--step", STEP, "--method", "jacobi")
+    sets = [a for o in overrides for a in ("--set", o)]
+    r = cosim(ssp, "--out", out, "--stop", STOP, "--step", STEP, "--method", "jacobi", *sets)
     assert r.returncode == 0, r.stdout + r.stderr
     ours = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
-    params = bound_parameters(ssp)
+    params = bound_parameters(ssp, overrides)
     # The law the SSP binds is the one simulate_ssp runs (alone it would run the start values').
     assert {p.name: p.value for p in params.parameters}["controller.law"] == LAW[name]
     theirs = simulate_ssp(str(ssp), stop_time=STOP, step_size=STEP, parameter_set=params)
@@ -116,7 +130,23 @@ def test_simulate_ssp_with_the_ssp_bindings_agrees_with_cosim_jacobi(tmp_path, n
     n = len(theirs)
     assert n == len(ours) - 1
     worst = {k: float(np.abs(theirs[k] - ours[k][1:n + 1]).max()) for k in POSITIONS + ["plant.phi"]}
-    print(f"{name}: max |simulate_ssp - cosim --method jacobi|: {worst}")
+    print(f"{name} {list(overrides)}: max |simulate_ssp - cosim --method jacobi|: {worst}")
+    return worst, ours
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_simulate_ssp_with_the_ssp_bindings_equals_cosim_jacobi_with_an_exact_encoder(tmp_path, name):
+    worst, _ = simulate_ssp_against_cosim_jacobi(tmp_path, name, ["plant.enc_res=0"])
+    assert max(worst.values()) <= EXACT_BOUND, worst
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_simulate_ssp_with_the_ssp_bindings_agrees_with_cosim_jacobi(tmp_path, name):
+    worst, ours = simulate_ssp_against_cosim_jacobi(tmp_path, name)
+    joint_error = max(float(np.abs(ours[f"plant.q_true_{i}"] - ours[f"trajectory.q_ref_{i}"]).max())
+                      for i in (1, 2, 3))
+    phi_error = float(np.abs(ours["plant.phi"] - ours["trajectory.phi_ref"]).max())
+    print(f"{name}: largest joint error {joint_error:.3e} m, phi error {phi_error:.3e} rad")
     for k in POSITIONS:
-        assert worst[k] <= POSITION_BOUND, (k, worst[k])
-    assert worst["plant.phi"] <= PHI_BOUND, worst["plant.phi"]
+        assert worst[k] <= FLIP_SHARE * joint_error, (k, worst[k], joint_error)
+    assert worst["plant.phi"] <= FLIP_SHARE * phi_error, (worst["plant.phi"], phi_error)
