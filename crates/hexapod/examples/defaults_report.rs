@@ -47,8 +47,37 @@ fn main() {
         f[0],
         100.0 * f[0] / p.actuators.f_max[0]
     );
+    leg_space_inertia(&ls, &p);
     let total = p.inertia.m_platform
         + p.inertia.m_cylinder.iter().sum::<f64>()
         + p.inertia.m_piston.iter().sum::<f64>();
     println!("moving mass (platform + 12 leg bodies): {total:.1} kg");
+}
+
+/// The inertia the legs' actuators see at home: the effective mass of leg i, the force on it
+/// per acceleration of its length with the other actuators free, `1 / (J M^-1 J^T)_ii`
+/// (Khatib's effective mass along the leg; the rule of the hexapod's gain sets, docs/hexapod.md
+/// "The system"), and for comparison the diagonal of the leg-space inertia `J^-T M J^-1` (the
+/// other legs held) and its eigenvalues.
+fn leg_space_inertia(ls: &LegState, p: &PlantParams) {
+    let ts = task_space(ls, &p.inertia, &p.gravity, &nalgebra::Vector6::zeros());
+    let m_inv = ts.m.try_inverse().expect("M is positive definite");
+    let mobility = ts.j * m_inv * ts.j.transpose();
+    let effective: Vec<f64> = (0..LEGS).map(|i| 1.0 / mobility[(i, i)]).collect();
+    let lambda = mobility.try_inverse().expect("home is not singular");
+    let held: Vec<f64> = (0..LEGS).map(|i| lambda[(i, i)]).collect();
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let mut eig: Vec<f64> = lambda.symmetric_eigenvalues().iter().copied().collect();
+    eig.sort_by(f64::total_cmp);
+    println!(
+        "leg effective mass at home, 1 / (J M^-1 J^T)_ii (other actuators free): {:.2?} kg, mean {:.2} kg",
+        effective,
+        mean(&effective)
+    );
+    println!(
+        "leg-space inertia J^-T M J^-1 at home: diagonal (other legs held) {:.2?} kg, mean {:.2} kg; eigenvalues {:.2?} kg",
+        held,
+        mean(&held),
+        eig
+    );
 }
