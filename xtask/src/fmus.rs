@@ -71,8 +71,8 @@ pub struct Fmu {
     /// this FMU (before `xml|html|markdown`).
     description_bin: &'static str,
     variant: Option<&'static str>,
-    /// Part of the P-R-R triangle system: packed into PrrTriangle.ssp (FMI 2.0) or
-    /// PrrTriangle3.ssp (FMI 3.0), its variable table generated into docs/fmus.md (FMI 2.0).
+    /// Part of the P-R-R triangle system (which FMUs an SSP holds is what its SSD names,
+    /// `pack_system`): its variable table generated into docs/fmus.md (FMI 2.0).
     pub triangle: bool,
 }
 

@@ -187,55 +187,110 @@ fn check_binaries(portable: bool, platforms: &[&platforms::Platform]) -> Result<
     memcheck::run3(&root(), &of(Fmi::V3))
 }
 
-/// Pack the triangle systems: target/ssp/PrrTriangle.ssp (systems/PrrTriangle.ssd, the
-/// parameter sets systems/*.ssv and the three FMI 2.0 FMUs under resources/) and
-/// target/ssp/PrrTriangle3.ssp (systems/PrrTriangle3.ssd with the FMI 3.0 FMUs of
-/// target/fmu/3.0 and the same parameter sets, each family element `X_i` named `X[i]`, see
-/// [`fmi3_names`]), each also as `<name>_<law>.ssp` for the other laws of [`OTHER_LAWS`].
-/// Returns the path of PrrTriangle.ssp.
+/// A system of `systems/`: `<name>.ssd` (FMI 2.0) and `<name>3.ssd` (FMI 3.0), with the parameter
+/// sets `*.ssv` of `systems/<sets>`.
+struct SystemFiles {
+    name: &'static str,
+    sets: &'static str,
+}
+
+/// The systems `cargo xtask ssp` packs: the triangle (its sets in systems/ itself) and the
+/// hexapod's circle (systems/hexapod/, docs/hexapod.md).
+const SYSTEMS: [SystemFiles; 2] = [
+    SystemFiles {
+        name: "PrrTriangle",
+        sets: "",
+    },
+    SystemFiles {
+        name: "HexapodCircle",
+        sets: "hexapod",
+    },
+];
+
+/// Pack every system of [`SYSTEMS`] (see [`pack_system`]). Returns the path of
+/// PrrTriangle.ssp.
 fn ssp(fmus: &[PathBuf]) -> Result<PathBuf> {
+    for s in &SYSTEMS {
+        pack_system(s, fmus)?;
+    }
+    Ok(root().join("target/ssp/PrrTriangle.ssp"))
+}
+
+/// Pack one system: target/ssp/<name>.ssp (systems/<name>.ssd, its parameter sets and the
+/// FMI 2.0 FMUs of `fmus` it names under resources/) and target/ssp/<name>3.ssp
+/// (systems/<name>3.ssd with the FMI 3.0 FMUs of target/fmu/3.0 it names and the same
+/// parameter sets, each family element `X_i` named `X[i]`, see [`fmi3_names`]), each also as
+/// `<name>_<law>.ssp` for the other laws of [`OTHER_LAWS`].
+fn pack_system(system: &SystemFiles, fmus: &[PathBuf]) -> Result<()> {
     let sys = root().join("systems");
-    let mut ssvs: Vec<PathBuf> = std::fs::read_dir(&sys)?
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|e| e == "ssv"))
-        .collect();
-    ssvs.sort();
-    let triangle: Vec<PathBuf> = fmus
+    let ssv_files = parameter_sets(&sys.join(system.sets))?;
+    let ssd = sys.join(format!("{}.ssd", system.name));
+    let fmus2 = ssd_fmus(&ssd)?
         .iter()
-        .filter(|p| {
-            FMUS.iter().any(|f| {
-                f.triangle
-                    && f.version == Fmi::V2
-                    && p.file_stem().is_some_and(|s| s == f.model_identifier)
-            })
+        .map(|f| {
+            fmus.iter()
+                .find(|p| file_name(p) == *f)
+                .cloned()
+                .with_context(|| format!("{}: no packed FMI 2.0 FMU {f}", ssd.display()))
         })
-        .cloned()
-        .collect();
-    let out = root().join("target/ssp/PrrTriangle.ssp");
-    let ssv_files = ssvs
-        .iter()
-        .map(|p| Ok((file_name(p), std::fs::read(p)?)))
         .collect::<Result<Vec<_>>>()?;
-    pack_with_laws(&out, &sys.join("PrrTriangle.ssd"), &ssv_files, &triangle)?;
-    // The FMI 3.0 system: the same parameter sets in the FMI 3.0 controller's names.
+    let out = root().join(format!("target/ssp/{}.ssp", system.name));
+    pack_with_laws(&out, &ssd, &ssv_files, &fmus2)?;
+    // The FMI 3.0 system: the same parameter sets in the FMI 3.0 FMUs' names.
+    let ssd3 = sys.join(format!("{}3.ssd", system.name));
     let fmu3_dir = root().join("target/fmu/3.0");
-    let fmus3: Vec<PathBuf> = ["PrrTrajectory", "SyncController", "PrrPlant"]
-        .iter()
-        .map(|id| fmu3_dir.join(format!("{id}.fmu")))
-        .collect();
+    let fmus3: Vec<PathBuf> = ssd_fmus(&ssd3)?.iter().map(|f| fmu3_dir.join(f)).collect();
     let names3 = fmi3_variable_names(&root().join("modelDescription/3.0"))?;
     let ssv3_files = ssv_files
         .iter()
         .map(|(name, bytes)| {
-            let text =
-                String::from_utf8(bytes.clone()).with_context(|| format!("systems/{name}"))?;
+            let text = String::from_utf8(bytes.clone()).with_context(|| name.clone())?;
             Ok((name.clone(), fmi3_names(&text, &names3).into_bytes()))
         })
         .collect::<Result<Vec<_>>>()?;
-    let out3 = root().join("target/ssp/PrrTriangle3.ssp");
-    pack_with_laws(&out3, &sys.join("PrrTriangle3.ssd"), &ssv3_files, &fmus3)?;
-    Ok(out)
+    let out3 = root().join(format!("target/ssp/{}3.ssp", system.name));
+    pack_with_laws(&out3, &ssd3, &ssv3_files, &fmus3)
+}
+
+/// The parameter sets `*.ssv` of `dir` (not its subfolders), sorted: (file name, bytes).
+fn parameter_sets(dir: &Path) -> Result<Vec<(String, Vec<u8>)>> {
+    let mut ssvs: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("{}", dir.display()))?
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "ssv"))
+        .collect();
+    ssvs.sort();
+    if ssvs.is_empty() {
+        bail!("{}: no parameter sets (*.ssv)", dir.display());
+    }
+    ssvs.iter()
+        .map(|p| Ok((file_name(p), std::fs::read(p)?)))
+        .collect()
+}
+
+/// The FMU file names an SSD's components name (`source="resources/<file>.fmu"`), in order.
+fn ssd_fmus(ssd: &Path) -> Result<Vec<String>> {
+    let text = std::fs::read_to_string(ssd).with_context(|| format!("{}", ssd.display()))?;
+    let names = fmu_sources(&text);
+    if names.is_empty() {
+        bail!("{}: no component names an FMU under resources/", ssd.display());
+    }
+    Ok(names)
+}
+
+/// The `source="resources/<file>.fmu"` file names of an SSD's text, in order, each once.
+fn fmu_sources(ssd: &str) -> Vec<String> {
+    let mut names: Vec<String> = Vec::new();
+    for part in ssd.split("source=\"resources/").skip(1) {
+        if let Some((file, _)) = part.split_once('"')
+            && file.ends_with(".fmu")
+            && !names.iter().any(|n| n == file)
+        {
+            names.push(file.to_string());
+        }
+    }
+    names
 }
 
 /// The laws besides the synchronous one (bound in the SSDs of `systems/`), each packed as a
@@ -785,7 +840,7 @@ fn main() -> Result<()> {
         }
         _ => {
             eprintln!(
-                "usage: cargo xtask <demo|test|cycles|doctor|fmu|platforms|wheel|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu (every platform whose toolchain is installed)\n  platforms  fmu, ssp, the checks of the other platforms' binaries and the runs under Wine and qemu\n  wheel  the Python wheels (x86_64: installed into a fresh venv and run; aarch64: built and checked), installed into target/venv\n  ssp   pack target/ssp/PrrTriangle.ssp and PrrTriangle3.ssp (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
+                "usage: cargo xtask <demo|test|cycles|doctor|fmu|platforms|wheel|ssp|md|reference-fmus>\n  demo  build everything and run the paper's comparison (prr-study demo, report)\n  test  everything CI checks\n  cycles  no module cycles in the workspace's crates (also part of test)\n  doctor  one line per prerequisite of `test`: found, or the command that installs it\n  reference-fmus  build the Modelica Reference FMUs (FMI 2.0, 3.0) into target/reference-fmus\n  fmu   build and pack target/fmu/*.fmu and target/fmu/3.0/*.fmu (every platform whose toolchain is installed)\n  platforms  fmu, ssp, the checks of the other platforms' binaries and the runs under Wine and qemu\n  wheel  the Python wheels (x86_64: installed into a fresh venv and run; aarch64: built and checked), installed into target/venv\n  ssp   pack target/ssp/PrrTriangle.ssp, PrrTriangle3.ssp, HexapodCircle.ssp and HexapodCircle3.ssp, each also per law (with the FMI 2.0 / 3.0 FMUs)\n  md    regenerate modelDescription/*.xml and the variable tables in docs/fmus.md"
             );
             std::process::exit(2);
         }
@@ -794,7 +849,35 @@ fn main() -> Result<()> {
 
 #[cfg(test)]
 mod ssp_tests {
-    use super::fmi3_names;
+    use super::{SYSTEMS, fmi3_names, fmu_sources, parameter_sets, root, ssd_fmus};
+
+    #[test]
+    fn an_ssds_fmus_are_its_components_sources_once_each() {
+        let ssd = r#"<ssd:Component name="a" source="resources/A.fmu"/><ssd:ParameterBinding source="resources/law.ssv"/><ssd:Component name="b" source="resources/B.fmu"/><ssd:Component name="c" source="resources/A.fmu"/>"#;
+        assert_eq!(fmu_sources(ssd), ["A.fmu", "B.fmu"]);
+    }
+
+    /// Each system's SSDs name three FMUs that exist as checked-in modelDescriptions, and
+    /// its folder holds the three law sets `pack_with_laws` binds.
+    #[test]
+    fn every_system_has_its_fmus_and_law_sets() {
+        for s in &SYSTEMS {
+            for (ssd, md) in [("", ""), ("3", "3.0/")] {
+                let fmus = ssd_fmus(&root().join(format!("systems/{}{ssd}.ssd", s.name))).unwrap();
+                assert_eq!(fmus.len(), 3, "{}{ssd}: {fmus:?}", s.name);
+                for f in fmus {
+                    let id = f.trim_end_matches(".fmu");
+                    let p = root().join(format!("modelDescription/{md}{id}.xml"));
+                    assert!(p.exists(), "{}{ssd}.ssd names {f}: no {}", s.name, p.display());
+                }
+            }
+            let sets = parameter_sets(&root().join("systems").join(s.sets)).unwrap();
+            let names: Vec<&str> = sets.iter().map(|(n, _)| n.as_str()).collect();
+            for law in ["synchronous.ssv", "pid.ssv", "adaptive.ssv", "plant.ssv"] {
+                assert!(names.contains(&law), "{}: {names:?}", s.name);
+            }
+        }
+    }
 
     #[test]
     fn family_elements_get_fmi3_array_names_and_nothing_else_changes() {
