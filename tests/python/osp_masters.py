@@ -1,4 +1,4 @@
-"""The triangle run by the Open Simulation Platform's masters through their own Python packages:
+"""Our systems (the triangle, the hexapod's circle) run by the Open Simulation Platform's masters through their own Python packages:
 Ecos (`ecospy`, needs Debian's libtbb12) and libcosim (`libcosimpy`). Each takes an SSP file
 unchanged and returns the recorded columns at the communication points after each step, with
 the law selector read back from the running controller.
@@ -10,6 +10,8 @@ import numpy as np
 
 # The plant outputs compared; their names in the recorded columns are "plant.<name>".
 OUTPUTS = ["x", "y", "phi", "q_true_1", "q_true_2", "q_true_3"]
+# The same for the hexapod: the platform's position and orientation and the six leg lengths.
+HEXAPOD_OUTPUTS = ["x", "y", "z", "quat_x", "quat_y", "quat_z"] + [f"q_true_{i}" for i in range(1, 7)]
 
 
 def _why_not(name):
@@ -50,7 +52,7 @@ def run_ecos(ssp, parameter_set, stop, step, outputs=OUTPUTS):
     return times, cols, law
 
 
-def run_libcosim(ssp, stop, step):
+def run_libcosim(ssp, stop, step, outputs=OUTPUTS):
     """libcosim on `ssp` (it applies the first parameter binding of each component, with a fixed
     step in nanoseconds). Returns (times, {column: values}, law read back)."""
     from libcosimpy.CosimExecution import CosimExecution
@@ -71,8 +73,8 @@ def run_libcosim(ssp, stop, step):
                 for v in ex.slave_variables(slaves[slave])}
 
     plant, controller = vrs("plant"), vrs("controller")
-    refs = [plant[o] for o in OUTPUTS]
-    cols = {f"plant.{o}": np.empty(n) for o in OUTPUTS}
+    refs = [plant[o] for o in outputs]
+    cols = {f"plant.{o}": np.empty(n) for o in outputs}
     times = np.empty(n)
     law = None
     for k in range(n):
@@ -80,6 +82,6 @@ def run_libcosim(ssp, stop, step):
         if law is None:
             law = obs.last_integer_values(slaves["controller"], [controller["law"]])[0]
         times[k] = (k + 1) * step
-        for o, v in zip(OUTPUTS, obs.last_real_values(slaves["plant"], refs)):
+        for o, v in zip(outputs, obs.last_real_values(slaves["plant"], refs)):
             cols[f"plant.{o}"][k] = v
     return times, cols, law

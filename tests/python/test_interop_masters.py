@@ -4,7 +4,9 @@
 - the law selector read back from the running controller is the law of the file;
 - x, y, phi and the joint positions agree with `cosim run --method jacobi` (both masters step
   Jacobi-style) on the common communication points, within TOL;
-- the FMI 3.0 triangle: what each master does with PrrTriangle3.ssp.
+- the FMI 3.0 triangle: what each master does with PrrTriangle3.ssp;
+- the hexapod's circle, HexapodCircle.ssp, _pid and _adaptive (FMI 2.0), the same way over its
+  first HEX_STOP seconds: the platform's position and orientation and the six leg lengths.
 A master whose package cannot be loaded is skipped with one line naming it."""
 import subprocess
 
@@ -28,12 +30,19 @@ LAWS = [("synchronous", 1, "PrrTriangle.ssp"), ("pid", 2, "PrrTriangle_pid.ssp")
 # of three) moves x by up to 8.7e-7 m, 9e4 times TOL, and a parameter set not applied by far
 # more.
 TOL = 1e-11  # m, and rad for phi
+# The hexapod's circle: the first 0.5 s (the 0.25 s ramp and a quarter turn at full speed; the
+# cost of a run is mostly loading the FMUs, so a longer run would test little more). The same
+# TOL, for the same reasons: measured 5.4e-13 at most (a quaternion component, Ecos), 1.7e-13 m
+# on the legs.
+HEX_STOP = 0.5
+HEX_LAWS = [("synchronous", 1, "HexapodCircle.ssp"), ("pid", 2, "HexapodCircle_pid.ssp"),
+            ("adaptive", 3, "HexapodCircle_adaptive.ssp")]
 
 
-def cosim_jacobi(tmp_path, ssp_name):
+def cosim_jacobi(tmp_path, ssp_name, stop=STOP):
     out = tmp_path / f"{ssp_name}.csv"
     r = subprocess.run([str(COSIM), "run", str(SSP_DIR / ssp_name), "--method", "jacobi", "--out", str(out),
-                        "--stop", str(STOP), "--step", str(STEP), "--output", "plant.*"],
+                        "--stop", str(stop), "--step", str(STEP), "--output", "plant.*"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
@@ -60,26 +69,40 @@ def worst_difference(ours, times, cols):
     return worst
 
 
-# Each master: (its name and package, whether it loads, how it runs a system file).
+# Each master: (its name and package, whether it loads, how it runs a system file for a time
+# with the plant outputs given).
 MASTERS = {
-    "Ecos": ("ecospy", osp_masters.ecos_available, lambda ssp, law: osp_masters.run_ecos(ssp, law, STOP, STEP)),
-    "libcosim": ("libcosimpy", osp_masters.libcosim_available, lambda ssp, law: osp_masters.run_libcosim(ssp, STOP, STEP)),
+    "Ecos": ("ecospy", osp_masters.ecos_available,
+             lambda ssp, law, stop, outputs: osp_masters.run_ecos(ssp, law, stop, STEP, outputs)),
+    "libcosim": ("libcosimpy", osp_masters.libcosim_available,
+                 lambda ssp, law, stop, outputs: osp_masters.run_libcosim(ssp, stop, STEP, outputs)),
 }
 
 
-@pytest.mark.parametrize("master", list(MASTERS))
-@pytest.mark.parametrize("law,value,ssp_name", LAWS, ids=[l[0] for l in LAWS])
-def test_master_runs_each_law_unchanged(tmp_path, master, law, value, ssp_name):
+def check_master_runs_unchanged(tmp_path, master, law, value, ssp_name, stop, outputs):
+    """`master` runs `ssp_name` with the law of the file and agrees with cosim --method jacobi."""
     package, available, run = MASTERS[master]
     why = available()
     if why:
         pytest.skip(f"{master} ({package}) not available: {why}")
     ssp = need(ssp_name)
-    times, cols, got_law = run(ssp, law)
+    times, cols, got_law = run(ssp, law, stop, outputs)
     assert got_law == value, f"{master} ran law {got_law}, the file binds {value} ({law})"
-    worst = worst_difference(cosim_jacobi(tmp_path, ssp_name), times, cols)
-    print(f"{master}, {law}: largest difference from cosim --method jacobi: {max(worst.values()):.3e} ({worst})")
+    worst = worst_difference(cosim_jacobi(tmp_path, ssp_name, stop), times, cols)
+    print(f"{master}, {ssp_name}: largest difference from cosim --method jacobi: {max(worst.values()):.3e} ({worst})")
     assert max(worst.values()) <= TOL, worst
+
+
+@pytest.mark.parametrize("master", list(MASTERS))
+@pytest.mark.parametrize("law,value,ssp_name", LAWS, ids=[l[0] for l in LAWS])
+def test_master_runs_each_law_unchanged(tmp_path, master, law, value, ssp_name):
+    check_master_runs_unchanged(tmp_path, master, law, value, ssp_name, STOP, osp_masters.OUTPUTS)
+
+
+@pytest.mark.parametrize("master", list(MASTERS))
+@pytest.mark.parametrize("law,value,ssp_name", HEX_LAWS, ids=[l[0] for l in HEX_LAWS])
+def test_master_runs_the_hexapod_circle_unchanged(tmp_path, master, law, value, ssp_name):
+    check_master_runs_unchanged(tmp_path, master, law, value, ssp_name, HEX_STOP, osp_masters.HEXAPOD_OUTPUTS)
 
 
 @pytest.mark.xfail(strict=True, reason="Ecos 0.7.2 reads an FMI 3.0 array as one scalar: controller::tau reads 0.0 "

@@ -53,6 +53,15 @@ pub fn triangle_ssp() -> Option<PathBuf> {
     )
 }
 
+/// `target/ssp/<name>.ssp`, one of the systems `cargo xtask ssp` packs (e.g.
+/// `HexapodCircle_pid`).
+pub fn ssp(name: &str) -> Option<PathBuf> {
+    require(
+        crate::root().join(format!("target/ssp/{name}.ssp")),
+        "cargo xtask ssp",
+    )
+}
+
 /// `target/ssp/PrrTriangle3.ssp`: the triangle through the FMI 3.0 FMUs.
 pub fn triangle3_ssp() -> Option<PathBuf> {
     require(

@@ -9,7 +9,7 @@ use test_support::{artifacts, require};
 
 /// `cosim run` into `out`, its columns by name (FMI 2.0 names: an FMI 3.0 array element
 /// `c.X[i]` is renamed `c.X_i`, the flat name FMI 2.0 gives it).
-fn run(ssp: &Path, out: &Path, args: &[&str]) -> BTreeMap<String, Vec<u64>> {
+pub(crate) fn run(ssp: &Path, out: &Path, args: &[&str]) -> BTreeMap<String, Vec<u64>> {
     let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
         .arg("run")
         .arg(ssp)

@@ -15,6 +15,7 @@ mod exit_codes;
 mod fmi3;
 mod fmi3_triangle;
 mod general_master;
+mod hexapod_circle;
 mod import_errors;
 mod import_passthrough;
 mod import_sync_controller;
