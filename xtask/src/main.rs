@@ -274,7 +274,10 @@ fn ssd_fmus(ssd: &Path) -> Result<Vec<String>> {
     let text = std::fs::read_to_string(ssd).with_context(|| format!("{}", ssd.display()))?;
     let names = fmu_sources(&text);
     if names.is_empty() {
-        bail!("{}: no component names an FMU under resources/", ssd.display());
+        bail!(
+            "{}: no component names an FMU under resources/",
+            ssd.display()
+        );
     }
     Ok(names)
 }
@@ -868,7 +871,12 @@ mod ssp_tests {
                 for f in fmus {
                     let id = f.trim_end_matches(".fmu");
                     let p = root().join(format!("modelDescription/{md}{id}.xml"));
-                    assert!(p.exists(), "{}{ssd}.ssd names {f}: no {}", s.name, p.display());
+                    assert!(
+                        p.exists(),
+                        "{}{ssd}.ssd names {f}: no {}",
+                        s.name,
+                        p.display()
+                    );
                 }
             }
             let sets = parameter_sets(&root().join("systems").join(s.sets)).unwrap();

@@ -29,3 +29,43 @@ fn parameters_are_the_cores_table() {
     }
     assert_eq!(hexapod::PlantParams::TABLE.len(), 130);
 }
+
+/// systems/hexapod/plant.ssv, the nominal plant of the hexapod's system, is the plant's start
+/// values: a master that applies only the named law set (Ecos) runs the same plant as cosim
+/// (docs/hexapod.md, "The system").
+#[test]
+fn the_systems_plant_set_is_the_start_values() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems/hexapod/plant.ssv");
+    let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let info = <HexapodPlant as fmu_core::Model>::info();
+    let mut compared = 0;
+    for chunk in xml.split("<ssv:Parameter name=\"").skip(1) {
+        let name = chunk.split('"').next().unwrap();
+        let text = chunk
+            .split("value=\"")
+            .nth(1)
+            .and_then(|v| v.split('"').next())
+            .unwrap();
+        let value = match text {
+            "false" => 0.0,
+            "true" => 1.0,
+            t => t
+                .parse::<f64>()
+                .unwrap_or_else(|e| panic!("plant.ssv: {name} = {t}: {e}")),
+        };
+        let v = info
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("plant.ssv: '{name}' is no variable of HexapodPlant"));
+        assert_eq!(
+            v.start,
+            Some(value),
+            "plant.ssv: {name}, the start value is {:?}",
+            v.start
+        );
+        compared += 1;
+    }
+    assert_eq!(compared, 3);
+}

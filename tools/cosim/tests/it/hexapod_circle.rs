@@ -33,12 +33,17 @@ const STOP: f64 = 1.5;
 /// Largest leg error (m) and largest force (N) of one run's columns.
 fn leg_error_and_peak_force(cols: &BTreeMap<String, Vec<u64>>) -> (f64, f64) {
     let col = |name: String| -> Vec<f64> {
-        let bits = cols.get(&name).unwrap_or_else(|| panic!("no column {name}"));
+        let bits = cols
+            .get(&name)
+            .unwrap_or_else(|| panic!("no column {name}"));
         bits.iter().map(|b| f64::from_bits(*b)).collect()
     };
     let (mut err, mut force) = (0.0f64, 0.0f64);
     for i in 1..=6 {
-        let (r, q) = (col(format!("trajectory.q_ref_{i}")), col(format!("plant.q_true_{i}")));
+        let (r, q) = (
+            col(format!("trajectory.q_ref_{i}")),
+            col(format!("plant.q_true_{i}")),
+        );
         err = r.iter().zip(&q).fold(err, |m, (r, q)| m.max((r - q).abs()));
         force = col(format!("controller.tau_{i}"))
             .iter()
@@ -53,17 +58,38 @@ fn run_each_law(name: &str) -> Option<BTreeMap<(String, String), BTreeMap<String
     let dir = tempfile::tempdir().unwrap();
     let mut out = BTreeMap::new();
     for (law, bound) in LEG_ERROR_BOUND {
-        let file = if law == "synchronous" { name.to_string() } else { format!("{name}_{law}") };
+        let file = if law == "synchronous" {
+            name.to_string()
+        } else {
+            format!("{name}_{law}")
+        };
         let ssp = artifacts::ssp(&file)?;
         for method in ["ordered", "jacobi"] {
-            let args = ["--method", method, "--output", "plant.*,trajectory.q_ref*,controller.tau*"];
+            let args = [
+                "--method",
+                method,
+                "--output",
+                "plant.*,trajectory.q_ref*,controller.tau*",
+            ];
             let cols = run(&ssp, &dir.path().join("out.csv"), &args);
             let t = f64::from_bits(*cols["time"].last().unwrap());
-            assert!((t - STOP).abs() < 1e-9, "{file}, {method}: ended at {t} s, not {STOP} s");
+            assert!(
+                (t - STOP).abs() < 1e-9,
+                "{file}, {method}: ended at {t} s, not {STOP} s"
+            );
             let (err, force) = leg_error_and_peak_force(&cols);
-            eprintln!("{file}, {method}: largest leg error {:.4} mm, peak force {force:.0} N", err * 1e3);
-            assert!(err < bound, "{file}, {method}: leg error {err:e} m >= {bound:e} m");
-            assert!(force < FORCE_BOUND, "{file}, {method}: peak force {force} N");
+            eprintln!(
+                "{file}, {method}: largest leg error {:.4} mm, peak force {force:.0} N",
+                err * 1e3
+            );
+            assert!(
+                err < bound,
+                "{file}, {method}: leg error {err:e} m >= {bound:e} m"
+            );
+            assert!(
+                force < FORCE_BOUND,
+                "{file}, {method}: peak force {force} N"
+            );
             out.insert((law.to_string(), method.to_string()), cols);
         }
     }
@@ -80,7 +106,12 @@ fn every_law_tracks_the_circle_in_both_orderings() {
     });
     let (two, three) = (require!(two), require!(three));
     for (key, cols3) in &three {
-        for name in ["plant.q_true_1", "plant.x", "plant.quat_x", "controller.tau_6"] {
+        for name in [
+            "plant.q_true_1",
+            "plant.x",
+            "plant.quat_x",
+            "controller.tau_6",
+        ] {
             assert!(
                 two[key][name] == cols3[name],
                 "{key:?}: {name} of the FMI 3.0 run differs from the FMI 2.0 run's"
