@@ -30,10 +30,13 @@ LAWS = [("synchronous", 1, "PrrTriangle.ssp"), ("pid", 2, "PrrTriangle_pid.ssp")
 # of three) moves x by up to 8.7e-7 m, 9e4 times TOL, and a parameter set not applied by far
 # more.
 TOL = 1e-11  # m, and rad for phi
-# The hexapod's circle: the first 0.5 s (the 0.25 s ramp and a quarter turn at full speed; the
-# cost of a run is mostly loading the FMUs, so a longer run would test little more). The same
-# TOL, for the same reasons: measured 5.4e-13 at most (a quaternion component, Ecos), 1.7e-13 m
-# on the legs.
+# The hexapod's circle: its first 0.5 s (the 0.25 s ramp and a quarter turn at full speed), with
+# the same TOL for the same reasons: measured 5.4e-13 at most (a quaternion component, Ecos), 1.7e-13 m
+# on the legs, a factor 18 below TOL. The closed loop carries the masters' rounding on and grows
+# it while the platform moves: 2.0e-12 at 0.75 s, 7.5e-12 at the end of the motion (1.25 s), then
+# flat at rest (Ecos, pid), too close to TOL to tell rounding from a change of semantics, so the
+# comparison stops at 0.5 s (a run's cost is mostly loading the FMUs: 0.5 s of Ecos or libcosim
+# per law either way).
 HEX_STOP = 0.5
 HEX_LAWS = [("synchronous", 1, "HexapodCircle.ssp"), ("pid", 2, "HexapodCircle_pid.ssp"),
             ("adaptive", 3, "HexapodCircle_adaptive.ssp")]
