@@ -11,6 +11,8 @@
 #![deny(missing_docs)]
 
 pub mod heatmap;
+#[cfg(test)]
+mod hexapod_gains;
 pub mod metrics;
 pub mod plots;
 pub mod ratios;

@@ -30,8 +30,11 @@ const FORCE_BOUND: f64 = 1000.0;
 /// The stop time of the systems (their DefaultExperiment): the 1.25 s circle and 0.25 s at rest.
 const STOP: f64 = 1.5;
 
+/// One run's columns by name, as raw bits.
+type Columns = BTreeMap<String, Vec<u64>>;
+
 /// Largest leg error (m) and largest force (N) of one run's columns.
-fn leg_error_and_peak_force(cols: &BTreeMap<String, Vec<u64>>) -> (f64, f64) {
+fn leg_error_and_peak_force(cols: &Columns) -> (f64, f64) {
     let col = |name: String| -> Vec<f64> {
         let bits = cols
             .get(&name)
@@ -54,7 +57,7 @@ fn leg_error_and_peak_force(cols: &BTreeMap<String, Vec<u64>>) -> (f64, f64) {
 
 /// Run the system `name` (FMI 2.0 `HexapodCircle` or 3.0 `HexapodCircle3`) for each law and
 /// ordering; check the bounds; the results by (law, method).
-fn run_each_law(name: &str) -> Option<BTreeMap<(String, String), BTreeMap<String, Vec<u64>>>> {
+fn run_each_law(name: &str) -> Option<BTreeMap<(String, String), Columns>> {
     let dir = tempfile::tempdir().unwrap();
     let mut out = BTreeMap::new();
     for (law, bound) in LEG_ERROR_BOUND {
