@@ -42,7 +42,18 @@ HEX_LAWS = [("synchronous", 1, "HexapodCircle.ssp"), ("pid", 2, "HexapodCircle_p
             ("adaptive", 3, "HexapodCircle_adaptive.ssp")]
 
 
+_JACOBI = {}  # (ssp_name, stop) -> the results of cosim_jacobi: each run once for both masters
+
+
 def cosim_jacobi(tmp_path, ssp_name, stop=STOP):
+    """`cosim run --method jacobi` of the plant's outputs (run once per file and stop time)."""
+    key = (ssp_name, stop)
+    if key not in _JACOBI:
+        _JACOBI[key] = _run_cosim_jacobi(tmp_path, ssp_name, stop)
+    return _JACOBI[key]
+
+
+def _run_cosim_jacobi(tmp_path, ssp_name, stop):
     out = tmp_path / f"{ssp_name}.csv"
     r = subprocess.run([str(COSIM), "run", str(SSP_DIR / ssp_name), "--method", "jacobi", "--out", str(out),
                         "--stop", str(stop), "--step", str(STEP), "--output", "plant.*"],

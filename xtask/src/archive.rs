@@ -28,6 +28,9 @@ impl Entry {
 }
 
 /// Write the archive `out` (deflated, fixed timestamps, so that equal inputs give equal bytes).
+/// An FMU inside an SSP is stored, not deflated again: it is a deflated zip already, a second
+/// deflate gained 0.01 % (HexapodCircle.ssp: 8 410 364 bytes for 8 411 552 bytes of FMUs) and
+/// took 1.5-3.3 s per SSP, 27 s of the twelve SSPs of `cargo xtask ssp`.
 pub fn write_zip(out: &Path, entries: Vec<Entry>) -> Result<()> {
     std::fs::create_dir_all(out.parent().unwrap())?;
     let file =
@@ -39,6 +42,8 @@ pub fn write_zip(out: &Path, entries: Vec<Entry>) -> Result<()> {
     for e in entries {
         let opts = if e.executable {
             opts.unix_permissions(0o755)
+        } else if e.name.ends_with(".fmu") {
+            opts.compression_method(zip::CompressionMethod::Stored)
         } else {
             opts
         };
