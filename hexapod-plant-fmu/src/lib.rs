@@ -24,35 +24,14 @@ pub use model::*;
 /// The FMI 3.0 FMU (`target/fmu/3.0/HexapodPlant.fmu`): the FMI 2.0 FMU's model and table,
 /// with every family over the legs one array variable (`<Dimension start="6"/>`).
 pub mod fmu3 {
-    use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
-    use fmu_core::{Model, ModelInfo, Row};
-
-    /// The FMI 3.0 HexapodPlant FMU.
-    pub struct HexapodPlant3;
-
-    impl Fmu3 for HexapodPlant3 {
-        const MODEL_IDENTIFIER: &'static str = "HexapodPlant";
-        const ROWS: &'static [Row] = crate::model::ROWS;
-        const AXES: Axes = Axes::Fixed(hexapod::LEGS);
-
-        fn info(_n: usize) -> ModelInfo {
-            crate::model::HexapodPlant::info()
-        }
-
-        fn engine(
-            _n: usize,
-            logger: Logger,
-            info: ModelInfo,
-            token: String,
-            res: Option<std::path::PathBuf>,
-        ) -> DynEngine {
-            engine_of::<crate::model::HexapodPlant>(logger, "HexapodPlant", info, token, res)
-        }
-
-        fn model_exchange(_n: usize) -> Option<fmu_core::ModelExchange> {
-            <crate::model::HexapodPlant as Model>::model_exchange()
-        }
-    }
+    fmi3::fixed_fmu3!(
+        /// The FMI 3.0 HexapodPlant FMU.
+        HexapodPlant3,
+        crate::model::HexapodPlant,
+        "HexapodPlant",
+        crate::model::ROWS,
+        hexapod::LEGS
+    );
 }
 
 // The C functions of both FMI versions (the tests call them in-process): the fmi2 ones are the

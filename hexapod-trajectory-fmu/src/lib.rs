@@ -18,41 +18,14 @@ pub use model::*;
 /// The FMI 3.0 FMU (`target/fmu/3.0/HexapodTrajectory.fmu`): the FMI 2.0 FMU's model and
 /// table, with every family over the legs one array variable (`<Dimension start="6"/>`).
 pub mod fmu3 {
-    use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
-    use fmu_core::{Model, ModelInfo, Row};
-
-    /// The FMI 3.0 HexapodTrajectory FMU.
-    pub struct HexapodTrajectory3;
-
-    impl Fmu3 for HexapodTrajectory3 {
-        const MODEL_IDENTIFIER: &'static str = "HexapodTrajectory";
-        const ROWS: &'static [Row] = crate::model::ROWS;
-        const AXES: Axes = Axes::Fixed(hexapod::LEGS);
-
-        fn info(_n: usize) -> ModelInfo {
-            crate::model::HexapodTrajectory::info()
-        }
-
-        fn engine(
-            _n: usize,
-            logger: Logger,
-            info: ModelInfo,
-            token: String,
-            res: Option<std::path::PathBuf>,
-        ) -> DynEngine {
-            engine_of::<crate::model::HexapodTrajectory>(
-                logger,
-                "HexapodTrajectory",
-                info,
-                token,
-                res,
-            )
-        }
-
-        fn model_exchange(_n: usize) -> Option<fmu_core::ModelExchange> {
-            <crate::model::HexapodTrajectory as Model>::model_exchange()
-        }
-    }
+    fmi3::fixed_fmu3!(
+        /// The FMI 3.0 HexapodTrajectory FMU.
+        HexapodTrajectory3,
+        crate::model::HexapodTrajectory,
+        "HexapodTrajectory",
+        crate::model::ROWS,
+        hexapod::LEGS
+    );
 }
 
 // The C functions of both FMI versions (the tests call them in-process): the fmi2 ones are the

@@ -24,35 +24,14 @@ pub use model::*;
 /// family over the joints one array variable (`<Dimension start="3"/>`) and no structural
 /// parameter.
 pub mod fmu3 {
-    use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
-    use fmu_core::{Model, ModelInfo, Row};
-
-    /// The FMI 3.0 PrrPlant FMU.
-    pub struct PrrPlant3;
-
-    impl Fmu3 for PrrPlant3 {
-        const MODEL_IDENTIFIER: &'static str = "PrrPlant";
-        const ROWS: &'static [Row] = crate::model::ROWS;
-        const AXES: Axes = Axes::Fixed(3);
-
-        fn info(_n: usize) -> ModelInfo {
-            crate::model::PrrPlant::info()
-        }
-
-        fn engine(
-            _n: usize,
-            logger: Logger,
-            info: ModelInfo,
-            token: String,
-            res: Option<std::path::PathBuf>,
-        ) -> DynEngine {
-            engine_of::<crate::model::PrrPlant>(logger, "PrrPlant", info, token, res)
-        }
-
-        fn model_exchange(_n: usize) -> Option<fmu_core::ModelExchange> {
-            <crate::model::PrrPlant as Model>::model_exchange()
-        }
-    }
+    fmi3::fixed_fmu3!(
+        /// The FMI 3.0 PrrPlant FMU.
+        PrrPlant3,
+        crate::model::PrrPlant,
+        "PrrPlant",
+        crate::model::ROWS,
+        3
+    );
 }
 
 // The C functions of both FMI versions (the tests call them in-process): the fmi2 ones are the

@@ -17,35 +17,14 @@ pub use model::*;
 /// family over the joints one array variable (`<Dimension start="3"/>`) and no structural
 /// parameter.
 pub mod fmu3 {
-    use fmi3::{Axes, DynEngine, Fmu3, engine_of, log::Logger};
-    use fmu_core::{Model, ModelInfo, Row};
-
-    /// The FMI 3.0 PrrTrajectory FMU.
-    pub struct PrrTrajectory3;
-
-    impl Fmu3 for PrrTrajectory3 {
-        const MODEL_IDENTIFIER: &'static str = "PrrTrajectory";
-        const ROWS: &'static [Row] = crate::model::ROWS;
-        const AXES: Axes = Axes::Fixed(3);
-
-        fn info(_n: usize) -> ModelInfo {
-            crate::model::PrrTrajectory::info()
-        }
-
-        fn engine(
-            _n: usize,
-            logger: Logger,
-            info: ModelInfo,
-            token: String,
-            res: Option<std::path::PathBuf>,
-        ) -> DynEngine {
-            engine_of::<crate::model::PrrTrajectory>(logger, "PrrTrajectory", info, token, res)
-        }
-
-        fn model_exchange(_n: usize) -> Option<fmu_core::ModelExchange> {
-            <crate::model::PrrTrajectory as Model>::model_exchange()
-        }
-    }
+    fmi3::fixed_fmu3!(
+        /// The FMI 3.0 PrrTrajectory FMU.
+        PrrTrajectory3,
+        crate::model::PrrTrajectory,
+        "PrrTrajectory",
+        crate::model::ROWS,
+        3
+    );
 }
 
 // The C functions of both FMI versions (the tests call them in-process): the fmi2 ones are the

@@ -24,7 +24,7 @@ pub static NAMES: Names = Names {
 pub type DynEngine = Box<dyn Engine<Callback>>;
 
 /// The engine of model `M` with the table `info` (for the FMU's dispatch on `n`,
-/// [`Fmu3::engine`]): the core's instance under the fmi3 function names.
+/// [`Fmu3::engine`](crate::Fmu3::engine)): the core's instance under the fmi3 function names.
 pub fn engine_of<M: Model>(
     logger: Logger,
     id: &'static str,

@@ -53,3 +53,7 @@ pub use fmi_sys::fmi3 as types;
 pub use engine::{DynEngine, NAMES, engine_of};
 pub use instance::{Fmi3Instance, Mode};
 pub use model::{Axes, Fmu3};
+
+/// fmu-core, for the paths of [`fixed_fmu3!`] in the model crates.
+#[doc(hidden)]
+pub use fmu_core as __fmu_core;

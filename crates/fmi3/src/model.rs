@@ -66,3 +66,40 @@ impl Axes {
         }
     }
 }
+
+/// The FMI 3.0 FMU of a [`fmu_core::Model`] with a fixed number of axes (the plants and
+/// trajectories): `fixed_fmu3!(Name3, Model, "ModelIdentifier", ROWS, axes)` declares the
+/// unit struct `Name3` (with the doc comments given before it) and implements [`Fmu3`] with
+/// the model's `info`, its engine ([`crate::engine_of`]) and its Model Exchange side, the
+/// variable table `ROWS` and [`Axes::Fixed`]`(axes)`, for every `n` the same.
+#[macro_export]
+macro_rules! fixed_fmu3 {
+    ($(#[$doc:meta])* $fmu:ident, $model:ty, $id:literal, $rows:expr, $axes:expr) => {
+        $(#[$doc])*
+        pub struct $fmu;
+
+        impl $crate::Fmu3 for $fmu {
+            const MODEL_IDENTIFIER: &'static str = $id;
+            const ROWS: &'static [$crate::__fmu_core::Row] = $rows;
+            const AXES: $crate::Axes = $crate::Axes::Fixed($axes);
+
+            fn info(_n: usize) -> $crate::__fmu_core::ModelInfo {
+                <$model as $crate::__fmu_core::Model>::info()
+            }
+
+            fn engine(
+                _n: usize,
+                logger: $crate::log::Logger,
+                info: $crate::__fmu_core::ModelInfo,
+                token: String,
+                res: Option<std::path::PathBuf>,
+            ) -> $crate::DynEngine {
+                $crate::engine_of::<$model>(logger, $id, info, token, res)
+            }
+
+            fn model_exchange(_n: usize) -> Option<$crate::__fmu_core::ModelExchange> {
+                <$model as $crate::__fmu_core::Model>::model_exchange()
+            }
+        }
+    };
+}
