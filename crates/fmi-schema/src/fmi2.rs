@@ -2,7 +2,9 @@
 //! `fmi2`) and for reading (the master). Reading is tolerant: unknown attributes and elements
 //! (vendor annotations, Model Exchange parts) are ignored.
 
-use serde::{Deserialize, Serialize};
+#[cfg(feature = "read")]
+use serde::Deserialize;
+use serde::Serialize;
 
 pub use crate::SchemaError;
 pub use crate::xs_double;
@@ -12,7 +14,8 @@ fn is_false(b: &Option<bool>) -> bool {
 }
 
 /// The root element `<fmiModelDescription>` of an FMI 2.0 modelDescription.xml.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct FmiModelDescription {
     /// `fmiVersion`: the FMI version of the description, `"2.0"`.
     #[serde(rename = "@fmiVersion")]
@@ -119,7 +122,8 @@ pub struct FmiModelDescription {
 
 /// The `<ModelExchange>` element: the model identifier and the capability flags of the
 /// Model Exchange interface.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ModelExchange {
     /// `modelIdentifier`: the prefix of the C symbols and the name of the shared library.
     #[serde(rename = "@modelIdentifier")]
@@ -176,7 +180,8 @@ pub struct ModelExchange {
 }
 
 /// The `<CoSimulation>` element: the model identifier and the capability flags of the FMU.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct CoSimulation {
     /// `modelIdentifier`: the prefix of the C symbols and the name of the shared library in
     /// `binaries/`.
@@ -255,7 +260,8 @@ pub struct CoSimulation {
 }
 
 /// The `<UnitDefinitions>` element.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct UnitDefinitions {
     /// The `<Unit>` elements.
     #[serde(rename = "Unit", default)]
@@ -263,7 +269,8 @@ pub struct UnitDefinitions {
 }
 
 /// A `<Unit>` element: a unit name, its SI base-unit form and its display units.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct UnitXml {
     /// `name`: the unit's name as variables reference it (e.g. `m/s2`).
     #[serde(rename = "@name")]
@@ -277,7 +284,8 @@ pub struct UnitXml {
 }
 
 /// A `<BaseUnit>` element: SI exponents, with `base_value = factor * unit_value + offset`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct BaseUnitXml {
     /// Exponent of kilogram (`kg`); absent means 0.
     #[serde(rename = "@kg", skip_serializing_if = "Option::is_none", default)]
@@ -322,7 +330,8 @@ pub struct BaseUnitXml {
 }
 
 /// A `<DisplayUnit>` element, with `display_value = factor * unit_value + offset`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct DisplayUnitXml {
     /// `name`: the display unit's name (e.g. `mm`, `deg`).
     #[serde(rename = "@name")]
@@ -346,7 +355,8 @@ pub struct DisplayUnitXml {
 }
 
 /// The `<TypeDefinitions>` element.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct TypeDefinitions {
     /// The `<SimpleType>` elements.
     #[serde(rename = "SimpleType", default)]
@@ -354,7 +364,8 @@ pub struct TypeDefinitions {
 }
 
 /// A `<SimpleType>` element: a named type that variables declare with `declaredType`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct SimpleType {
     /// `name`: the type's name, referenced by `declaredType`.
     #[serde(rename = "@name")]
@@ -377,7 +388,8 @@ pub struct SimpleType {
 }
 
 /// The `<Enumeration>` element of a simple type.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct EnumerationType {
     /// The `<Item>` elements.
     #[serde(rename = "Item", default)]
@@ -385,7 +397,8 @@ pub struct EnumerationType {
 }
 
 /// An `<Item>` of an enumeration type.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ItemXml {
     /// `name`: the item's name.
     #[serde(rename = "@name")]
@@ -403,7 +416,8 @@ pub struct ItemXml {
 }
 
 /// The `<LogCategories>` element.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct LogCategories {
     /// The `<Category>` elements.
     #[serde(rename = "Category", default)]
@@ -411,7 +425,8 @@ pub struct LogCategories {
 }
 
 /// A log `<Category>`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct CategoryXml {
     /// `name`: the category's name, as passed to `fmi2SetDebugLogging` and the logger callback.
     #[serde(rename = "@name")]
@@ -426,7 +441,8 @@ pub struct CategoryXml {
 }
 
 /// The `<DefaultExperiment>` element; each value is only a suggestion to the importer.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct DefaultExperiment {
     /// `startTime` in s.
     #[serde(
@@ -463,7 +479,8 @@ pub struct DefaultExperiment {
 }
 
 /// The `<ModelVariables>` element.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ModelVariables {
     /// The `<ScalarVariable>` elements; the first has index 1.
     #[serde(rename = "ScalarVariable", default)]
@@ -471,7 +488,8 @@ pub struct ModelVariables {
 }
 
 /// A `<ScalarVariable>` element: one variable, with exactly one type element (`Real`, ...).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ScalarVariable {
     /// `name`: the variable's unique name.
     #[serde(rename = "@name")]
@@ -611,7 +629,8 @@ impl VariableKind {
 }
 
 /// The `<Real>` type element of a variable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct RealXml {
     /// `declaredType`: the name of a `<SimpleType>` this variable uses.
     #[serde(
@@ -675,7 +694,8 @@ pub struct RealXml {
 }
 
 /// The `<Integer>` type element of a variable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct IntegerXml {
     /// `declaredType`: the name of a `<SimpleType>` this variable uses.
     #[serde(
@@ -696,7 +716,8 @@ pub struct IntegerXml {
 }
 
 /// The `<Boolean>` type element of a variable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct BooleanXml {
     /// `declaredType`: the name of a `<SimpleType>` this variable uses.
     #[serde(
@@ -711,7 +732,8 @@ pub struct BooleanXml {
 }
 
 /// The `<String>` type element of a variable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct StringXml {
     /// `declaredType`: the name of a `<SimpleType>` this variable uses.
     #[serde(
@@ -726,7 +748,8 @@ pub struct StringXml {
 }
 
 /// The `<Enumeration>` type element of a variable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct EnumerationXml {
     /// `declaredType`: the name of the enumeration `<SimpleType>` (required).
     #[serde(rename = "@declaredType")]
@@ -743,7 +766,8 @@ pub struct EnumerationXml {
 }
 
 /// The `<ModelStructure>` element.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ModelStructure {
     /// `<Outputs>`: one `<Unknown>` per output variable.
     #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none", default)]
@@ -765,7 +789,8 @@ pub struct ModelStructure {
 }
 
 /// A list of `<Unknown>` elements (`<Outputs>`, `<Derivatives>` or `<InitialUnknowns>`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct UnknownList {
     /// The `<Unknown>` elements.
     #[serde(rename = "Unknown", default)]
@@ -773,7 +798,8 @@ pub struct UnknownList {
 }
 
 /// An `<Unknown>`: a variable of the model structure and the variables it depends on.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct Unknown {
     /// 1-based index into ModelVariables.
     #[serde(rename = "@index")]
@@ -814,6 +840,7 @@ impl Unknown {
 
 impl FmiModelDescription {
     /// Parse a modelDescription.xml (tolerant to vendor annotations and unknown attributes).
+    #[cfg(feature = "read")]
     pub fn from_xml(xml: &str) -> Result<Self, SchemaError> {
         crate::from_document(xml)
     }

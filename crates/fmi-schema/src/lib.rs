@@ -3,6 +3,9 @@
 //! and `fmi3` crates write their FMUs' descriptions with it) and for the master `cosim` (which
 //! reads foreign FMUs with it).
 //!
+//! - Reading (`from_xml`, serde's `Deserialize` for every type) is the feature `read`: the
+//!   master and the tests read, the FMUs only write their own description, and their builds
+//!   (six targets) skip the deserializers, about two thirds of this crate's compile time.
 //! - Reading is tolerant: unknown attributes and elements (vendor annotations, Model Exchange
 //!   details, later additions to the standard) are skipped, never an error.
 //! - Writing is the serializer's: the struct fields' order is the attribute and element order,
@@ -52,6 +55,7 @@ fn to_document<T: Serialize>(value: &T, root: &str) -> Result<String, SchemaErro
 
 /// Parses a document into `T` (quick-xml's deserializer: unknown attributes and elements are
 /// skipped).
+#[cfg(feature = "read")]
 fn from_document<T: serde::de::DeserializeOwned>(xml: &str) -> Result<T, SchemaError> {
     quick_xml::de::from_str(xml).map_err(|e| SchemaError::Parse(e.to_string()))
 }

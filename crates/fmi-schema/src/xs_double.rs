@@ -2,7 +2,9 @@
 //! with `{:?}` (`1000.0`, `0.001`), `INF`/`-INF`/`NaN`; read with the common spellings of the
 //! special values. (FMI 3.0 files use [`crate::fmi3::xs`], which writes `1000`.)
 
-use serde::{Deserialize, Deserializer, Serializer};
+use serde::Serializer;
+#[cfg(feature = "read")]
+use serde::{Deserialize, Deserializer};
 
 /// Formats `v` as an `xs:double` attribute value (`INF`, `-INF`, `NaN`, else the shortest
 /// round-trip form).
@@ -42,6 +44,7 @@ pub fn serialize<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error
 
 /// Serde `deserialize_with` for an optional `xs:double` attribute; an unparsable value is an
 /// error.
+#[cfg(feature = "read")]
 pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
     let s: Option<String> = Option::deserialize(d)?;
     match s {

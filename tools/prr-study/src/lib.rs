@@ -8,13 +8,20 @@
 //!   [`sweep`]: many runs in parallel;
 //! - [`heatmap`]: the maps of where synchronization pays; [`ratios`]: the re-tuned map's
 //!   ratios against each factor, with the spread over start points.
+//!
+//! The figures ([`plots`], [`heatmap`], [`ratios`]: plotters and its bitmap encoder) are the
+//! feature `figures`, on by default and needed by the `prr-study` binary; the Python package
+//! (tools/cosim-py) runs sweeps and tunings only and builds without them.
 #![deny(missing_docs)]
 
+#[cfg(feature = "figures")]
 pub mod heatmap;
 #[cfg(test)]
 mod hexapod_gains;
 pub mod metrics;
+#[cfg(feature = "figures")]
 pub mod plots;
+#[cfg(feature = "figures")]
 pub mod ratios;
 pub mod search;
 pub mod sweep;

@@ -8,7 +8,9 @@
 //! the standard's default applies, and the accessors named after it ([`Variable::causality`],
 //! [`Variable::variability`], ...) return it.
 
-use serde::{Deserialize, Deserializer, Serialize};
+use serde::Serialize;
+#[cfg(feature = "read")]
+use serde::{Deserialize, Deserializer};
 
 pub use crate::SchemaError;
 
@@ -23,7 +25,8 @@ pub use variable::{
 };
 
 /// The root element `<fmiModelDescription>` of an FMI 3.0 modelDescription.xml.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct FmiModelDescription {
     /// `fmiVersion`: `"3.0"`.
     #[serde(rename = "@fmiVersion")]
@@ -140,6 +143,7 @@ pub struct FmiModelDescription {
 impl FmiModelDescription {
     /// Parse an FMI 3.0 modelDescription.xml (tolerant to vendor annotations and unknown
     /// attributes and elements).
+    #[cfg(feature = "read")]
     pub fn from_xml(xml: &str) -> Result<Self, SchemaError> {
         crate::from_document(xml)
     }
@@ -167,7 +171,8 @@ impl FmiModelDescription {
 
 /// `<ModelExchange>`: the model identifier and the capability flags of the Model Exchange
 /// interface (read; the project's FMUs are Co-Simulation only).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ModelExchange {
     /// `modelIdentifier`: the prefix of the C symbols and the name of the binary.
     #[serde(rename = "@modelIdentifier")]
@@ -239,7 +244,8 @@ pub struct ModelExchange {
 
 /// `<CoSimulation>`: the model identifier and the capability flags of the Co-Simulation
 /// interface. Every flag is `false` when absent.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct CoSimulation {
     /// `modelIdentifier`: the prefix of the C symbols and the name of the binary.
     #[serde(rename = "@modelIdentifier")]
@@ -361,7 +367,8 @@ pub struct CoSimulation {
 
 /// `<ScheduledExecution>`: the model identifier and the common capability flags (read; the
 /// project's FMUs are Co-Simulation only).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ScheduledExecution {
     /// `modelIdentifier`: the prefix of the C symbols and the name of the binary.
     #[serde(rename = "@modelIdentifier")]
@@ -397,7 +404,8 @@ pub struct ScheduledExecution {
 }
 
 /// `<UnitDefinitions>`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct UnitDefinitions {
     /// The `<Unit>` elements.
     #[serde(rename = "Unit", default)]
@@ -405,7 +413,8 @@ pub struct UnitDefinitions {
 }
 
 /// A `<Unit>`: its name, its SI base-unit form and its display units.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct Unit {
     /// `name`: the unit's name as variables reference it (e.g. `m/s2`).
     #[serde(rename = "@name")]
@@ -419,7 +428,8 @@ pub struct Unit {
 }
 
 /// A `<BaseUnit>`: SI exponents (absent = 0), with `base_value = factor * unit_value + offset`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct BaseUnit {
     /// Exponent of kilogram.
     #[serde(rename = "@kg", default, skip_serializing_if = "Option::is_none")]
@@ -464,7 +474,8 @@ pub struct BaseUnit {
 }
 
 /// A `<DisplayUnit>`, with `display_value = factor * unit_value + offset` (or its inverse).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct DisplayUnit {
     /// `name`: the display unit's name (e.g. `mm`, `deg`).
     #[serde(rename = "@name")]
@@ -491,7 +502,8 @@ pub struct DisplayUnit {
 }
 
 /// `<TypeDefinitions>`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct TypeDefinitions {
     /// The type definitions in document order (an element that is none of the standard's is
     /// skipped).
@@ -505,7 +517,8 @@ pub struct TypeDefinitions {
 }
 
 /// One type definition: the element name is the variant.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub enum TypeDefinition {
     /// `<Float32Type>`.
     Float32Type(FloatType),
@@ -561,6 +574,7 @@ impl TypeDefinition {
 }
 
 /// A type definition as read: an element that is none of the standard's is skipped.
+#[cfg(feature = "read")]
 #[derive(Deserialize)]
 enum ReadTypeDefinition {
     Float32Type(FloatType),
@@ -582,6 +596,7 @@ enum ReadTypeDefinition {
     Unknown,
 }
 
+#[cfg(feature = "read")]
 fn known_types<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<TypeDefinition>, D::Error> {
     use ReadTypeDefinition as R;
     use TypeDefinition as T;
@@ -611,7 +626,8 @@ fn known_types<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<TypeDefinition>, D
 }
 
 /// `<Float32Type>`/`<Float64Type>`: defaults for the variables that declare it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct FloatType {
     /// `name`: the type's name, referenced by `declaredType`.
     #[serde(rename = "@name")]
@@ -678,7 +694,8 @@ pub struct FloatType {
 
 /// `<Int8Type>` ... `<UInt64Type>`: the range of the variables that declare it (as `i128`,
 /// which holds every integer type's values).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct IntegerType {
     /// `name`: the type's name, referenced by `declaredType`.
     #[serde(rename = "@name")]
@@ -702,7 +719,8 @@ pub struct IntegerType {
 }
 
 /// `<BooleanType>`/`<StringType>`: a name and a description.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct SimpleType {
     /// `name`: the type's name, referenced by `declaredType`.
     #[serde(rename = "@name")]
@@ -717,7 +735,8 @@ pub struct SimpleType {
 }
 
 /// `<BinaryType>`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct BinaryType {
     /// `name`: the type's name, referenced by `declaredType`.
     #[serde(rename = "@name")]
@@ -738,7 +757,8 @@ pub struct BinaryType {
 }
 
 /// `<EnumerationType>`: the items of the enumeration variables that declare it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct EnumerationType {
     /// `name`: the type's name, referenced by `declaredType`.
     #[serde(rename = "@name")]
@@ -765,7 +785,8 @@ pub struct EnumerationType {
 }
 
 /// An `<Item>` of an enumeration type.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct Item {
     /// `name`: the item's name.
     #[serde(rename = "@name")]
@@ -783,7 +804,8 @@ pub struct Item {
 }
 
 /// `<ClockType>`: defaults for the clocks that declare it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ClockType {
     /// `name`: the type's name, referenced by `declaredType`.
     #[serde(rename = "@name")]
@@ -859,7 +881,8 @@ pub struct ClockType {
 }
 
 /// `<LogCategories>`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct LogCategories {
     /// The `<Category>` elements.
     #[serde(rename = "Category", default)]
@@ -867,7 +890,8 @@ pub struct LogCategories {
 }
 
 /// A log `<Category>`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct Category {
     /// `name`: as passed to `fmi3SetDebugLogging` and the logger callback.
     #[serde(rename = "@name")]
@@ -882,7 +906,8 @@ pub struct Category {
 }
 
 /// `<DefaultExperiment>`; each value is only a suggestion to the importer.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct DefaultExperiment {
     /// `startTime` in s.
     #[serde(
@@ -919,7 +944,8 @@ pub struct DefaultExperiment {
 }
 
 /// `<ModelStructure>`: the unknowns by kind, in the standard's order.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ModelStructure {
     /// `<Output>`: one per output variable.
     #[serde(rename = "Output", default, skip_serializing_if = "Vec::is_empty")]
@@ -955,7 +981,8 @@ pub struct ModelStructure {
 }
 
 /// An unknown of the ModelStructure: a variable and the variables it depends on.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct Unknown {
     /// `valueReference` of the unknown.
     #[serde(rename = "@valueReference")]

@@ -8,7 +8,9 @@
 //! alone writes `start` before `min`/`max`: the order the structural parameter `n` has always
 //! had in the project's files. A malformed `<Dimension>` is an error naming its variable.
 
-use serde::{Deserialize, Deserializer, Serialize, Serializer};
+#[cfg(feature = "read")]
+use serde::{Deserialize, Deserializer};
+use serde::{Serialize, Serializer};
 
 use super::xs;
 
@@ -35,6 +37,7 @@ impl Serialize for Dimension {
 }
 
 /// A `<Dimension>` as written, checked by [`RawDimension::check`] with its variable's name.
+#[cfg(feature = "read")]
 #[derive(Debug, Deserialize)]
 struct RawDimension {
     #[serde(rename = "@start", default)]
@@ -43,6 +46,7 @@ struct RawDimension {
     value_reference: Option<String>,
 }
 
+#[cfg(feature = "read")]
 impl RawDimension {
     fn check(self, variable: &str) -> Result<Dimension, String> {
         match (self.start, self.value_reference) {
@@ -66,7 +70,8 @@ impl RawDimension {
 }
 
 /// An `<Alias>`: another name (and description, display unit) for the same variable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct Alias {
     /// `name`: the alias's unique name.
     #[serde(rename = "@name")]
@@ -88,7 +93,8 @@ pub struct Alias {
 }
 
 /// A `<Start value="..."/>` of a String or Binary variable (one per array element).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct StartValue {
     /// `value`: the text (String) or hexadecimal bytes (Binary).
     #[serde(rename = "@value", default)]
@@ -108,7 +114,8 @@ macro_rules! arrayable {
     )*) => {
         $(
             $(#[$doc])*
-            #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+            #[derive(Debug, Clone, PartialEq, Default, Serialize)]
+            #[cfg_attr(feature = "read", derive(Deserialize))]
             #[serde(try_from = $raw)]
             pub struct $name {
                 /// `name`: the variable's unique name.
@@ -163,6 +170,7 @@ macro_rules! arrayable {
                 }
             }
 
+            #[cfg(feature = "read")]
             impl TryFrom<$rawname> for $name {
                 type Error = String;
                 fn try_from(r: $rawname) -> Result<Self, String> {
@@ -194,6 +202,7 @@ macro_rules! arrayable {
 
         $(
             /// The type as read, `<Dimension>`s still text.
+            #[cfg(feature = "read")]
             #[derive(Deserialize)]
             struct $rawname {
                 #[serde(rename = "@name")]
@@ -418,7 +427,8 @@ arrayable! {
 }
 
 /// A `<Clock>` variable (not arrayable, no `initial`).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ClockVariable {
     /// `name`: the variable's unique name.
     #[serde(rename = "@name")]
@@ -557,7 +567,8 @@ impl ClockVariable {
 macro_rules! variables {
     ($($v:ident => $t:ident),* $(,)?) => {
         /// One variable of `<ModelVariables>`: the element name is the variant.
-        #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+        #[derive(Debug, Clone, PartialEq, Serialize)]
+        #[cfg_attr(feature = "read", derive(Deserialize))]
         pub enum Variable {
             $(
                 #[doc = concat!("`<", stringify!($v), ">`.")]
@@ -566,6 +577,7 @@ macro_rules! variables {
         }
 
         /// A variable as read: an element that is no variable of the standard is skipped.
+        #[cfg(feature = "read")]
         #[derive(Deserialize)]
         enum ReadVariable {
             $( $v($t), )*
@@ -573,6 +585,7 @@ macro_rules! variables {
             Unknown,
         }
 
+        #[cfg(feature = "read")]
         impl ReadVariable {
             fn known(self) -> Option<Variable> {
                 match self {
@@ -739,7 +752,8 @@ impl Variable {
 }
 
 /// The `<ModelVariables>` element.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+#[cfg_attr(feature = "read", derive(Deserialize))]
 pub struct ModelVariables {
     /// The variables in document order.
     #[serde(
@@ -751,6 +765,7 @@ pub struct ModelVariables {
     pub variables: Vec<Variable>,
 }
 
+#[cfg(feature = "read")]
 fn known_variables<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Variable>, D::Error> {
     Ok(Vec::<ReadVariable>::deserialize(d)?
         .into_iter()

@@ -4,7 +4,9 @@
 //! integer types, and the space-separated lists (`xs:list`) that start values and
 //! dependencies are.
 
-use serde::{Deserialize, Deserializer, Serializer};
+use serde::Serializer;
+#[cfg(feature = "read")]
+use serde::{Deserialize, Deserializer};
 
 /// A value of an attribute, in its XML lexical form.
 pub trait Value: Sized {
@@ -110,6 +112,7 @@ pub(crate) mod opt {
         }
     }
 
+    #[cfg(feature = "read")]
     pub fn deserialize<'de, T: Value, D: Deserializer<'de>>(d: D) -> Result<Option<T>, D::Error> {
         Option::<String>::deserialize(d)?
             .map(|s| T::parse(&s).map_err(serde::de::Error::custom))
@@ -126,6 +129,7 @@ pub(crate) mod list {
         s.serialize_str(&join(v))
     }
 
+    #[cfg(feature = "read")]
     pub fn deserialize<'de, T: Value, D: Deserializer<'de>>(d: D) -> Result<Vec<T>, D::Error> {
         split(&String::deserialize(d)?).map_err(serde::de::Error::custom)
     }
@@ -134,6 +138,7 @@ pub(crate) mod list {
         v.iter().map(T::format).collect::<Vec<_>>().join(" ")
     }
 
+    #[cfg(feature = "read")]
     pub(super) fn split<T: Value>(s: &str) -> Result<Vec<T>, String> {
         s.split_whitespace().map(T::parse).collect()
     }
@@ -151,6 +156,7 @@ pub(crate) mod opt_list {
         }
     }
 
+    #[cfg(feature = "read")]
     pub fn deserialize<'de, T: Value, D: Deserializer<'de>>(
         d: D,
     ) -> Result<Option<Vec<T>>, D::Error> {
