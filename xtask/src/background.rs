@@ -1,7 +1,7 @@
 //! The builds that only the last phases of `cargo xtask test` need, run on a thread of their
 //! own while the tests before them run: the x86_64 wheel (for pytest), the `fmi`-crate importer
-//! test (its own workspace and target folder), `cosim` for Windows and aarch64 Linux (for the
-//! runs under Wine and qemu) and the aarch64 wheel (checked last).
+//! test (its own workspace and target folder), the aarch64 wheel, and `cosim` for Windows and
+//! aarch64 Linux (for the runs under Wine and qemu; the aarch64 one with the wheel's units).
 //!
 //! The 2-core machine's compilers are busy either way; what this gains is the time the tests
 //! leave a core idle (test runs, pytest, Wine and valgrind runs are mostly one process at a
@@ -84,11 +84,12 @@ pub fn build(jobs: Jobs, platforms: &[&'static Platform], venv: &Path, stop: &At
             || crate::cmd::run(fmi_crate_test().arg("--no-run")),
         );
     }
-    job("cosim for the other platforms", stop, &jobs.cosims, || {
-        crate::crossrun::build(platforms, Ok(venv))
-    });
+    // The aarch64 wheel before cosim: cosim for aarch64 reuses the wheel's units.
     job("aarch64 wheel", stop, &jobs.arm_wheel, || {
         crate::wheel::build_aarch64(venv, platforms)
+    });
+    job("cosim for the other platforms", stop, &jobs.cosims, || {
+        crate::crossrun::build(platforms, Ok(venv))
     });
 }
 

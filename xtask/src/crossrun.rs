@@ -186,8 +186,17 @@ fn guest_path(p: &Platform, path: &Path) -> String {
     }
 }
 
-/// Build `cosim` for `p`; returns the executable.
-fn build_cosim(p: &Platform, venv: Result<&Path, &str>) -> Result<PathBuf> {
+/// Build `cosim` for `p` (aarch64 Linux: with the aarch64 wheel's units, see
+/// [`crate::wheel::build_aarch64_cosim`]); returns the executable.
+fn build_cosim(
+    p: &Platform,
+    venv: Result<&Path, &str>,
+    platforms: &[&'static Platform],
+) -> Result<PathBuf> {
+    if p.runner == Runner::Qemu {
+        let venv = venv.map_err(|e| anyhow::anyhow!("no pinned venv for zig: {e}"))?;
+        return crate::wheel::build_aarch64_cosim(venv, platforms);
+    }
     crate::platforms::build(p, venv, &["cosim"], &[], &[], &[])?;
     let exe = p.out_dir().join(match p.runner {
         Runner::Wine => "cosim.exe",
@@ -362,7 +371,7 @@ pub fn build(
     let mut built = Vec::new();
     for p in platforms {
         match runner(p) {
-            Ok(_) => built.push((*p, build_cosim(p, venv)?)),
+            Ok(_) => built.push((*p, build_cosim(p, venv, platforms)?)),
             Err(fix) if p.runner != Runner::None => {
                 eprintln!(
                     "xtask: SKIPPED running the {} binaries: install {fix}",

@@ -756,16 +756,16 @@ fn foreground(
             "xtask: SKIPPED the fmi-crate importer test: libclang not found (Debian: sudo apt-get install libclang-dev, or set LIBCLANG_PATH; see cargo xtask doctor)"
         );
     }
-    let cosims = ph.wait("wait: cosim for Wine and qemu (background)", &bg.cosims)?;
-    ph.run("other platforms' runs (Wine, qemu)", || {
-        run_platforms(&cosims)
-    })?;
     let arm = ph.wait("wait: aarch64 wheel (background)", &bg.arm_wheel)?;
     if let Some((p, arm)) = arm {
         ph.run("aarch64 wheel check", || {
             wheel::check_aarch64(p, &arm, &wheel)
         })?;
     }
+    let cosims = ph.wait("wait: cosim for Wine and qemu (background)", &bg.cosims)?;
+    ph.run("other platforms' runs (Wine, qemu)", || {
+        run_platforms(&cosims)
+    })?;
     Ok(())
 }
 

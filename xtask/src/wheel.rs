@@ -4,6 +4,11 @@
 //! checked, never run (no aarch64 Python here): its tags, and its extension module an AArch64
 //! ELF shared object with the same `PyInit_*` export as the x86_64 wheel's, only system
 //! libraries and no GLIBC version above 2.17 ([`platforms::check_binary`]).
+//!
+//! `cosim` for aarch64 Linux (run under qemu, see `crossrun`) is built in the wheels' target
+//! folder with the aarch64 wheel's zig wrappers ([`build_aarch64_cosim`]): cargo fingerprints
+//! the linker and the C compiler's environment, so with these every unit but the binary is
+//! the wheel's (a build of its own was the master and its dependencies a second time).
 
 use anyhow::{Context, Result, bail};
 use std::io::Read;
@@ -27,6 +32,23 @@ fn target_dir() -> PathBuf {
 /// The manylinux policy of the wheels (glibc 2.17, the FMU binaries' baseline).
 pub const POLICY: &str = "manylinux2014";
 
+/// Where maturin's zig (cargo-zigbuild as a library) writes its wrappers, for
+/// [`build_aarch64_cosim`] to find them (`CARGO_ZIGBUILD_CACHE_DIR`).
+fn zig_cache() -> PathBuf {
+    root().join("target/cross/zig-cache")
+}
+
+/// `maturin build` in tools/cosim-py with the venv's zig, into the wheels' target folder.
+fn maturin(venv: &Path) -> Command {
+    let mut c = Command::new(venv.join("bin/maturin"));
+    c.current_dir(root().join("tools/cosim-py"))
+        .args(["build", "--release", "--quiet", "--zig"])
+        .env("CARGO_TARGET_DIR", target_dir())
+        .env("CARGO_ZIGBUILD_CACHE_DIR", zig_cache())
+        .env("PATH", venv_path(venv));
+    c
+}
+
 /// Build the x86_64 wheel into target/wheels: one abi3 wheel (CPython >= 3.9, pyo3's
 /// abi3-py39) for glibc 2.17 and later (manylinux2014), linked by zig from the venv; maturin
 /// checks the manylinux policy. Returns the wheel.
@@ -35,15 +57,11 @@ pub fn build_host(venv: &Path) -> Result<PathBuf> {
     if wheels.exists() {
         std::fs::remove_dir_all(&wheels)?;
     }
-    run(Command::new(venv.join("bin/maturin"))
-        .current_dir(root().join("tools/cosim-py"))
-        .args(["build", "--release", "--quiet", "--zig"])
+    run(maturin(venv)
         .args(["--compatibility", POLICY, "--interpreter"])
         .arg(venv.join("bin/python"))
         .arg("--out")
-        .arg(&wheels)
-        .env("CARGO_TARGET_DIR", target_dir())
-        .env("PATH", venv_path(venv)))?;
+        .arg(&wheels))?;
     let wheel = find(&wheels)?;
     let name = file_name(&wheel);
     if !(name.contains("-cp39-abi3-") && name.contains(POLICY)) {
@@ -72,14 +90,89 @@ pub fn build_aarch64(
     if out.exists() {
         std::fs::remove_dir_all(&out)?;
     }
-    run(Command::new(venv.join("bin/maturin"))
-        .current_dir(root().join("tools/cosim-py"))
-        .args(["build", "--release", "--quiet", "--zig", "--target", TARGET])
-        .args(["--compatibility", POLICY, "--out"])
-        .arg(&out)
-        .env("CARGO_TARGET_DIR", target_dir())
-        .env("PATH", venv_path(venv)))?;
+    run(maturin(venv)
+        .args(["--target", TARGET, "--compatibility", POLICY, "--out"])
+        .arg(&out))?;
     Ok(Some((*p, find(&out)?)))
+}
+
+/// `cosim` for aarch64 Linux, built after the aarch64 wheel ([`build_aarch64`], which it runs
+/// first where the wrappers are not there yet) with the environment maturin gave cargo for
+/// that target: its zig wrappers as the linker, C and C++ compiler, `ar` and `ranlib`, and the
+/// cmake toolchain file. `-p cosim-py` beside `-p cosim` resolves the wheel's features. Returns
+/// the executable.
+pub fn build_aarch64_cosim(venv: &Path, platforms: &[&'static Platform]) -> Result<PathBuf> {
+    let env = match zig_wrappers(venv)? {
+        Some(env) => env,
+        None => {
+            eprintln!("xtask: the aarch64 wheel first: its zig wrappers link cosim for aarch64");
+            build_aarch64(venv, platforms)?;
+            zig_wrappers(venv)?.with_context(|| {
+                format!(
+                    "maturin left no zig wrappers for {TARGET} under {}",
+                    zig_cache().display()
+                )
+            })?
+        }
+    };
+    let mut c = crate::cmd::cargo();
+    c.args(["build", "--release", "--quiet", "--target", TARGET])
+        .args(["-p", "cosim", "-p", "cosim-py", "--bin", "cosim"])
+        .env("CARGO_TARGET_DIR", target_dir())
+        .envs(env);
+    run(&mut c)?;
+    let exe = target_dir().join(TARGET).join("release/cosim");
+    if !exe.is_file() {
+        bail!(
+            "{} not found after the aarch64 build of cosim",
+            exe.display()
+        );
+    }
+    Ok(exe)
+}
+
+/// The environment maturin's zig sets for [`TARGET`] (cargo-zigbuild's `apply_command_env`),
+/// from the wrappers the venv's maturin wrote under [`zig_cache`] (one folder per maturin
+/// executable), or None where it has written none.
+fn zig_wrappers(venv: &Path) -> Result<Option<Vec<(String, PathBuf)>>> {
+    let maturin = venv.join("bin/maturin").to_string_lossy().to_string();
+    let entries = |d: &Path| -> Vec<PathBuf> {
+        std::fs::read_dir(d)
+            .map(|r| r.flatten().map(|e| e.path()).collect())
+            .unwrap_or_default()
+    };
+    // <cache>/cargo-zigbuild/<version>/wrappers/<exe hash>/zigcc-<target>.<glibc>-<hash>.sh
+    let wrappers = entries(&zig_cache().join("cargo-zigbuild"))
+        .into_iter()
+        .flat_map(|v| entries(&v.join("wrappers")))
+        .flat_map(|d| entries(&d));
+    for cc in wrappers {
+        let name = file_name(&cc);
+        let ours = name.starts_with(&format!("zigcc-{TARGET}."))
+            && name.ends_with(".sh")
+            && std::fs::read_to_string(&cc)?.contains(&format!("\"{maturin}\" zig cc"));
+        if !ours {
+            continue;
+        }
+        let dir = cc.parent().context("a wrapper has a folder")?.to_path_buf();
+        let cxx = dir.join(file_name(&cc).replacen("zigcc-", "zigcxx-", 1));
+        let t = TARGET.replace('-', "_");
+        return Ok(Some(vec![
+            (
+                format!("CARGO_TARGET_{}_LINKER", t.to_uppercase()),
+                cc.clone(),
+            ),
+            (format!("CC_{t}"), cc),
+            (format!("CXX_{t}"), cxx),
+            (format!("AR_{t}"), dir.join("ar")),
+            (format!("RANLIB_{t}"), dir.join("zigranlib.sh")),
+            (
+                format!("CMAKE_TOOLCHAIN_FILE_{t}"),
+                dir.join(format!("cmake/{TARGET}-toolchain.cmake")),
+            ),
+        ]));
+    }
+    Ok(None)
 }
 
 /// Check the aarch64 wheel `wheel` of platform `p` against `host_wheel` (the x86_64 one): its
