@@ -133,7 +133,8 @@ pub fn build_aarch64_cosim(venv: &Path, platforms: &[&'static Platform]) -> Resu
 
 /// The environment maturin's zig sets for [`TARGET`] (cargo-zigbuild's `apply_command_env`),
 /// from the wrappers the venv's maturin wrote under [`zig_cache`] (one folder per maturin
-/// executable), or None where it has written none.
+/// executable and version; maturin rewrites them on every build, so the newest is the last
+/// wheel's), or None where it has written none.
 fn zig_wrappers(venv: &Path) -> Result<Option<Vec<(String, PathBuf)>>> {
     let maturin = venv.join("bin/maturin").to_string_lossy().to_string();
     let entries = |d: &Path| -> Vec<PathBuf> {
@@ -142,11 +143,15 @@ fn zig_wrappers(venv: &Path) -> Result<Option<Vec<(String, PathBuf)>>> {
             .unwrap_or_default()
     };
     // <cache>/cargo-zigbuild/<version>/wrappers/<exe hash>/zigcc-<target>.<glibc>-<hash>.sh
-    let wrappers = entries(&zig_cache().join("cargo-zigbuild"))
-        .into_iter()
-        .flat_map(|v| entries(&v.join("wrappers")))
-        .flat_map(|d| entries(&d));
-    for cc in wrappers {
+    let mut wrappers: Vec<(std::time::SystemTime, PathBuf)> =
+        entries(&zig_cache().join("cargo-zigbuild"))
+            .into_iter()
+            .flat_map(|v| entries(&v.join("wrappers")))
+            .flat_map(|d| entries(&d))
+            .filter_map(|p| Some((p.metadata().ok()?.modified().ok()?, p)))
+            .collect();
+    wrappers.sort_by_key(|w| std::cmp::Reverse(w.0));
+    for (_, cc) in wrappers {
         let name = file_name(&cc);
         let ours = name.starts_with(&format!("zigcc-{TARGET}."))
             && name.ends_with(".sh")
